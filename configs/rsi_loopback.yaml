@@ -1,12 +1,12 @@
 # The paper's experiment (prototype_sim.yaml) through real UDP: mint is the RSI server (kuka_rsi),
-# mint-rsi-sim plays the KR210's controller on this machine, and kuka_rsi hosts the simulated
+# `mint rsi-sim` plays the KR210's controller on this machine, and kuka_rsi hosts the simulated
 # target plane (the same world: block as sim_kuka), whose true flange pose is the controller's
 # RIst and whose time follows the packets' IPOC. One command runs both and checks the result:
 #   scripts/rsi_loopback.sh                 # the whole Fig. 8 pattern: 605 s at 12 ms
 #   scripts/rsi_loopback.sh --quick         # the first 3 holds (15 s)
 # or by hand, in two terminals (mint first: it waits up to 60 s for the first packet):
 #   mint run configs/rsi_loopback.yaml --out runs/rsi_loopback
-#   mint-rsi-sim --period-ms 12 --start-pose 1200 0 0 0 0 0 --delay-cycles 2 --setpoint-delay-cycles 2 \
+#   mint rsi-sim --period-ms 12 --start-pose 1200 0 0 0 0 0 --delay-cycles 2 --setpoint-delay-cycles 2 \
 #                --servo-lag-ms 12 --max-step-rotation-deg 0.5 --max-step-translation-mm 8 \
 #                --max-total-rotation-deg 25 --max-total-translation-mm 120   # wider than mint's limits
 # At the pattern's end kuka_rsi answers with <Stop>1</Stop>: the simulator ends ("stop_reason":

@@ -10,7 +10,7 @@
 #   scripts/rsi_loopback.sh --late-limit 1000000  # a loaded machine: count late replies, do not stop
 #   scripts/rsi_loopback.sh --priority 80         # mint's cycle thread SCHED_FIFO 80 (needs CAP_SYS_NICE)
 #
-# Environment: MINT_BUILD (default: build) is where bin/mint and bin/mint-rsi-sim are.
+# Environment: MINT_BUILD (default: build) is where bin/mint and lib/mint/tools/ are.
 # Exit status 0 when both sides ended cleanly and agree; 1 otherwise.
 set -euo pipefail
 
@@ -38,8 +38,9 @@ while [[ $# -gt 0 ]]; do
 done
 
 mint="$build/bin/mint"
-sim="$build/bin/mint-rsi-sim"
-analyse="$build/bin/mint-analyse-run"
+# The controller simulator is the kuka_rsi package's command (`mint rsi-sim`), run directly here so
+# that its pid is the one waited for.
+sim="$build/lib/mint/tools/kuka_rsi/mint-rsi-sim"
 for b in "$mint" "$sim"; do
   [[ -x "$b" ]] || { echo "rsi_loopback.sh: $b not built (cmake --build $build)" >&2; exit 2; }
 done
@@ -84,11 +85,8 @@ wait "$mint_pid" || mint_rc=$?
 trap - EXIT
 cat "$out/mint.log"
 
-if [[ -x "$analyse" ]]; then
-  "$analyse" "$out" || echo "rsi_loopback.sh: the analysis failed" >&2
-else
-  echo "rsi_loopback.sh: $analyse not built: no metrics/report" >&2
-fi
+"$mint" experiment "$root/configs/rsi_loopback.yaml" --analyse-only "$out" \
+  || echo "rsi_loopback.sh: the analysis failed" >&2
 
 # Both sides must agree: the controller ended on mint's Stop, no packet answered twice, a reply
 # with another IPOC only for a cycle the controller counted late.

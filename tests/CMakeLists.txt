@@ -13,11 +13,34 @@ function(mint_add_test name)
   gtest_discover_tests(${name} WORKING_DIRECTORY "${PROJECT_BINARY_DIR}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-# One folder an area (core, sdk, plugins, rsi, experiment, bench, fuzz...), each with its own
-# CMakeLists.txt.
-file(GLOB test_lists CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt")
-list(SORT test_lists)
-foreach(list_file IN LISTS test_lists)
-  get_filename_component(dir "${list_file}" DIRECTORY)
-  add_subdirectory("${dir}")
+# tests/ mirrors the source tree (docs/architecture.md "Where tests live"): the tests of the code
+# in X/ are in tests/X/. Listed here in dependency order: support and core first (core builds the
+# test plugins that other folders load).
+set(mint_test_dirs
+  support
+  core
+  sdk
+  sdk/transport
+  plugins
+  plugins/common/plane_math
+  plugins/common/sensor_model
+  plugins/common/rsi_codec
+  plugins/estimators
+  plugins/filters/kalman
+  plugins/compensators
+  plugins/sensors
+  plugins/robots/sim_kuka
+  plugins/robots/kuka_rsi
+  plugins/modules/perpendicularity
+  plugins/modules/perpendicularity/experiment
+  plugins/modules/perpendicularity/calibration
+  plugins/modules/drilling_feed
+  docs)
+# Google Benchmark programs (*_bench.cpp; names end in _bench, not run by ctest) sit beside the
+# tests of what they measure.
+if(MINT_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+foreach(dir IN LISTS mint_test_dirs)
+  add_subdirectory(${dir})
 endforeach()

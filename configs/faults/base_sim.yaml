@@ -1,7 +1,7 @@
 # The base of the fault scenarios (docs/safety.md): the prototype's module facing a plane tilted
 # by 3 deg about x, with a small per-cycle limit, so the module is correcting (a non-zero
 # increment every tick) for the first seconds. The other files here add one fault each; the
-# fault-matrix test (tests/faults) overrides this one with `--set`.
+# fault-matrix test (tests/core) overrides this one with `--set`.
 #   mint run configs/faults/base_sim.yaml --cycles 500 --out runs/faults
 mint: 1
 description: fault scenarios, base (no fault)

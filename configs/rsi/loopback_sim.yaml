@@ -1,6 +1,6 @@
-# The RSI link alone, against mint-rsi-sim on this machine (no modules: zero corrections):
+# The RSI link alone, against `mint rsi-sim` on this machine (no modules: zero corrections):
 #   terminal 1:  mint run configs/rsi/loopback_sim.yaml --cycles 2500
-#   terminal 2:  mint-rsi-sim --target 127.0.0.1:49152 --period-ms 12 --duration 30
+#   terminal 2:  mint rsi-sim --target 127.0.0.1:49152 --period-ms 12 --duration 30
 # summary.json then holds the robot's RSI statistics (packets, replies, late replies,
 # rejected packets by reason, reply latency p50/p99/p99.9/max).
 mint: 1

@@ -1,6 +1,5 @@
 // mint check: load and validate a configuration and every plugin it names, without running.
 #include "commands.hpp"
-#include "session.hpp"
 
 #include <fmt/core.h>
 

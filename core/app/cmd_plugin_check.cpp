@@ -2,7 +2,6 @@
 // checks as the GoogleTest kits in sdk/testkit) against any plugin file, in tree or not, and
 // prints what passed, what failed and what was not checked.
 #include "commands.hpp"
-#include "session.hpp"
 
 #include <mint/core/config.hpp>
 #include <mint/core/loader.hpp>
@@ -238,7 +237,7 @@ struct ModuleContext {
       char* end = nullptr;
       if (!number.empty()) value = std::strtod(number.c_str(), &end);
       if (name.empty() || number.empty() || *end != '\0')
-        throw sdk::ConfigError("--channel", 0, 0, text, "expected NAME=VALUE (a number), e.g. perp.square=1");
+        throw sdk::ConfigError("--channel", 0, 0, text, "expected NAME=VALUE (a number), e.g. upstream.ready=1");
       sdk::ChannelId id = host.channels().find(name);
       if (id == sdk::kNoChannel) id = host.channels().add(name);
       host.channels().set(id, value);
@@ -246,32 +245,32 @@ struct ModuleContext {
   }
 };
 
-int run_plugin_check(PluginCheckArgs a) {
-  std::vector<fs::path> extra(a.plugin_dirs.begin(), a.plugin_dirs.end());
-  ModuleContext context;
-  if (!a.config.empty()) {
-    const int rc = reporting_errors([&] {
-      context.cfg = core::load_config(a.config);
-      return kExitOk;
-    });
-    if (rc != kExitOk) return rc;
-    extra.insert(extra.end(), context.cfg->plugin_path.begin(), context.cfg->plugin_path.end());
+// --params-file FILE into a.params. False (message printed) when it cannot be read.
+bool read_params_file(PluginCheckArgs& a) {
+  if (a.params_file.empty()) return true;
+  std::ifstream in(a.params_file);
+  if (!in) {
+    fmt::print(stderr, "mint: error: --params-file {}: cannot be read\n", a.params_file);
+    return false;
   }
-  if (!a.params_file.empty()) {
-    std::ifstream in(a.params_file);
-    if (!in) {
-      fmt::print(stderr, "mint: error: --params-file {}: cannot be read\n", a.params_file);
-      return kExitConfigError;
-    }
-    std::stringstream ss;
-    ss << in.rdbuf();
-    a.params = ss.str();
-  }
-  CheckReport report;
+  std::stringstream ss;
+  ss << in.rdbuf();
+  a.params = ss.str();
+  return true;
+}
+
+// The plugin to check, found the way the loader finds it; `info` stays null when it is not found
+// (the reason is in `loads`), `bad_kind` is set when --kind names no kind.
+struct FoundPlugin {
+  std::unique_ptr<core::PluginLoader> loader;
   const sdk::PluginInfo* info = nullptr;
   std::string file;
+  bool bad_kind = false;
+};
+
+FoundPlugin find_plugin(PluginCheckArgs& a, const std::vector<fs::path>& extra, Check& loads) {
+  FoundPlugin found;
   std::vector<fs::path> search;
-  Check loads(report, "loads: file, ABI version, record size, kind, build id and file name match this mint");
   if (looks_like_path(a.target)) {
     // A file: read its record, then find it by name with its own directory searched first
     // (which also checks that the file name promises what the file holds).
@@ -291,60 +290,85 @@ int run_plugin_check(PluginCheckArgs a) {
   }
   for (const auto& d : core::PluginLoader::default_search_path(extra))
     if (std::find(search.begin(), search.end(), d) == search.end()) search.push_back(d);
-  auto loader = std::make_unique<core::PluginLoader>(search);
-  if (loads.ok()) {
-    std::vector<sdk::PluginKind> kinds;
-    if (!a.kind.empty()) {
-      for (auto k : {sdk::PluginKind::sensor, sdk::PluginKind::filter, sdk::PluginKind::estimator,
-                     sdk::PluginKind::compensator, sdk::PluginKind::robot, sdk::PluginKind::module})
-        if (a.kind == sdk::to_string(k)) kinds.push_back(k);
-      if (kinds.empty()) {
-        fmt::print(stderr, "mint: error: --kind {}: not a plugin kind\n", a.kind);
-        return kExitConfigError;
-      }
-    } else {
-      for (const auto& r : loader->list())
-        if (r.name == a.target && std::find(kinds.begin(), kinds.end(), r.kind) == kinds.end()) kinds.push_back(r.kind);
-    }
-    std::string problem;
-    for (auto k : kinds) {
-      try {
-        info = &loader->find(k, a.target);
-        break;
-      } catch (const std::exception& e) {
-        problem = e.what();
-      }
-    }
-    if (!info) {
-      loads.expect(false, problem.empty() ? "no plugin named '" + a.target +
-                                                "' on the search path (`mint plugins` lists them)"
-                                          : problem);
-    } else {
-      file = loader->file_of(*info).string();
-      loads.note(file);
+  found.loader = std::make_unique<core::PluginLoader>(search);
+  if (!loads.ok()) return found;
+  std::vector<sdk::PluginKind> kinds;
+  if (!a.kind.empty()) {
+    for (auto k : {sdk::PluginKind::sensor, sdk::PluginKind::filter, sdk::PluginKind::estimator,
+                   sdk::PluginKind::compensator, sdk::PluginKind::robot, sdk::PluginKind::module})
+      if (a.kind == sdk::to_string(k)) kinds.push_back(k);
+    found.bad_kind = kinds.empty();
+  } else {
+    for (const auto& r : found.loader->list())
+      if (r.name == a.target && std::find(kinds.begin(), kinds.end(), r.kind) == kinds.end()) kinds.push_back(r.kind);
+  }
+  std::string problem;
+  for (auto k : kinds) {
+    try {
+      found.info = &found.loader->find(k, a.target);
+      break;
+    } catch (const std::exception& e) {
+      problem = e.what();
     }
   }
-  if (info) {
-    fmt::print("plugin-check: {} '{}' {} ({})\n", sdk::to_string(info->kind), info->name, info->version, file);
-    for (auto& r : testkit::info_checks(*info)) report.push_back(r);
-    auto log = core::default_logger();
-    log->set_level(spdlog::level::warn);
-    core::PluginHost host(*loader, sdk::CycleInfo{}, log);
-    if (info->kind != sdk::PluginKind::module && (context.cfg || !a.channels.empty())) {
-      fmt::print(stderr, "mint: error: --config and --channel are for module plugins; '{}' is a {}\n", info->name,
-                 sdk::to_string(info->kind));
-      return kExitConfigError;
-    }
-    if (const int rc = reporting_errors([&] {
-          context.create(a, *info, host);
-          return kExitOk;
-        });
-        rc != kExitOk)
-      return rc;
-    if (context.cfg) fmt::print("in the context of {} (module '{}')\n", a.config, context.given.instance);
-    for (auto& r : kind_checks(a, *info, host, context.given)) report.push_back(r);
-    // The context's plugins use the host's services and channels: gone before it, modules first.
-    while (!context.plugins.empty()) context.plugins.pop_back();
+  if (!found.info) {
+    loads.expect(false, problem.empty() ? "no plugin named '" + a.target +
+                                              "' on the search path (`mint plugins` lists them)"
+                                        : problem);
+  } else {
+    found.file = found.loader->file_of(*found.info).string();
+    loads.note(found.file);
+  }
+  return found;
+}
+
+// The info and kind checks of a found plugin, created in its module context when one is given.
+int check_found_plugin(const PluginCheckArgs& a, FoundPlugin& found, ModuleContext& context, CheckReport& report) {
+  const sdk::PluginInfo& info = *found.info;
+  fmt::print("plugin-check: {} '{}' {} ({})\n", sdk::to_string(info.kind), info.name, info.version, found.file);
+  for (auto& r : testkit::info_checks(info)) report.push_back(r);
+  auto log = core::default_logger();
+  log->set_level(spdlog::level::warn);
+  core::PluginHost host(*found.loader, sdk::CycleInfo{}, log);
+  if (info.kind != sdk::PluginKind::module && (context.cfg || !a.channels.empty())) {
+    fmt::print(stderr, "mint: error: --config and --channel are for module plugins; '{}' is a {}\n", info.name,
+               sdk::to_string(info.kind));
+    return kExitConfigError;
+  }
+  if (const int rc = reporting_errors([&] {
+        context.create(a, info, host);
+        return kExitOk;
+      });
+      rc != kExitOk)
+    return rc;
+  if (context.cfg) fmt::print("in the context of {} (module '{}')\n", a.config, context.given.instance);
+  for (auto& r : kind_checks(a, info, host, context.given)) report.push_back(r);
+  // The context's plugins use the host's services and channels: gone before it, modules first.
+  while (!context.plugins.empty()) context.plugins.pop_back();
+  return kExitOk;
+}
+
+int run_plugin_check(PluginCheckArgs a) {
+  std::vector<fs::path> extra(a.plugin_dirs.begin(), a.plugin_dirs.end());
+  ModuleContext context;
+  if (!a.config.empty()) {
+    const int rc = reporting_errors([&] {
+      context.cfg = core::load_config(a.config);
+      return kExitOk;
+    });
+    if (rc != kExitOk) return rc;
+    extra.insert(extra.end(), context.cfg->plugin_path.begin(), context.cfg->plugin_path.end());
+  }
+  if (!read_params_file(a)) return kExitConfigError;
+  CheckReport report;
+  Check loads(report, "loads: file, ABI version, record size, kind, build id and file name match this mint");
+  FoundPlugin found = find_plugin(a, extra, loads);
+  if (found.bad_kind) {
+    fmt::print(stderr, "mint: error: --kind {}: not a plugin kind\n", a.kind);
+    return kExitConfigError;
+  }
+  if (found.info) {
+    if (const int rc = check_found_plugin(a, found, context, report); rc != kExitOk) return rc;
   } else {
     fmt::print("plugin-check: {}\n", a.target);
   }
@@ -373,7 +397,7 @@ void add_plugin_check_command(CLI::App& app, Action& action) {
       ->type_name("FILE");
   cmd->add_option("--instance", a->instance, "with --config: the module entry's name (default: the first using the plugin)");
   cmd->add_option("--channel", a->channels,
-                  "modules: create (or set) a channel the module reads, e.g. perp.square=1 (repeatable)")
+                  "modules: create (or set) a channel the module reads, e.g. upstream.ready=1 (repeatable)")
       ->type_name("NAME=VALUE");
   cmd->callback([&action, a] { action = [a] { return run_plugin_check(*a); }; });
 }

@@ -1,24 +1,52 @@
-// mint: the command line. Subcommands live in one file each (cmd_*.cpp).
+// mint: the command line. The built-in commands live in one file each (cmd_*.cpp); any other
+// command is an extension a plugin package ships (extensions.hpp).
 #include "commands.hpp"
+#include "extensions.hpp"
 
 #include <mint/core/version.hpp>
 
+#include <fmt/core.h>
+#include <fmt/ostream.h>
+#include <fmt/ranges.h>
+
 #include <iostream>
+
+namespace {
+
+// `mint NAME ...` where NAME is neither a built-in nor an option: an extension, or an error that
+// says where extensions were looked for.
+int run_extension(const CLI::App& app, int argc, char** argv) {
+  const std::string name = argv[1];
+  if (auto e = mint::app::find_extension(name)) return mint::app::exec_extension(*e, argc, argv);
+  std::vector<std::string> built_ins;
+  for (const auto* sub : app.get_subcommands([](const CLI::App*) { return true; })) built_ins.push_back(sub->get_name());
+  fmt::print(std::cerr, "mint: error: '{}' is not a mint command: not built in ({}) and no program mint-{} in\n", name,
+             fmt::join(built_ins, ", "), name);
+  for (const auto& dir : mint::app::extension_search_dirs()) fmt::print(std::cerr, "  {}\n", dir.string());
+  fmt::print(std::cerr, "`mint help` lists the commands found.\n");
+  return mint::app::kExitConfigError;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"mint: closes the loop between an industrial robot and the measuring modules on its end-effector"};
   app.require_subcommand(1);
   app.set_version_flag("--version", mint::core::version_string());
+  app.footer("Plugin packages add commands of their own: `mint help` lists them.");
   mint::app::Action action;
   mint::app::add_plugins_command(app, action);
   mint::app::add_check_command(app, action);
   mint::app::add_run_command(app, action);
-  mint::app::add_estimate_command(app, action);
-  mint::app::add_calibrate_command(app, action);
   mint::app::add_plugin_check_command(app, action);
   mint::app::add_new_plugin_command(app, action);
-  mint::app::add_experiment_commands(app, action);
-  mint::app::add_replay_command(app, action);
+  mint::app::add_help_command(app, action);
+  if (argc >= 2 && argv[1][0] != '-') {
+    bool built_in = false;
+    for (const auto* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+      if (sub->get_name() == argv[1]) built_in = true;
+    if (!built_in) return run_extension(app, argc, argv);
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -151,7 +151,13 @@ std::vector<fs::path> PluginLoader::default_search_path(const std::vector<fs::pa
   };
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) add(exe.parent_path() / MINT_PLUGIN_RELATIVE_DIR);
+  if (!ec) {
+    // A package's command lives in <libdir>/mint/tools/<package>/ and uses <libdir>/mint/plugins;
+    // any other program (bin/mint, a test) uses <exe dir>/../<libdir>/mint/plugins.
+    const fs::path tools = exe.parent_path().parent_path();
+    if (tools.filename() == "tools") add(tools.parent_path() / "plugins");
+    else add(exe.parent_path() / MINT_PLUGIN_RELATIVE_DIR);
+  }
   if (const char* env = std::getenv("MINT_PLUGIN_PATH")) {
     std::string_view rest = env;
     while (!rest.empty()) {

@@ -31,3 +31,41 @@ function(mint_add_plugin name)
   endif()
   set(MINT_LAST_PLUGIN_TARGET ${target} PARENT_SCOPE)
 endfunction()
+
+# mint_add_extension(<name> PACKAGE <package> SUMMARY "<one line>" SOURCES <files...>
+#                    [LIBRARIES <targets...>])
+# Builds a command of a plugin package: the program mint-<name>, which `mint <name> ARGS...`
+# runs (docs/writing-a-plugin.md "Commands of your own"). It lands in
+# <dir>/<package>/mint-<name>, where <dir> is MINT_TOOL_OUTPUT_DIR (default: the current binary
+# directory's `tools`), beside a one-line mint-<name>.summary that `mint help` shows. `mint`
+# looks for extensions in the `tools` folder beside each plugin directory
+# (<libdir>/mint/plugins -> <libdir>/mint/tools/<package>/) and on PATH. With
+# MINT_TOOL_INSTALL_DIR set it also gets an install rule to <MINT_TOOL_INSTALL_DIR>/<package>.
+function(mint_add_extension name)
+  cmake_parse_arguments(ARG "" "PACKAGE;SUMMARY" "SOURCES;LIBRARIES" ${ARGN})
+  if(NOT ARG_PACKAGE OR NOT ARG_SOURCES)
+    message(FATAL_ERROR "mint_add_extension(${name}): PACKAGE and SOURCES are required")
+  endif()
+  if(NOT name MATCHES "^[a-z][a-z0-9-]*$")
+    message(FATAL_ERROR "mint_add_extension(${name}): a command name is lower-case letters, digits and '-'")
+  endif()
+  set(target mint-${name})
+  add_executable(${target} ${ARG_SOURCES})
+  target_link_libraries(${target} PRIVATE ${ARG_LIBRARIES})
+  target_compile_features(${target} PRIVATE cxx_std_20)
+  if(TARGET mint_warnings)
+    target_link_libraries(${target} PRIVATE mint_warnings)
+  endif()
+  if(DEFINED MINT_TOOL_OUTPUT_DIR)
+    set(dir "${MINT_TOOL_OUTPUT_DIR}/${ARG_PACKAGE}")
+  else()
+    set(dir "${CMAKE_CURRENT_BINARY_DIR}/tools/${ARG_PACKAGE}")
+  endif()
+  # Installed in <libdir>/mint/tools/<package>/: the libraries it links are in <libdir>.
+  set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${dir}" INSTALL_RPATH "$ORIGIN/../../..")
+  file(WRITE "${dir}/${target}.summary" "${ARG_SUMMARY}\n")
+  if(DEFINED MINT_TOOL_INSTALL_DIR)
+    install(TARGETS ${target} RUNTIME DESTINATION "${MINT_TOOL_INSTALL_DIR}/${ARG_PACKAGE}" COMPONENT tools)
+    install(FILES "${dir}/${target}.summary" DESTINATION "${MINT_TOOL_INSTALL_DIR}/${ARG_PACKAGE}" COMPONENT tools)
+  endif()
+endfunction()

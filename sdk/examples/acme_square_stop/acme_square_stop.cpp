@@ -24,6 +24,7 @@ class SquareStop final : public Module {
       ctx.params.fail("watch", "no channel '" + watched + "': list the watched module before this one");
     cycles_ = ctx.params.integer("cycles");
     run_ch_ = ctx.channels.add(std::string(ctx.instance_name) + ".square_run");
+    acted_ch_ = ctx.channels.add(std::string(ctx.instance_name) + ".acted");  // 1: asked for the stop
   }
 
  protected:
@@ -39,6 +40,7 @@ class SquareStop final : public Module {
     const bool valid = ctx.robot && ctx.robot->valid;
     run_ = valid && channels_.get(square_) == 1.0 ? run_ + 1 : 0;
     channels_.set(run_ch_, static_cast<double>(run_));
+    channels_.set(acted_ch_, run_ >= cycles_ ? 1.0 : 0.0);
     if (run_ >= cycles_) {
       out.correction.stop_requested = true;
       out.state = ModuleState::done;
@@ -48,7 +50,7 @@ class SquareStop final : public Module {
 
  private:
   Channels& channels_;
-  ChannelId square_ = kNoChannel, run_ch_ = kNoChannel;
+  ChannelId square_ = kNoChannel, run_ch_ = kNoChannel, acted_ch_ = kNoChannel;
   std::int64_t cycles_ = 1, run_ = 0;
 };
 

@@ -47,7 +47,8 @@ class PluginLoader {
   PluginLoader(PluginLoader&&) noexcept = default;  // records and created objects stay valid
   PluginLoader& operator=(PluginLoader&&) noexcept = default;
 
-  // <dir of /proc/self/exe>/MINT_PLUGIN_RELATIVE_DIR, then each entry of $MINT_PLUGIN_PATH
+  // <dir of /proc/self/exe>/MINT_PLUGIN_RELATIVE_DIR (for a package's command in
+  // <libdir>/mint/tools/<package>/: <libdir>/mint/plugins), then each entry of $MINT_PLUGIN_PATH
   // (':'-separated, empty entries ignored), then `extra`; exact duplicates are dropped.
   static std::vector<std::filesystem::path> default_search_path(
       const std::vector<std::filesystem::path>& extra = {});

@@ -1,0 +1,145 @@
+// `mint experiment`: runs the paper's experiment offline and writes run.csv, metrics.json, the
+// figures and report.md; `--analyse-only DIR` does the second half for a run recorded by `mint run`.
+// The running loop is the core's; metrics, plots and the report are mint_experiment's.
+#include "perp_commands.hpp"
+
+#include <mint/experiment/commands.hpp>
+#include <mint/experiment/pattern.hpp>
+#include <mint/experiment/progress.hpp>
+
+#include <fmt/core.h>
+#include <fmt/ostream.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+
+namespace mint::perp_tools {
+
+namespace {
+
+// Tolerance bands: the module's square_tolerance_deg (the paper: 0.5 deg about x, 1.5 about y).
+experiment::Tolerances tolerances_of(const core::PluginEntry& perp) {
+  experiment::Tolerances t;
+  if (perp.params.has("square_tolerance_deg")) {
+    const auto tol = perp.params.numbers<2>("square_tolerance_deg");
+    t.rx_deg = tol[0];
+    t.ry_deg = tol[1];
+  }
+  return t;
+}
+
+const core::PluginEntry* find_perpendicularity(const core::RunConfig& cfg) {
+  for (const auto& m : cfg.modules)
+    if (m.plugin == "perpendicularity") return &m;
+  return nullptr;
+}
+
+double pattern_length_s(const core::RunConfig& cfg) {
+  const sdk::Params world = cfg.robot.params.child_or_empty("world");
+  if (!world.has("pattern")) return sdk::kNaN;
+  return experiment::pattern_duration_s(experiment::read_pattern(world.file_path("pattern")));
+}
+
+struct ExperimentArgs {
+  ConfigOptions cfg;
+  std::string analyse_only;  // a recorded run directory: analyse it, run nothing
+  std::string out = "runs/experiment";
+  std::string duration;
+  bool quiet = false;
+  bool no_progress = false;
+};
+
+// The configuration a recorded run was made with: the one given, else summary.json's "config".
+std::string config_of_run(const ExperimentArgs& a) {
+  if (!a.cfg.config.empty()) return a.cfg.config;
+  const std::filesystem::path summary = std::filesystem::path(a.analyse_only) / "summary.json";
+  std::ifstream in(summary);
+  if (!in) throw std::runtime_error(summary.string() + ": not found; name the run's configuration: mint experiment CONFIG --analyse-only " + a.analyse_only);
+  const auto j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.contains("config") || !j["config"].is_string())
+    throw std::runtime_error(summary.string() + ": no \"config\" entry; name the run's configuration: mint experiment CONFIG --analyse-only " + a.analyse_only);
+  return j["config"].get<std::string>();
+}
+
+// `--analyse-only DIR`: the metrics, figures and report of a run recorded by `mint run` (over
+// RSI, say, where the experiment cannot run the loop itself: it forces the offline clock).
+int analyse_recorded_run(const ExperimentArgs& a) {
+  return reporting_errors([&]() -> int {
+    std::vector<core::Override> overrides;
+    for (const auto& s : a.cfg.sets) overrides.push_back(core::parse_override(s));
+    const core::RunConfig cfg = core::load_config(config_of_run(a), overrides);
+    const auto* perp = find_perpendicularity(cfg);
+    if (!perp) {
+      fmt::print(std::cerr, "mint: error: {}: the experiment needs a module with plugin: perpendicularity\n", cfg.file);
+      return kExitConfigError;
+    }
+    const int rc = experiment::write_experiment_outputs(
+        a.analyse_only, experiment::perpendicularity_columns(perp->instance, cfg.robot.instance), tolerances_of(*perp));
+    if (rc != 0) return kExitFailure;
+    fmt::print("wrote {}/metrics.json, {}/report.md and plots in {}/plots\n", a.analyse_only, a.analyse_only,
+               a.analyse_only);
+    return kExitOk;
+  });
+}
+
+int run_experiment(const ExperimentArgs& a) {
+  if (!a.analyse_only.empty()) return analyse_recorded_run(a);
+  if (a.cfg.config.empty()) {
+    fmt::print(std::cerr, "mint: error: experiment: CONFIG is required (or --analyse-only DIR)\n");
+    return kExitConfigError;
+  }
+  SessionTweaks tw;
+  tw.clock = sdk::ClockKind::offline;
+  install_stop_signals();
+  return with_runtime(a.cfg, tw, [&](core::Runtime& rt) {
+    const auto* perp = find_perpendicularity(rt.config());
+    if (!perp) {
+      fmt::print(std::cerr, "mint: error: {}: the experiment needs a module with plugin: perpendicularity\n",
+                 rt.config().file);
+      return kExitConfigError;
+    }
+    const double length_s = pattern_length_s(rt.config());
+    core::RunOptions opt;
+    opt.out_dir = a.out;
+    opt.quiet = a.quiet;
+    opt.stop_flag = stop_flag();
+    if (!a.duration.empty()) opt.stop_after.duration_s = parse_duration_s(a.duration);
+    else if (!std::isfinite(length_s)) opt.stop_after.duration_s = 60.0;
+    const double total = opt.stop_after.duration_s ? *opt.stop_after.duration_s : length_s;
+    experiment::ProgressBar bar(std::cerr, total, "s", !a.no_progress && experiment::is_terminal(stderr));
+    const double period_s = static_cast<double>(rt.config().cycle.period_ns) * 1e-9;
+    opt.on_progress = [&](double, std::uint64_t tick) { bar.update(static_cast<double>(tick) * period_s); };
+    const auto r = rt.run(opt);
+    bar.finish();
+    if (!a.quiet) print_run_result(r);
+    const int rc = experiment::write_experiment_outputs(a.out, experiment::perpendicularity_columns(perp->instance, rt.config().robot.instance),
+                                                        tolerances_of(*perp));
+    if (rc != 0) return kExitFailure;
+    fmt::print("wrote {}/metrics.json, {}/report.md and plots in {}/plots\n", a.out, a.out, a.out);
+    return r.rows_dropped == 0 ? kExitOk : kExitFailure;
+  });
+}
+
+}  // namespace
+
+void add_experiment_command(CLI::App& app, Action& action) {
+  auto a = std::make_shared<ExperimentArgs>();
+  auto* cmd = app.add_subcommand("experiment", "run the paper's experiment offline: run.csv, metrics.json, plots, report.md");
+  cmd->add_option("config", a->cfg.config, "configuration file (YAML); with --analyse-only: default summary.json's")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--set", a->cfg.sets, "override a configuration value: key.path=value (repeatable)")
+      ->type_name("KEY=VALUE");
+  cmd->add_option("--plugin-path", a->cfg.plugin_dirs, "extra plugin directory (repeatable)")->type_name("DIR");
+  cmd->add_option("--analyse-only", a->analyse_only, "analyse a run recorded by `mint run` in DIR; run nothing")
+      ->type_name("DIR")
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--out", a->out, "output directory");
+  cmd->add_option("--duration", a->duration, "stop early (default: the end of the pattern)")->check(duration_validator());
+  cmd->add_flag("--quiet", a->quiet, "no log lines");
+  cmd->add_flag("--no-progress", a->no_progress, "no progress bar");
+  cmd->callback([&action, a] { action = [a] { return run_experiment(*a); }; });
+}
+
+}  // namespace mint::perp_tools

@@ -1,0 +1,62 @@
+#include "perp_tools.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+namespace mint::perp_tools {
+
+namespace {
+core::PluginLoader make_loader(const core::RunConfig& cfg) {
+  return core::PluginLoader(core::PluginLoader::default_search_path(cfg.plugin_path));
+}
+sdk::CycleInfo cycle_of(const core::RunConfig& cfg) {
+  sdk::CycleInfo c;
+  c.period_ns = cfg.cycle.period_ns;
+  c.clock = sdk::ClockKind::offline;
+  c.seed = cfg.cycle.seed;
+  return c;
+}
+}  // namespace
+
+PerpTools::PerpTools(const std::string& config_file, const std::vector<core::Override>& overrides,
+                     const std::string& module_name)
+    : config(core::load_config(config_file, overrides)),
+      loader(make_loader(config)),
+      host(loader, cycle_of(config), core::default_logger()) {
+  for (const auto& m : config.modules) {
+    if ((module_name.empty() && m.plugin == "perpendicularity") || m.instance == module_name) {
+      module = &m;
+      break;
+    }
+  }
+  if (!module)
+    throw sdk::ConfigError(config.file, 0, 0, "modules",
+                           module_name.empty() ? "no module with plugin: perpendicularity"
+                                               : "no module named '" + module_name + "'");
+  layout = perpendicularity::read_layout(module->params);
+  for (const auto& s : layout.sensors) {
+    // The same sensor, fed by a fixed source: its declared figures do not depend on the source.
+    YAML::Node node = YAML::Clone(*static_cast<const YAML::Node*>(s.params.native()));
+    if (!node.IsMap()) node = YAML::Node(YAML::NodeType::Map);
+    node["source"] = YAML::Load("{kind: fixed, distance_mm: 100}");
+    const sdk::Params p = sdk::Params::wrap(&node, s.params.file(), s.params.path());
+    auto sensor = host.create<sdk::DistanceSensor>(s.plugin, module->instance + "." + s.name, p);
+    if (!sensor) s.entry.fail("plugin", "'" + s.plugin + "' is not a sensor plugin");
+    specs.push_back(sensor->spec());
+  }
+}
+
+sdk::Owned<sdk::Estimator> PerpTools::make_estimator(const std::string& plugin_override) {
+  const sdk::Params entry = module->params.child("estimator");
+  const std::string plugin = plugin_override.empty() ? entry.string("plugin") : plugin_override;
+  const sdk::Params params = plugin_override.empty() ? entry.child_or_empty("params") : sdk::Params();
+  auto est = host.create<sdk::Estimator>(plugin, module->instance + ".estimator", params);
+  if (!est) throw std::runtime_error("'" + plugin + "' is not an estimator plugin");
+  const auto beams = layout.beams();
+  std::string why;
+  if (const auto r = est->set_geometry(beams, &why); sdk::failed(r))
+    throw std::runtime_error("estimator '" + plugin + "' cannot use the sensor layout of " + config.file + ": " +
+                             (why.empty() ? std::string(sdk::to_string(r)) : why));
+  return est;
+}
+
+}  // namespace mint::perp_tools

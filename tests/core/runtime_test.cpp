@@ -1,0 +1,219 @@
+// The whole runtime with the in-tree plugins: closed-loop behaviour, determinism, no
+// allocation in the cycle, other periods and clocks.
+#include <mint/core/runtime.hpp>
+#include <mint/alloc_counter.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+using namespace mint;
+
+namespace {
+
+const std::string kConfigs = std::string(MINT_SOURCE_DIR) + "/configs/";
+const std::string kData = std::string(MINT_SOURCE_DIR) + "/tests/core/data/";
+
+core::PluginLoader& loader() {
+  static core::PluginLoader l({MINT_BUILD_PLUGIN_DIR});
+  return l;
+}
+
+std::filesystem::path out_dir(const std::string& name) {
+  auto p = std::filesystem::path(MINT_BINARY_DIR) / "test-output" / "runtime" / name;
+  std::filesystem::remove_all(p);
+  return p;
+}
+
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;  // as text: exact comparison
+  std::size_t col(const std::string& name) const {
+    for (std::size_t i = 0; i < header.size(); ++i)
+      if (header[i] == name) return i;
+    ADD_FAILURE() << "no column " << name;
+    return 0;
+  }
+  double num(std::size_t row, const std::string& name) const {
+    const auto& t = rows[row][col(name)];
+    return t.empty() ? NAN : std::stod(t);
+  }
+};
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) out.push_back(cell);
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+Table read_csv(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  Table t;
+  std::string line;
+  std::getline(in, line);
+  t.header = split(line);
+  while (std::getline(in, line)) t.rows.push_back(split(line));
+  return t;
+}
+
+core::RunResult run(const std::string& config, std::vector<core::Override> overrides, const std::string& name,
+                    core::RunOptions opt = {}) {
+  core::Runtime rt(core::load_config(config, overrides), loader());
+  opt.out_dir = out_dir(name);
+  opt.quiet = true;
+  return rt.run(opt);
+}
+
+// Max |true tilt| (deg) over rows whose time lies in [from_s, to_s].
+double max_abs(const Table& t, const std::string& column, double from_s, double to_s) {
+  double m = 0;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    const double time = t.num(r, "time_s");
+    if (time >= from_s && time <= to_s) m = std::max(m, std::abs(t.num(r, column)));
+  }
+  return m;
+}
+
+}  // namespace
+
+TEST(Runtime, PrototypeReturnsInsideTheToleranceWithinOneSecondOfAOneDegreeStep) {
+  const auto r = run(kConfigs + "prototype_sim.yaml", {{"robot.params.world.pattern", kData + "step_c1.yaml"}},
+                     "prototype_step");
+  EXPECT_EQ(r.stop_reason, "robot stopped (robot)");
+  EXPECT_EQ(r.rows_dropped, 0u);
+  EXPECT_EQ(r.module_errors, 0u);
+  const Table t = read_csv(r.csv);
+  ASSERT_EQ(t.rows.size(), r.cycles);
+  // Before the step the module is square; the step tilts the plane by 1 deg about x.
+  EXPECT_LT(max_abs(t, "perp.true_rx_deg", 1.0, 1.99), 0.5);
+  EXPECT_GT(max_abs(t, "perp.true_rx_deg", 2.0, 2.05), 0.9);
+  // Inside the paper's band (0.5 deg about x, 1.5 about y) by 1 s after the step, and stays.
+  EXPECT_LT(max_abs(t, "perp.true_rx_deg", 3.0, 6.0), 0.5);
+  EXPECT_LT(max_abs(t, "perp.true_ry_deg", 3.0, 6.0), 1.5);
+}
+
+TEST(Runtime, DfpStaticErrorStaysBelowFiveHundredthsOfADegree) {
+  const auto r = run(kConfigs + "dfp_sim.yaml", {{"robot.params.world.pattern", kData + "step_bc.yaml"}}, "dfp_step");
+  EXPECT_EQ(r.rows_dropped, 0u);
+  const Table t = read_csv(r.csv);
+  // last second of each hold
+  const double rx_hold1 = max_abs(t, "perp.true_rx_deg", 1.0, 1.99);
+  const double rx_hold2 = max_abs(t, "perp.true_rx_deg", 5.0, 6.0);
+  const double ry_hold2 = max_abs(t, "perp.true_ry_deg", 5.0, 6.0);
+  EXPECT_LT(rx_hold1, 0.05);
+  EXPECT_LT(rx_hold2, 0.05);
+  EXPECT_LT(ry_hold2, 0.05);
+  std::printf("DFP static error, last second of the 1 deg hold: rx %.4f deg, ry %.4f deg\n", rx_hold2, ry_hold2);
+}
+
+TEST(Runtime, TheDrillingPointStaysPutWhileTheModuleTurns) {
+  // With the plane fixed and the module started tilted, the module turns about the spot A.
+  const auto r = run(kConfigs + "dfp_sim.yaml",
+                     {{"robot.params.world", "{ plane: { xyz_mm: [1200, 0, 630], abc_deg: [0, 2, 1] }, "
+                                             "actuation_noise_deg: 0, stop_at_pattern_end: false }"},
+                      {"modules[0].params.sensors[0].params.noise_std_mm", "0"},
+                      {"modules[0].params.sensors[1].params.noise_std_mm", "0"},
+                      {"modules[0].params.sensors[2].params.noise_std_mm", "0"}},
+                     "pivot", [] {
+                       core::RunOptions o;
+                       o.stop_after.duration_s = 2.0;
+                       return o;
+                     }());
+  const Table t = read_csv(r.csv);
+  EXPECT_GT(max_abs(t, "perp.true_ry_deg", 0, 0.05), 1.9);
+  EXPECT_LT(max_abs(t, "perp.true_ry_deg", 1.5, 2.0), 0.05);
+  // the spot's position in BASE over the whole run: a point on a fixed plane, it may only move
+  // by the sensor's resolution-level noise of the estimate
+  double min_x = 1e9, max_x = -1e9, min_y = 1e9, max_y = -1e9;
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    const double x = t.num(i, "perp.spot_x_mm"), y = t.num(i, "perp.spot_y_mm");
+    if (std::isnan(x)) continue;
+    min_x = std::min(min_x, x), max_x = std::max(max_x, x), min_y = std::min(min_y, y), max_y = std::max(max_y, y);
+  }
+  EXPECT_LT(max_x - min_x, 0.05);
+  EXPECT_LT(max_y - min_y, 0.05);
+  // ... while the flange itself swung by millimetres
+  double fx_min = 1e9, fx_max = -1e9;
+  for (std::size_t i = 0; i < t.rows.size(); ++i)
+    fx_min = std::min(fx_min, t.num(i, "robot.flange_x_mm")), fx_max = std::max(fx_max, t.num(i, "robot.flange_x_mm"));
+  EXPECT_GT(fx_max - fx_min, 5.0);
+}
+
+TEST(Runtime, OfflineRunsAreBitIdenticalForOneSeed) {
+  const std::vector<core::Override> o{{"robot.params.world.pattern", kData + "step_bc.yaml"}};
+  const auto a = run(kConfigs + "prototype_sim.yaml", o, "det_a");
+  const auto b = run(kConfigs + "prototype_sim.yaml", o, "det_b");
+  auto o2 = o;
+  o2.push_back({"cycle.seed", "12345"});
+  const auto c = run(kConfigs + "prototype_sim.yaml", o2, "det_c");
+  const Table ta = read_csv(a.csv), tb = read_csv(b.csv), tc = read_csv(c.csv);
+  ASSERT_EQ(ta.header, tb.header);
+  ASSERT_EQ(ta.rows.size(), tb.rows.size());
+  const std::size_t timing = ta.col("core.cycle_us");  // wall-clock time: the one column that may differ
+  std::size_t differing_c = 0;
+  for (std::size_t r = 0; r < ta.rows.size(); ++r) {
+    for (std::size_t k = 0; k < ta.header.size(); ++k) {
+      if (k == timing) continue;
+      ASSERT_EQ(ta.rows[r][k], tb.rows[r][k]) << "row " << r << " column " << ta.header[k];
+      if (ta.rows[r][k] != tc.rows[r][k]) ++differing_c;
+    }
+  }
+  EXPECT_GT(differing_c, ta.rows.size()) << "another seed gives other noise";
+}
+
+namespace {
+void count_after_warmup(std::uint64_t tick, void*) {
+  if (tick == 200) mint::testing::AllocCounter::start();
+  if (tick == core::RunOptions::kAfterLastTick) mint::testing::AllocCounter::stop();
+}
+}  // namespace
+
+TEST(Runtime, TheCycleDoesNotAllocateAfterWarmUp) {
+  core::RunOptions opt;
+  opt.stop_after.cycles = 3000;
+  opt.tick_hook = count_after_warmup;
+  const auto r = run(kConfigs + "prototype_sim.yaml", {}, "noalloc", opt);
+  ASSERT_EQ(r.cycles, 3000u);
+  EXPECT_EQ(mint::testing::AllocCounter::count(), 0u) << "allocations in 2800 cycles of the full prototype loop";
+  // the counter works: the same hook sees the allocations of a run started inside it
+  mint::testing::AllocCounter::start();
+  std::vector<double> v(100);
+  mint::testing::AllocCounter::stop();
+  EXPECT_GE(mint::testing::AllocCounter::count(), 1u);
+}
+
+TEST(Runtime, FourMillisecondCycleWorks) {
+  core::RunOptions opt;
+  opt.stop_after.duration_s = 3.0;
+  const auto r = run(kConfigs + "prototype_sim.yaml",
+                     {{"cycle.period_ms", "4"}, {"robot.params.world.pattern", kData + "step_c1.yaml"}}, "four_ms", opt);
+  EXPECT_EQ(r.cycles, 750u);
+  const Table t = read_csv(r.csv);
+  EXPECT_NEAR(t.num(1, "time_s") - t.num(0, "time_s"), 0.004, 1e-12);
+  EXPECT_LT(max_abs(t, "perp.true_rx_deg", 2.9, 3.0), 0.5);
+}
+
+TEST(Runtime, RealtimeClockRunsTheRequestedCycles) {
+  core::RunOptions opt;
+  opt.stop_after.cycles = 25;
+  const auto r = run(kConfigs + "prototype_sim.yaml", {{"cycle.clock", "realtime"}}, "realtime", opt);
+  EXPECT_EQ(r.cycles, 25u);
+  EXPECT_EQ(r.rows_written, 25u);
+  EXPECT_GE(r.wall_time_s, 24 * 0.012 * 0.9);  // it waited for its deadlines
+}
+
+TEST(Runtime, AStopFlagEndsTheRunCleanly) {
+  std::atomic<bool> stop{true};
+  core::RunOptions opt;
+  opt.stop_flag = &stop;
+  const auto r = run(kConfigs + "prototype_sim.yaml", {}, "stopflag", opt);
+  EXPECT_EQ(r.stop_reason, "interrupted");
+  EXPECT_EQ(r.cycles, 0u);
+  EXPECT_TRUE(std::filesystem::exists(r.summary));
+}

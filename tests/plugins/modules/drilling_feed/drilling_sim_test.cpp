@@ -1,0 +1,94 @@
+// configs/drilling_sim.yaml offline: the perpendicularity module squares the DFP to a tilted
+// plate, then drilling_feed drills 8 mm and retracts, with the tilt held within tolerance.
+#include <mint/core/config.hpp>
+#include <mint/core/runtime.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "support/run_csv.hpp"
+
+using namespace mint;
+
+namespace {
+
+using Table = test_support::RunCsv;
+Table read_csv(const std::filesystem::path& file) { return test_support::read_run_csv(file); }
+
+TEST(DrillingSim, FeedStartsAfterSquareReachesDepthRetractsWithTheTiltInTolerance) {
+  core::PluginLoader loader({MINT_BUILD_PLUGIN_DIR});
+  core::Runtime rt(core::load_config(std::string(MINT_SOURCE_DIR) + "/configs/drilling_sim.yaml", {}), loader);
+  core::RunOptions opt;
+  opt.out_dir = std::filesystem::path(MINT_BINARY_DIR) / "test-output" / "modules" / "drilling_sim";
+  std::filesystem::remove_all(opt.out_dir);
+  opt.quiet = true;
+  opt.stop_after.cycles = 3000;  // 36 s: a bound; the run ends by itself (stop_when_done) long before
+  const core::RunResult res = rt.run(opt);
+  EXPECT_EQ(res.stop_reason, "a module requested stop");
+  EXPECT_EQ(res.module_errors, 0u);
+  EXPECT_LT(res.cycles, 3000u);
+
+  const Table t = read_csv(res.csv);
+  ASSERT_GT(t.rows.size(), 100u);
+  const auto c_square = t.col("perp.square"), c_phase = t.col("drill.phase"), c_depth = t.col("drill.depth_mm"),
+             c_rx = t.col("perp.true_rx_deg"), c_ry = t.col("perp.true_ry_deg");
+  // The plate starts 1.5 deg / -1 deg off: not square at first.
+  EXPECT_GT(std::abs(t.rows[0][c_ry]), 1.0);
+
+  std::size_t feed_start = 0, dwell_start = 0, done = 0;
+  int square_run = 0;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    const double phase = t.rows[r][c_phase];
+    if (!feed_start && phase == 1.0) {
+      feed_start = r;
+      // square_cycles: 25 in a row, this tick included
+      EXPECT_GE(square_run + 1, 25) << "the feed started after only " << square_run + 1 << " square cycles";
+    }
+    if (!dwell_start && phase == 2.0) dwell_start = r;
+    if (!done && phase == 4.0) done = r;
+    square_run = t.rows[r][c_square] == 1.0 ? square_run + 1 : 0;
+  }
+  ASSERT_GT(feed_start, 0u) << "the feed never started";
+  ASSERT_GT(dwell_start, feed_start) << "the depth was never reached";
+  ASSERT_GT(done, dwell_start) << "never retracted";
+  for (std::size_t r = 0; r < feed_start; ++r) EXPECT_TRUE(std::isnan(t.rows[r][c_depth])) << "depth before the feed, row " << r;
+
+  // Depth measured on FIST along the tool axis: 8 mm after the dwell (servo lag settled), 0 at the end.
+  double max_depth = 0, max_tilt_feeding = 0;
+  for (std::size_t r = feed_start; r < done; ++r) {
+    max_depth = std::max(max_depth, t.rows[r][c_depth]);
+    max_tilt_feeding = std::max({max_tilt_feeding, std::abs(t.rows[r][c_rx]), std::abs(t.rows[r][c_ry])});
+  }
+  EXPECT_NEAR(max_depth, 8.0, 0.05);
+  EXPECT_NEAR(t.rows.back()[c_depth], 0.0, 0.05);
+  // Feed time: 8 mm at 4 mm/s, ramps of 20 mm/s^2: d/v + v/a = 2.2 s = 183 cycles.
+  EXPECT_NEAR(static_cast<double>(dwell_start - feed_start) * 0.012, 2.2, 0.06);
+  // The tilt stays within the DFP's +-0.1 deg (plus the estimator's noise) while drilling.
+  EXPECT_LT(max_tilt_feeding, 0.15);
+
+  // Arbitration: perp commands rx, ry about the spot, drill z along the tool axis; neither
+  // increment has anything outside its claims (nothing masked), and perp keeps correcting while
+  // the drill is in: its increments are non-zero during the feed.
+  ASSERT_EQ(res.arbitration.size(), 2u);
+  EXPECT_EQ(res.arbitration[0].claims, "rx, ry");
+  EXPECT_EQ(res.arbitration[1].claims, "z");
+  EXPECT_EQ(res.arbitration[0].masked_ticks, 0u);
+  EXPECT_EQ(res.arbitration[1].masked_ticks, 0u);
+  const auto c_inc_rx = t.col("perp.inc_rx_deg"), c_inc_ry = t.col("perp.inc_ry_deg"),
+             c_masked_perp = t.col("core.masked.perp"), c_masked_drill = t.col("core.masked.drill");
+  int correcting = 0;
+  for (std::size_t r = feed_start; r < done; ++r) {
+    correcting += t.rows[r][c_inc_rx] != 0.0 || t.rows[r][c_inc_ry] != 0.0;
+    EXPECT_EQ(t.rows[r][c_masked_perp], 0.0) << r;
+    EXPECT_EQ(t.rows[r][c_masked_drill], 0.0) << r;
+  }
+  EXPECT_GT(correcting, static_cast<int>(done - feed_start) / 2) << "perp stopped correcting during the feed";
+}
+
+}  // namespace

@@ -1,0 +1,12 @@
+# Tests of plugins/modules/perpendicularity: the correction law and the sensor-fault detectors
+# (the module's own library). The package's experiment/ and calibration/ libraries are tested in
+# the folders of the same names; the module in the loop by tests/core (the whole runtime).
+mint_add_test(mint_correction_law_tests SOURCES correction_law_test.cpp LIBRARIES mint_perpendicularity_core)
+mint_add_test(mint_fault_detector_tests SOURCES fault_detector_test.cpp LIBRARIES mint_perpendicularity_core)
+
+# The package's commands as a user runs them: `mint experiment`, then `--analyse-only`.
+add_test(NAME perpendicularity.experiment_commands
+         COMMAND ${CMAKE_COMMAND} -DMINT=$<TARGET_FILE:mint> -DMINT_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/experiment_commands
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/experiment_commands.cmake)
+set_tests_properties(perpendicularity.experiment_commands PROPERTIES TIMEOUT 120)

@@ -1,0 +1,248 @@
+// The whole runtime over real UDP: mint's Runtime with kuka_rsi (clock: robot, a simulated target
+// plane hosted by kuka_rsi) against mint-rsi-sim's controller on a thread, at 4 ms on 127.0.0.1.
+// A short pattern (two steps) must be followed and end the run by itself (Stop to the
+// controller). Late replies are counted and printed, not asserted: the machine is shared.
+#include "rsi_test_support.hpp"
+#include "support/run_csv.hpp"
+
+#include <mint/core/runtime.hpp>
+#include <rsi_sim/controller_sim.hpp>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+namespace {
+
+using namespace mint;
+namespace fs = std::filesystem;
+
+constexpr int kPeriodMs = 4;
+// Three holds of 1.5 s: square, then the plane turned by B = 2 deg (the module's y, dead zone
+// 1.5 deg), then by C = 1 deg (the module's x, dead zone 0.5 deg).
+constexpr double kHoldS = 1.5;
+constexpr int kSegments = 3;
+constexpr std::uint64_t kPatternCycles = static_cast<std::uint64_t>(kSegments * kHoldS * 1000 / kPeriodMs);
+
+core::PluginLoader& loader() {
+  static core::PluginLoader l({MINT_BUILD_PLUGIN_DIR});
+  return l;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  auto p = fs::path(MINT_BINARY_DIR) / "test-output" / "rsi" / name;
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+// The reference loopback configuration (configs/rsi_loopback.yaml) at 4 ms with a short
+// pattern, listening on a free port, with RSI's late limit out of the way (not asserted here).
+fs::path write_config(const fs::path& dir, const std::string& robot_timeout_ms = "5000") {
+  std::ofstream(dir / "two_steps.yaml") << "pattern: 1\nhold_s: " << kHoldS
+                                        << "\ntransition_s: 0.0\nsegments:\n"
+                                           "  - { abc_deg: [0, 0, 0] }\n"
+                                           "  - { abc_deg: [0, 2, 0] }\n"
+                                           "  - { abc_deg: [0, 0, 1] }\n";
+  const fs::path config = dir / "loopback.yaml";
+  std::ifstream reference(std::string(MINT_SOURCE_DIR) + "/configs/rsi_loopback.yaml");
+  std::stringstream text;
+  text << reference.rdbuf();
+  std::string yaml = text.str();
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    const auto at = yaml.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    yaml.replace(at, from.size(), to);
+  };
+  replace("period_ms: 12", "period_ms: 4");
+  replace("patterns/paper_fig8.yaml", (dir / "two_steps.yaml").string());
+  replace("\"127.0.0.1:49152\"", "\"127.0.0.1:0\"");
+  replace("late_limit: 100", "late_limit: 1000000");
+  replace("robot_timeout_ms: 60000", "robot_timeout_ms: " + robot_timeout_ms);
+  std::ofstream(config) << yaml;
+  return config;
+}
+
+using Csv = mint::test_support::RunCsv;
+Csv read_csv(const fs::path& file) { return mint::test_support::read_run_csv(file); }
+
+struct LoopbackRun {
+  core::RunResult mint;
+  rsi_sim::SimSummary sim;
+  nlohmann::json summary;
+  Csv csv;
+};
+
+LoopbackRun run_loopback(const std::string& name, const rsi_sim::FaultOptions& faults) {
+  const fs::path dir = fresh_dir(name);
+  core::Runtime rt(core::load_config(write_config(dir).string(), {}), loader());
+
+  rsi_sim::SimOptions o;
+  o.target = rsi::testing::listening_on(rt.robot());
+  o.period_ms = kPeriodMs;
+  o.start_pose = {1200, 0, 0, 0, 0, 0};  // the config's world expects the flange here
+  o.delay_cycles = 2;
+  o.setpoint_delay_cycles = 2;
+  o.servo_lag_ms = 4;
+  o.max_step_rotation_deg = 0.5;
+  o.max_step_translation_mm = 8;
+  o.max_total_rotation_deg = 20;
+  o.max_total_translation_mm = 100;
+  o.late_limit = 1'000'000;
+  o.cycles = kPatternCycles + 1000;  // a bound in case mint never said Stop
+  o.faults = faults;
+  o.seed = 7;
+  rsi_sim::ControllerSim sim(o);
+
+  LoopbackRun run;
+  std::thread controller([&] { run.sim = sim.run(); });
+  core::RunOptions opt;
+  opt.out_dir = dir / "run";
+  opt.quiet = true;
+  opt.stop_after.cycles = kPatternCycles + 1000;  // the same bound on mint's side
+  run.mint = rt.run(opt);
+  controller.join();
+  std::ifstream(opt.out_dir / "summary.json") >> run.summary;
+  run.csv = read_csv(opt.out_dir / "run.csv");
+
+  const auto& r = run.summary["plugins"]["robot"];
+  std::printf("[ %s ] %llu controller cycles, %llu late (controller), reply latency p50 %.1f us, p99 %.1f us, "
+              "p99.9 %.1f us, max %.1f us; simulator: packet to reply p99 %.1f us\n",
+              name.c_str(), static_cast<unsigned long long>(run.sim.cycles),
+              static_cast<unsigned long long>(run.sim.late), r.value("reply_latency_p50_us", -1.0),
+              r.value("reply_latency_p99_us", -1.0), r.value("reply_latency_p999_us", -1.0),
+              r.value("reply_latency_max_us", -1.0), run.sim.reply_time.quantile_ns(0.99) / 1e3);
+  return run;
+}
+
+// The largest |value| of a column over the last 0.3 s of hold i (the correction has settled).
+double settled_max_abs(const Csv& csv, const std::string& column, int hold) {
+  const std::size_t t = csv.col("robot.world_time_s"), c = csv.col(column);
+  const double end = (hold + 1) * kHoldS, from = end - 0.3;
+  double m = 0;
+  int n = 0;
+  for (const auto& row : csv.rows)
+    if (row[t] >= from && row[t] < end) {
+      m = std::max(m, std::abs(row[c]));
+      ++n;
+    }
+  EXPECT_GT(n, 30) << column << " hold " << hold;
+  return m;
+}
+
+TEST(RsiRuntimeLoopback, FollowsTheTwoStepPatternAndStopsTheControllerAtItsEnd) {
+  const LoopbackRun run = run_loopback("clean", {});
+  const auto& robot = run.summary["plugins"]["robot"];
+
+  // Ended by the pattern, on both sides: mint sent Stop, the controller took it.
+  EXPECT_EQ(run.mint.stop_reason, "robot stopped (robot)");
+  EXPECT_EQ(robot["stop_reason"], "pattern_end");
+  EXPECT_EQ(robot["pattern_ended"], "yes");
+  EXPECT_EQ(run.sim.stop_reason, "stop");
+  EXPECT_GE(run.sim.stop_replies, 1u);
+  EXPECT_NEAR(robot["world_time_s"].get<double>(), kSegments * kHoldS, 0.05);
+
+  // Every IPOC echoed at most once: the controller saw no second reply to a packet, and a reply
+  // with another IPOC than the current one only for a cycle it counted late (a reply that
+  // arrived after the next packet, under load). Late ones are counted (above), not forbidden.
+  EXPECT_LE(run.sim.mismatched_ipoc, run.sim.late);
+  EXPECT_EQ(run.sim.duplicate_replies, 0u);
+  EXPECT_EQ(run.sim.malformed_replies, 0u);
+  EXPECT_EQ(run.sim.on_time + run.sim.late, run.sim.cycles);
+  EXPECT_EQ(robot["accepted"].get<double>(), static_cast<double>(run.sim.packets_sent));
+  EXPECT_EQ(robot["duplicates"].get<double>(), 0.0);
+  EXPECT_EQ(robot["ipoc_gaps"].get<double>(), 0.0);
+  EXPECT_GT(run.sim.nonzero_corrections, 10u);  // the steps were corrected through RKorr
+
+  // The pattern was followed: at the end of every hold the module is square to the plane
+  // within the paper's tolerances (0.5 deg about x, 1.5 deg about y).
+  for (int hold = 0; hold < kSegments; ++hold) {
+    EXPECT_LT(settled_max_abs(run.csv, "perp.true_rx_deg", hold), 0.5) << "hold " << hold;
+    EXPECT_LT(settled_max_abs(run.csv, "perp.true_ry_deg", hold), 1.5) << "hold " << hold;
+  }
+  // The robot really turned through RKorr: at the end the plane stands at C = 1 deg (B back to
+  // 0), so the controller's accumulated correction is a turn of 1 deg, within the 0.5 deg band.
+  const double turned_deg = Eigen::AngleAxisd(run.sim.final_commanded.linear()).angle() * 180 / M_PI;
+  EXPECT_GT(turned_deg, 0.5);
+  EXPECT_LT(turned_deg, 1.5);
+
+  // The reply-latency statistics reach summary.json under the robot's name.
+  for (const char* key : {"reply_latency_p50_us", "reply_latency_p99_us", "reply_latency_p999_us",
+                          "reply_latency_max_us"}) {
+    ASSERT_TRUE(robot.contains(key)) << key;
+    EXPECT_GT(robot[key].get<double>(), 0.0) << key;
+  }
+  EXPECT_LE(robot["reply_latency_p50_us"].get<double>(), robot["reply_latency_p999_us"].get<double>());
+  EXPECT_LE(robot["reply_latency_p999_us"].get<double>(), robot["reply_latency_max_us"].get<double>());
+}
+
+// On the robot's clock a receive that times out is no cycle: nothing to answer, so the modules are
+// not run, nothing is sent or recorded, and it is counted as a timeout, not as a robot error. The
+// ticks still count toward the run's length: a controller that never comes ends the run.
+TEST(RsiRuntimeLoopback, ATimeoutOnTheRobotClockSkipsTheTick) {
+  const fs::path dir = fresh_dir("silent");
+  core::Runtime rt(core::load_config(write_config(dir, "2").string(), {}), loader());
+  core::RunOptions opt;
+  opt.out_dir = dir / "run";
+  opt.quiet = true;
+  opt.stop_after.cycles = 25;  // nobody sends: 25 timeouts of 2 ms
+  const core::RunResult r = rt.run(opt);
+  nlohmann::json summary;
+  std::ifstream(opt.out_dir / "summary.json") >> summary;
+  const auto& robot = summary["plugins"]["robot"];
+
+  EXPECT_EQ(r.stop_reason, "completed");
+  EXPECT_EQ(r.cycles, 25u);
+  EXPECT_EQ(r.robot_timeouts, 25u);
+  EXPECT_EQ(r.robot_errors, 0u);
+  EXPECT_EQ(r.rows_written, 0u);
+  EXPECT_EQ(summary["robot_timeouts"].get<double>(), 25.0);
+  EXPECT_EQ(robot["timeouts"].get<double>(), 25.0);
+  EXPECT_EQ(robot["send_without_packet"].get<double>(), 1.0) << "only the shutdown's zero correction";
+}
+
+TEST(RsiRuntimeLoopback, OnePercentLossBothWaysIsCountedOnBothSidesAndNothingIsCommandedTwice) {
+  rsi_sim::FaultOptions loss;
+  loss.drop_percent = 1;        // <Rob> packets lost on the way to mint
+  loss.drop_reply_percent = 1;  // replies lost on the way to the controller
+  const LoopbackRun run = run_loopback("loss", loss);
+  const auto& robot = run.summary["plugins"]["robot"];
+
+  // mint kept running to the pattern's end.
+  EXPECT_EQ(run.mint.stop_reason, "robot stopped (robot)");
+  EXPECT_EQ(robot["stop_reason"], "pattern_end");
+  EXPECT_EQ(run.sim.stop_reason, "stop");
+  ASSERT_GT(run.sim.dropped, 0u);
+  ASSERT_GT(run.sim.replies_dropped, 0u);
+
+  // Lost packets: mint sees exactly those IPOCs missing, and never receives more than were sent.
+  EXPECT_EQ(robot["ipoc_gaps"].get<double>(), static_cast<double>(run.sim.dropped));
+  EXPECT_EQ(robot["accepted"].get<double>(), static_cast<double>(run.sim.packets_sent));
+  // Lost replies and lost packets are late cycles for the controller, which tells mint (Delay).
+  EXPECT_GE(run.sim.late, run.sim.dropped + run.sim.replies_dropped);
+  EXPECT_GE(robot["late_replies"].get<double>(), static_cast<double>(run.sim.dropped + run.sim.replies_dropped) - 2);
+  EXPECT_LE(robot["late_replies"].get<double>(), static_cast<double>(run.sim.late));
+
+  // Nothing commanded twice: no second reply to an IPOC, no reply to an IPOC not current, and
+  // at most one correction a cycle entered the controller's pose.
+  EXPECT_EQ(run.sim.duplicate_replies, 0u);
+  EXPECT_LE(run.sim.mismatched_ipoc, run.sim.late);
+  EXPECT_EQ(robot["duplicates"].get<double>(), 0.0);
+  EXPECT_LE(run.sim.corrections_applied + run.sim.stop_replies, run.sim.on_time);
+  EXPECT_LE(run.sim.on_time + run.sim.late, run.sim.cycles);
+
+  // And the pattern was still followed at the end of every hold.
+  for (int hold = 0; hold < kSegments; ++hold) {
+    EXPECT_LT(settled_max_abs(run.csv, "perp.true_rx_deg", hold), 0.5) << "hold " << hold;
+    EXPECT_LT(settled_max_abs(run.csv, "perp.true_ry_deg", hold), 1.5) << "hold " << hold;
+  }
+}
+
+}  // namespace

@@ -1,0 +1,31 @@
+# Tests of sdk/src/transport: sensor transports (source: modbus_tcp, serial): the register codec, the lock-free hand-off,
+# the serial framing, both sources against a loopback Modbus TCP test server and a
+# pseudo-terminal pair, the sensors decoding their wire signal, and a closed loop through Modbus.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MODBUS REQUIRED IMPORTED_TARGET libmodbus>=3.1)
+
+add_library(mint_modbus_test_server STATIC modbus_test_server.cpp)
+target_link_libraries(mint_modbus_test_server PUBLIC PkgConfig::MODBUS Threads::Threads PRIVATE mint_warnings)
+
+# The test server as a program, for runs by hand (docs/sensors.md).
+add_executable(mint-modbus-plane-server modbus_plane_server.cpp)
+target_link_libraries(mint-modbus-plane-server PRIVATE mint_modbus_test_server mint_warnings)
+
+set(transport_src ${PROJECT_SOURCE_DIR}/sdk/src)  # the transports' pure headers
+
+mint_add_test(mint_transport_unit_tests
+  SOURCES register_codec_test.cpp latest_sample_test.cpp serial_framing_test.cpp signal_decode_test.cpp
+  LIBRARIES mint::sdk mint_sensor_model Threads::Threads)
+target_include_directories(mint_transport_unit_tests PRIVATE ${transport_src})
+
+mint_add_test(mint_sensor_io_tests
+  SOURCES modbus_source_test.cpp serial_source_test.cpp
+  LIBRARIES mint_test_support mint_alloc_counter mint_modbus_test_server)
+target_include_directories(mint_sensor_io_tests PRIVATE ${transport_src})
+add_dependencies(mint_sensor_io_tests mint_sensor_banner_q50 mint_sensor_leuze_odsl8 mint_sensor_wenglor_cp08)
+mint_add_test(mint_modbus_closed_loop_tests
+  SOURCES modbus_closed_loop_test.cpp
+  LIBRARIES mint_core mint_test_support mint_modbus_test_server nlohmann_json::nlohmann_json)
+add_dependencies(mint_modbus_closed_loop_tests mint_robot_sim_kuka mint_module_perpendicularity
+                 mint_sensor_leuze_odsl8 mint_sensor_banner_q50 mint_filter_kalman mint_estimator_vectorial
+                 mint_estimator_tangent mint_estimator_plane_fit mint_compensator_unity_saturation)
