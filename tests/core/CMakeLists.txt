@@ -111,3 +111,7 @@ add_test(NAME core.extensions
          COMMAND ${CMAKE_COMMAND} -DMINT=$<TARGET_FILE:mint> -DECHO_DIR=${CMAKE_CURRENT_BINARY_DIR}/echo_extension
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/extensions.cmake)
 set_tests_properties(core.extensions PROPERTIES TIMEOUT 60)
+
+# core/ names no plugin package, includes no plugin header, links no plugin library.
+add_test(NAME core.names_no_module
+         COMMAND ${CMAKE_COMMAND} -DMINT_SOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/core_is_generic.cmake)

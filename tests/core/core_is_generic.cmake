@@ -1,0 +1,37 @@
+# cmake -P script behind the test core.names_no_module: core/ (the runtime, mint_cli and the mint
+# program) names no plugin package, includes no plugin header and links no plugin library. A
+# word that names a package (its folder name under plugins/<kind>/, or a mint_<kind>_<name>
+# target) anywhere in core/ fails the test with file and line.
+#   -DMINT_SOURCE_DIR=<src>
+file(GLOB package_dirs LIST_DIRECTORIES true "${MINT_SOURCE_DIR}/plugins/*/*")
+set(names "")
+foreach(dir IN LISTS package_dirs)
+  if(IS_DIRECTORY "${dir}")
+    get_filename_component(name "${dir}" NAME)
+    list(APPEND names "${name}")
+  endif()
+endforeach()
+list(APPEND names "perp_tools" "mint_perpendicularity" "mint_experiment" "mint_calibration" "mint_rsi" "plugins/")
+file(GLOB_RECURSE files "${MINT_SOURCE_DIR}/core/*.cpp" "${MINT_SOURCE_DIR}/core/*.hpp" "${MINT_SOURCE_DIR}/core/*CMakeLists.txt")
+set(found 0)
+foreach(f IN LISTS files)
+  file(STRINGS "${f}" lines)
+  set(n 0)
+  foreach(line IN LISTS lines)
+    math(EXPR n "${n} + 1")
+    foreach(name IN LISTS names)
+      # whole words only: "noop" must not match inside another word
+      if(line MATCHES "(^|[^A-Za-z0-9_])${name}([^A-Za-z0-9_]|$)")
+        file(RELATIVE_PATH rel "${MINT_SOURCE_DIR}" "${f}")
+        message(SEND_ERROR "${rel}:${n}: names the plugin package or library '${name}': ${line}")
+        set(found 1)
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
+list(LENGTH files nfiles)
+list(LENGTH names nnames)
+if(found)
+  message(FATAL_ERROR "core/ must not know a module (docs/architecture.md)")
+endif()
+message(STATUS "core.names_no_module: ${nfiles} files, ${nnames} names, none found")
