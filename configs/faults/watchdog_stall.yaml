@@ -2,7 +2,7 @@
 # watchdog notices within two cycles, sends Stop and ends the run:
 #   mint run configs/faults/watchdog_stall.yaml --cycles 300 --out runs/stall
 mint: 1
-description: S1 hangs in sample() at 1 s: the watchdog stops the robot
+description: "S1 hangs in sample() at 1 s: the watchdog stops the robot"
 cycle: { period_ms: 12, clock: realtime, seed: 7 }   # watchdog_ms: 18 (1.5 periods) by default
 limits: { max_step_rotation_deg: 0.01, max_step_translation_mm: 1.0, max_total_rotation_deg: 20, max_total_translation_mm: 100, max_step_change_rotation_deg: 0.02, max_step_change_translation_mm: 2 }
 robot:
