@@ -92,7 +92,8 @@ TEST(@CLASS@, MeetsTheFilterContract) {
 )mint";
 
 constexpr const char* kEstimatorSource = R"mint(// @NAME@: <how this estimator finds the plane>. The skeleton is the plane through the spots of
-// the first three beams, with the theta convention of method.md (n = Ry(ry) * Rx(rx) * e_z).
+// the first three beams, with mint's theta convention (n = Ry(ry) * Rx(rx) * e_z; mint's
+// docs/conventions.md §Tilt angles).
 #include <mint/sdk/estimator.hpp>
 #include <mint/sdk/plugin.hpp>
 

@@ -2,3 +2,7 @@
 add_test(NAME docs.configuration_matches_plugin_schemas
          COMMAND ${CMAKE_COMMAND} -DMINT=$<TARGET_FILE:mint> -DDOC=${PROJECT_SOURCE_DIR}/docs/configuration.md
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_schema_doc.cmake)
+
+# No file cites a document outside the repository (docs/conventions.md holds the equations).
+add_test(NAME docs.repository_is_self_contained
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_self_contained.cmake)

@@ -1,5 +1,5 @@
-# Shared geometry of the plane estimators (method.md Eq. 4-6) and the rotation-step helpers of
-# the compensators. Static and position independent: each plugin links its own copy, with hidden
+# Shared geometry of the plane estimators (paper Eq. 4-6, docs/conventions.md §Plane frame) and
+# the rotation-step helpers of the compensators. Static and position independent: each plugin links its own copy, with hidden
 # symbols so two plugins in one process never clash.
 add_library(mint_plane_math STATIC
   src/beams.cpp

@@ -1,5 +1,5 @@
-// The tangent estimator (method.md, Eq. 1): two angles from two distance differences, for the
-// orthogonal layout only (parallel beams along S's z, S2 offset along x, S3 offset along y).
+// The tangent estimator (paper Eq. 1, docs/conventions.md §Tilt angles): two angles from two
+// distance differences, for the orthogonal layout only (parallel beams along S's z, S2 offset along x, S3 offset along y).
 #include <mint/plane_math/beams.hpp>
 #include <mint/plane_math/estimate.hpp>
 #include <mint/plane_math/plane_frame.hpp>
@@ -128,4 +128,4 @@ class Tangent final : public sdk::Estimator {
 }  // namespace
 
 MINT_PLUGIN(Tangent, "tangent", "1.0.0",
-            "theta_rx, theta_ry from two distance differences (method.md Eq. 1, orthogonal layout)")
+            "theta_rx, theta_ry from two distance differences (paper Eq. 1, orthogonal layout)")

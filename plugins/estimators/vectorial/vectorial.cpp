@@ -1,4 +1,5 @@
-// The vectorial estimator (method.md, Eq. 4-6): the plane frame from the three measured spots.
+// The vectorial estimator (paper Eq. 4-6, docs/conventions.md §Plane frame): the plane frame from
+// the three measured spots.
 #include <mint/plane_math/beams.hpp>
 #include <mint/plane_math/estimate.hpp>
 #include <mint/plane_math/plane_frame.hpp>
@@ -81,4 +82,4 @@ class Vectorial final : public sdk::Estimator {
 }  // namespace
 
 MINT_PLUGIN(Vectorial, "vectorial", "1.0.0",
-            "plane frame from the three measured spots (method.md Eq. 4-6, any beam layout)")
+            "plane frame from the three measured spots (paper Eq. 4-6, any beam layout)")

@@ -1,5 +1,5 @@
 #pragma once
-// The correction law of method.md (Eq. 5, 7, 8), as pure functions.
+// The correction law of the paper (Eq. 5, 7, 8; docs/conventions.md §Correction law), as pure functions.
 //
 // The module removes tilt only: it turns the module by the smallest rotation that takes its z
 // axis onto the measured plane normal, about the spot A of the first sensor, so the drilling

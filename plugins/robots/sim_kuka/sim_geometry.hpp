@@ -44,7 +44,8 @@ inline sdk::Pose scale_screw(const sdk::Pose& delta, double k) noexcept {
 
 // Clips an increment to the per-cycle limits (rotation angle, translation length) by scaling it
 // as a screw: the direction of motion is kept, and a rotation about a pivot (the measured spot,
-// method.md) stays a rotation about that pivot, only smaller. Returns true if it was clipped.
+// docs/conventions.md §Correction law) stays a rotation about that pivot, only smaller. Returns
+// true if it was clipped.
 inline bool clip_increment(sdk::Pose& delta, double max_rotation_rad, double max_translation_mm) noexcept {
   const double theta = Eigen::AngleAxisd(delta.linear()).angle();
   const double length = delta.translation().norm();

@@ -37,10 +37,10 @@ modules:
       filter: { plugin: kalman }
       estimator: { plugin: vectorial }
       shadow_estimators: [ { plugin: tangent }, { plugin: plane_fit } ]
-      # The DFP aims at +-0.1 deg (method.md). At that level the loop's own reaction to sensor
-      # noise dominates the static error: a delay-aware compensator with a gain of 0.3 per cycle
-      # averages it (max error ~0.03 deg in a hold) where unit gain with a 0.02 deg dead zone
-      # leaves ~0.05 deg (measured with tests/core/data/step_bc.yaml).
+      # The DFP aims at +-0.1 deg (docs/conventions.md §Hardware). At that level the loop's own
+      # reaction to sensor noise dominates the static error: a delay-aware compensator with a gain
+      # of 0.3 per cycle averages it (max error ~0.03 deg in a hold) where unit gain with a 0.02 deg
+      # dead zone leaves ~0.05 deg (measured with tests/core/data/step_bc.yaml).
       compensator: { plugin: deadbeat, params: { max_step_deg: 0.5, gain: 0.3 } }
       inflight: all
       square_tolerance_deg: [0.1, 0.1]

@@ -81,7 +81,7 @@ TEST_F(Estimators, TiltAboutYAloneIsEq1WithMinusSign) {
   auto tan = host.make<sdk::Estimator>("tangent");
   for (const double deg : {-10.0, -1.0, 0.3, 5.0}) {
     const auto d = distances_to_plane(kPrototype, {0, 0, 60}, tilted_normal(0, deg * kDeg));
-    const double expected = -std::atan((d[1] - d[0]) / 100.0);  // method.md's sign
+    const double expected = -std::atan((d[1] - d[0]) / 100.0);  // docs/conventions.md §Tilt angles
     EXPECT_NEAR(expected, deg * kDeg, 1e-12);
     for (auto* e : {vec.get(), tan.get()}) {
       const auto out = run(*e, kPrototype, d);

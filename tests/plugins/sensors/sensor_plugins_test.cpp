@@ -249,7 +249,7 @@ TEST(SensorPlugins, SimSourceReadsTheWorldAlongTheMountedBeam) {
   EXPECT_NEAR(r1.distance_mm, 140.0, 1e-9);
   EXPECT_NEAR(r2.distance_mm, 140.0 + 100.0 * std::tan(t), 1e-9);
   EXPECT_NEAR(r3.distance_mm, 140.0, 1e-9);
-  // The tangent formula of method.md recovers the tilt from the readings.
+  // The tangent formula (docs/conventions.md §Tilt angles) recovers the tilt from the readings.
   EXPECT_NEAR(sdk::rad2deg(std::atan((r2.distance_mm - r1.distance_mm) / 100.0)), tilt, 1e-9);
 }
 

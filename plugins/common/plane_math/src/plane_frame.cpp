@@ -25,7 +25,8 @@ bool frame_from_three_points(const sdk::Vec3& a, const sdk::Vec3& b, const sdk::
   sdk::Vec3 z = cross / len_cross;
   // With S2 on S's +x and S3 on +y the cross product already points along the beams; for other
   // sensor orders it points back into the module. The plane's z must point away from the module
-  // (method.md), so then z and y are both negated: the frame stays right handed, x stays AB.
+  // (docs/conventions.md §Plane frame), so then z and y are both negated: the frame stays right
+  // handed, x stays AB.
   out.flipped = z.dot(away) < 0.0;
   if (out.flipped) z = -z;
   out.R.col(0) = x;

@@ -1,6 +1,6 @@
 #pragma once
 // Estimator kind: from the beams' geometry and one distance per beam, the plane in the module
-// frame S (method.md: Eq. 1 tangent, Eq. 4-6 vectorial, least-squares plane fit).
+// frame S (docs/conventions.md: Eq. 1 tangent, Eq. 4-6 vectorial, least-squares plane fit).
 #include <span>
 
 #include <mint/sdk/plugin.hpp>

@@ -61,13 +61,14 @@ struct Beam {
 // The most sensors one module may have; fixes buffer sizes so the cycle does not allocate.
 inline constexpr std::size_t kMaxSensors = 8;
 
-// A plane estimated in the module frame S (method.md, Eq. 4): origin = spot A of the first
-// sensor; R = S_R_Plane with columns x, y, z; z is the plane normal pointing away from the module.
+// A plane estimated in the module frame S (paper Eq. 4, docs/conventions.md §Plane frame):
+// origin = spot A of the first sensor; R = S_R_Plane with columns x, y, z; z is the plane normal
+// pointing away from the module.
 struct PlaneEstimate {
   Vec3 origin_mm = Vec3::Zero();
   Mat3 R = Mat3::Identity();
   Vec3 normal = Vec3::UnitZ();
-  // Rotation about S's x and y that takes S's z onto the normal (method.md convention).
+  // Rotation about S's x and y that takes S's z onto the normal (docs/conventions.md §Tilt angles).
   double theta_rx_rad = 0.0;
   double theta_ry_rad = 0.0;
   // Estimator-specific quality figure: e.g. RMS residual in mm for plane_fit, the condition

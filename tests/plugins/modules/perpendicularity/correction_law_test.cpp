@@ -1,4 +1,5 @@
-// The correction law (method.md Eq. 7, 8) against closed forms and in an ideal closed loop.
+// The correction law (paper Eq. 7, 8; docs/conventions.md §Correction law) against closed forms
+// and in an ideal closed loop.
 #include "correction_law.hpp"
 
 #include <mint/sdk/geometry.hpp>

@@ -99,7 +99,7 @@ BudgetReport compute_budget(const BudgetInput& in, std::uint64_t seed, std::size
   r.seed = seed;
   r.samples = samples;
   r.eq2_bound_mm = std::min(in.L1_mm, in.L2_mm) * std::tan(rad(in.target_deg));
-  // theta_Rx: S1-S3 over L2; theta_Ry: S1-S2 over L1 (method.md).
+  // theta_Rx: S1-S3 over L2; theta_Ry: S1-S2 over L1 (docs/conventions.md §Error budget).
   r.rx = axis_budget("theta_Rx", in.L2_mm, in.dL2_mm, in.s_mm[0], in.sigma_mm[0], in.s_mm[2],
                      in.sigma_mm[2], r.eq2_bound_mm);
   r.ry = axis_budget("theta_Ry", in.L1_mm, in.dL1_mm, in.s_mm[0], in.sigma_mm[0], in.s_mm[1],

@@ -1,7 +1,8 @@
 #pragma once
 // Contract checks for estimator plugins, as plain functions (no GoogleTest). Pass a freshly
-// created estimator and a layout it accepts. The checks use the theta convention of method.md
-// (n = Ry(theta_ry) * Rx(theta_rx) * e_z): a single-axis tilt must come out exactly.
+// created estimator and a layout it accepts. The checks use mint's theta convention
+// (n = Ry(theta_ry) * Rx(theta_rx) * e_z; docs/conventions.md §Tilt angles): a single-axis tilt
+// must come out exactly.
 #include <mint/sdk/estimator.hpp>
 #include <mint/testkit/check.hpp>
 
@@ -13,7 +14,7 @@
 
 namespace mint::testkit {
 
-// S1 at the origin, S2 at (l1, 0, 0), S3 at (0, l2, 0), beams along +z (method.md).
+// S1 at the origin, S2 at (l1, 0, 0), S3 at (0, l2, 0), beams along +z (docs/conventions.md §Frames).
 inline std::vector<sdk::Beam> orthogonal_layout(double l1_mm, double l2_mm) {
   return {sdk::Beam{{0, 0, 0}, {0, 0, 1}}, sdk::Beam{{l1_mm, 0, 0}, {0, 0, 1}},
           sdk::Beam{{0, l2_mm, 0}, {0, 0, 1}}};

@@ -1,6 +1,6 @@
 #pragma once
-// The plane frame from three spots, method.md Eq. 4: origin A; x = AB/|AB|;
-// z = (AB x AC)/|AB x AC|; y = z x x.
+// The plane frame from three spots, paper Eq. 4 (docs/conventions.md §Plane frame): origin A;
+// x = AB/|AB|; z = (AB x AC)/|AB x AC|; y = z x x.
 #include <mint/sdk/types.hpp>
 
 namespace mint::plane_math {

@@ -1,5 +1,6 @@
 #pragma once
-// The measured spots: P_i = origin_i + s_i * direction_i (method.md Eq. 6, general form).
+// The measured spots: P_i = origin_i + s_i * direction_i (paper Eq. 6, general form;
+// docs/conventions.md §Measured spots).
 #include <mint/sdk/result.hpp>
 #include <mint/sdk/types.hpp>
 

@@ -1,11 +1,12 @@
 #pragma once
-// The theta convention of every estimator (method.md: "the rotation about S's x and y axes that
-// takes S's z onto the plane's normal"), fixed here as
+// The theta convention of every estimator (docs/conventions.md §Tilt angles: "the rotation about
+// S's x and y axes that takes S's z onto the plane's normal"), fixed here as
 //
 //     n = Ry(theta_ry) * Rx(theta_rx) * e_z = ( sin(ry) cos(rx), -sin(rx), cos(ry) cos(rx) )
 //
 // i.e. KUKA ABC with A = 0, B = theta_ry, C = theta_rx. For a tilt about one axis this gives
-// method.md's signs: theta_rx = +atan((s3 - s1)/L2), theta_ry = -atan((s2 - s1)/L1).
+// the signs of docs/conventions.md §Tilt angles:
+// theta_rx = +atan((s3 - s1)/L2), theta_ry = -atan((s2 - s1)/L1).
 #include <mint/sdk/types.hpp>
 
 namespace mint::plane_math {

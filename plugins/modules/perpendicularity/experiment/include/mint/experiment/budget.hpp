@@ -1,6 +1,7 @@
 #pragma once
-// The error budget of the tangent formula (paper Eq. 1-3, method.md): the sensor-error bound of
-// Eq. 2, the propagated angle error of Eq. 3 for both axes, and a seeded Monte-Carlo check.
+// The error budget of the tangent formula (paper Eq. 1-3, docs/conventions.md §Error budget): the
+// sensor-error bound of Eq. 2, the propagated angle error of Eq. 3 for both axes, and a seeded
+// Monte-Carlo check.
 #include <cstddef>
 #include <cstdint>
 #include <string>
