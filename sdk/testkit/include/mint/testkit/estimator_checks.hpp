@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mint::testkit {
@@ -47,127 +48,147 @@ inline std::vector<sdk::Beam> coplanar_layout() {
 
 namespace detail {
 inline bool near(double a, double b, double tol) { return std::abs(a - b) <= tol; }
+
+inline void check_refuses_before_geometry(CheckReport& report, sdk::Estimator& e, const std::vector<double>& d,
+                                          sdk::PlaneEstimate& out) {
+  Check c(report, "estimate() before set_geometry() fails");
+  out.valid = true;
+  const sdk::Result r = e.estimate(d, out);
+  c.expect(sdk::failed(r), str("returned ", sdk::to_string(r)));
+  c.expect(!out.valid, "the estimate is marked valid");
+}
+
+inline void check_refuses_coplanar_layout(CheckReport& report, sdk::Estimator& e, double plane_distance_mm,
+                                          sdk::PlaneEstimate& out) {
+  Check c(report, "a layout whose beams lie in one plane is refused, with a reason");
+  std::string why;
+  const auto bad = coplanar_layout();
+  const sdk::Result r = e.set_geometry(bad, &why);
+  c.expect(sdk::failed(r), str("set_geometry() returned ", sdk::to_string(r)));
+  c.expect(!why.empty(), "no reason given in `why`");
+  const std::vector<double> d3(bad.size(), plane_distance_mm);
+  out.valid = true;
+  c.expect(sdk::failed(e.estimate(d3, out)) && !out.valid, "estimate() on the refused layout succeeded");
+  c.expect(sdk::failed(e.set_geometry(coplanar_layout(), nullptr)), "refusing with why == nullptr failed");
+}
+
+inline void check_square_plane(CheckReport& report, sdk::Estimator& e, const std::vector<sdk::Beam>& layout,
+                               const sdk::Vec3& on_axis, std::vector<double>& d, sdk::PlaneEstimate& out) {
+  Check c(report, "a plane square to S's z gives the identity tilt and a proper frame at spot A");
+  d = distances_to_plane(layout, on_axis, sdk::Vec3::UnitZ());
+  const sdk::Result r = e.estimate(d, out);
+  if (!c.expect(r == sdk::Result::ok && out.valid, str("estimate() returned ", sdk::to_string(r)))) return;
+  c.expect(near(out.theta_rx_rad, 0, 1e-12) && near(out.theta_ry_rad, 0, 1e-12),
+           str("theta ", out.theta_rx_rad, ", ", out.theta_ry_rad, " rad"));
+  c.expect((out.normal - sdk::Vec3::UnitZ()).norm() <= 1e-12, "normal is not S's z");
+  c.expect((out.R.col(2) - out.normal).norm() <= 1e-12, "R's z column is not the normal");
+  c.expect((out.R.transpose() * out.R - sdk::Mat3::Identity()).norm() <= 1e-12, "R is not orthonormal");
+  c.expect(near(out.R.determinant(), 1.0, 1e-12), "R is not a rotation (det != 1)");
+  c.expect((out.origin_mm - layout[0].point_at(d[0])).norm() <= 1e-9, "origin must be A, the spot of the first beam");
+  const sdk::Vec3 ab = layout[1].point_at(d[1]) - layout[0].point_at(d[0]);
+  if (std::abs(ab.normalized().x() - 1.0) < 1e-12)
+    c.expect((out.R - sdk::Mat3::Identity()).norm() <= 1e-12, "S2 on S's x axis: the plane frame must equal S");
+}
+
+inline void check_single_axis_tilts(CheckReport& report, sdk::Estimator& e, const std::vector<sdk::Beam>& layout,
+                                    const sdk::Vec3& on_axis, std::vector<double>& d, sdk::PlaneEstimate& out) {
+  Check c(report, "a single-axis tilt comes out exactly (about x, about y; -7, 0.5, 3 deg)");
+  for (const double deg : {-7.0, 0.5, 3.0}) {
+    const double a = deg * 3.14159265358979323846 / 180.0;
+    d = distances_to_plane(layout, on_axis, tilted_normal(a, 0.0));
+    sdk::Result r = e.estimate(d, out);
+    if (c.expect(r == sdk::Result::ok, str("about x ", deg, " deg: ", sdk::to_string(r)))) {
+      c.expect(near(out.theta_rx_rad, a, 1e-9) && near(out.theta_ry_rad, 0, 1e-9),
+               str("about x ", deg, " deg: got theta_rx ", out.theta_rx_rad, ", theta_ry ", out.theta_ry_rad, " rad"));
+      c.expect(out.normal.dot(layout[0].direction) > 0.0, "normal must point away from the module");
+    }
+    d = distances_to_plane(layout, on_axis, tilted_normal(0.0, a));
+    r = e.estimate(d, out);
+    if (c.expect(r == sdk::Result::ok, str("about y ", deg, " deg: ", sdk::to_string(r))))
+      c.expect(near(out.theta_rx_rad, 0, 1e-9) && near(out.theta_ry_rad, a, 1e-9),
+               str("about y ", deg, " deg: got theta_rx ", out.theta_rx_rad, ", theta_ry ", out.theta_ry_rad, " rad"));
+  }
+}
+
+inline void check_deterministic(CheckReport& report, sdk::Estimator& e, const std::vector<sdk::Beam>& layout,
+                                const sdk::Vec3& on_axis, std::vector<double>& d) {
+  Check c(report, "same input, same output (no hidden state)");
+  d = distances_to_plane(layout, on_axis, tilted_normal(0.02, -0.03));
+  sdk::PlaneEstimate first, second;
+  const bool ok = e.estimate(d, first) == sdk::Result::ok && e.estimate(d, second) == sdk::Result::ok;
+  if (c.expect(ok, "estimate() failed on a tilted plane"))
+    c.expect(first.theta_rx_rad == second.theta_rx_rad && first.theta_ry_rad == second.theta_ry_rad &&
+                 first.R == second.R,
+             "two calls with the same distances differ");
+}
+
+inline void check_bad_distances(CheckReport& report, sdk::Estimator& e, const std::vector<double>& d,
+                                sdk::PlaneEstimate& out) {
+  Check c(report, "NaN, infinite or a wrong count of distances fail and leave the estimate invalid");
+  auto bad = d;
+  bad[d.size() - 1] = sdk::kNaN;
+  out.valid = true;
+  c.expect(sdk::failed(e.estimate(bad, out)) && !out.valid, "a NaN distance was accepted");
+  bad = d;
+  bad[0] = std::numeric_limits<double>::infinity();
+  out.valid = true;
+  c.expect(sdk::failed(e.estimate(bad, out)) && !out.valid, "an infinite distance was accepted");
+  std::vector<double> short_d(d.begin(), d.end() - 1);
+  out.valid = true;
+  c.expect(sdk::failed(e.estimate(short_d, out)) && !out.valid, "one distance too few was accepted");
+}
+
+// `bad` is a valid set of distances; its first becomes NaN for the failing calls.
+inline void check_estimate_does_not_allocate(CheckReport& report, sdk::Estimator& e, std::vector<double> good,
+                                             std::vector<double> bad, CountAllocations count_allocations) {
+  Check c(report, "estimate() does not allocate (valid and failing calls)");
+  if (!count_allocations) {
+    c.not_checked(kNoAllocationCounter);
+    return;
+  }
+  struct Call {
+    sdk::Estimator* e;
+    std::vector<double> good, bad;
+    sdk::PlaneEstimate out;
+    sdk::Result good_result, bad_result;
+  } call{&e, std::move(good), std::move(bad), {}, {}, {}};
+  call.bad[0] = sdk::kNaN;
+  const std::uint64_t n_alloc = count_allocations(
+      [](void* p) {
+        auto* k = static_cast<Call*>(p);
+        for (int i = 0; i < 100; ++i) {
+          k->good_result = k->e->estimate(k->good, k->out);
+          k->bad_result = k->e->estimate(k->bad, k->out);
+        }
+      },
+      &call);
+  c.expect(n_alloc == 0, str(n_alloc, " allocations in 200 calls"));
+  c.expect(call.good_result == sdk::Result::ok && sdk::failed(call.bad_result), "results changed under counting");
+}
 }  // namespace detail
 
 inline CheckReport estimator_checks(sdk::Estimator& e, const std::vector<sdk::Beam>& layout,
                                     double plane_distance_mm = 50.0,
                                     CountAllocations count_allocations = nullptr) {
-  using detail::near;
   CheckReport report;
-  const std::size_t n = layout.size();
   sdk::PlaneEstimate out;
-  std::vector<double> d(n, plane_distance_mm);
-  {
-    Check c(report, "estimate() before set_geometry() fails");
-    out.valid = true;
-    const sdk::Result r = e.estimate(d, out);
-    c.expect(sdk::failed(r), str("returned ", sdk::to_string(r)));
-    c.expect(!out.valid, "the estimate is marked valid");
-  }
-  {
-    Check c(report, "a layout whose beams lie in one plane is refused, with a reason");
-    std::string why;
-    const auto bad = coplanar_layout();
-    const sdk::Result r = e.set_geometry(bad, &why);
-    c.expect(sdk::failed(r), str("set_geometry() returned ", sdk::to_string(r)));
-    c.expect(!why.empty(), "no reason given in `why`");
-    const std::vector<double> d3(bad.size(), plane_distance_mm);
-    out.valid = true;
-    c.expect(sdk::failed(e.estimate(d3, out)) && !out.valid, "estimate() on the refused layout succeeded");
-    c.expect(sdk::failed(e.set_geometry(coplanar_layout(), nullptr)), "refusing with why == nullptr failed");
-  }
-  std::string why;
+  std::vector<double> d(layout.size(), plane_distance_mm);
+  detail::check_refuses_before_geometry(report, e, d, out);
+  detail::check_refuses_coplanar_layout(report, e, plane_distance_mm, out);
   {
     Check c(report, "accepts the given layout");
+    std::string why;
     const sdk::Result r = e.set_geometry(layout, &why);
     if (!c.expect(r == sdk::Result::ok, str("set_geometry() returned ", sdk::to_string(r), ": ", why)))
       return report;
   }
   const sdk::Vec3 on_axis(0, 0, plane_distance_mm);
-  {
-    Check c(report, "a plane square to S's z gives the identity tilt and a proper frame at spot A");
-    d = distances_to_plane(layout, on_axis, sdk::Vec3::UnitZ());
-    const sdk::Result r = e.estimate(d, out);
-    if (c.expect(r == sdk::Result::ok && out.valid, str("estimate() returned ", sdk::to_string(r)))) {
-      c.expect(near(out.theta_rx_rad, 0, 1e-12) && near(out.theta_ry_rad, 0, 1e-12),
-               str("theta ", out.theta_rx_rad, ", ", out.theta_ry_rad, " rad"));
-      c.expect((out.normal - sdk::Vec3::UnitZ()).norm() <= 1e-12, "normal is not S's z");
-      c.expect((out.R.col(2) - out.normal).norm() <= 1e-12, "R's z column is not the normal");
-      c.expect((out.R.transpose() * out.R - sdk::Mat3::Identity()).norm() <= 1e-12, "R is not orthonormal");
-      c.expect(near(out.R.determinant(), 1.0, 1e-12), "R is not a rotation (det != 1)");
-      c.expect((out.origin_mm - layout[0].point_at(d[0])).norm() <= 1e-9, "origin must be A, the spot of the first beam");
-      const sdk::Vec3 ab = layout[1].point_at(d[1]) - layout[0].point_at(d[0]);
-      if (std::abs(ab.normalized().x() - 1.0) < 1e-12)
-        c.expect((out.R - sdk::Mat3::Identity()).norm() <= 1e-12, "S2 on S's x axis: the plane frame must equal S");
-    }
-  }
-  {
-    Check c(report, "a single-axis tilt comes out exactly (about x, about y; -7, 0.5, 3 deg)");
-    for (const double deg : {-7.0, 0.5, 3.0}) {
-      const double a = deg * 3.14159265358979323846 / 180.0;
-      d = distances_to_plane(layout, on_axis, tilted_normal(a, 0.0));
-      sdk::Result r = e.estimate(d, out);
-      if (c.expect(r == sdk::Result::ok, str("about x ", deg, " deg: ", sdk::to_string(r)))) {
-        c.expect(near(out.theta_rx_rad, a, 1e-9) && near(out.theta_ry_rad, 0, 1e-9),
-                 str("about x ", deg, " deg: got theta_rx ", out.theta_rx_rad, ", theta_ry ", out.theta_ry_rad, " rad"));
-        c.expect(out.normal.dot(layout[0].direction) > 0.0, "normal must point away from the module");
-      }
-      d = distances_to_plane(layout, on_axis, tilted_normal(0.0, a));
-      r = e.estimate(d, out);
-      if (c.expect(r == sdk::Result::ok, str("about y ", deg, " deg: ", sdk::to_string(r))))
-        c.expect(near(out.theta_rx_rad, 0, 1e-9) && near(out.theta_ry_rad, a, 1e-9),
-                 str("about y ", deg, " deg: got theta_rx ", out.theta_rx_rad, ", theta_ry ", out.theta_ry_rad, " rad"));
-    }
-  }
-  {
-    Check c(report, "same input, same output (no hidden state)");
-    d = distances_to_plane(layout, on_axis, tilted_normal(0.02, -0.03));
-    sdk::PlaneEstimate first, second;
-    const bool ok = e.estimate(d, first) == sdk::Result::ok && e.estimate(d, second) == sdk::Result::ok;
-    if (c.expect(ok, "estimate() failed on a tilted plane"))
-      c.expect(first.theta_rx_rad == second.theta_rx_rad && first.theta_ry_rad == second.theta_ry_rad &&
-                   first.R == second.R,
-               "two calls with the same distances differ");
-  }
-  {
-    Check c(report, "NaN, infinite or a wrong count of distances fail and leave the estimate invalid");
-    auto bad = d;
-    bad[n - 1] = sdk::kNaN;
-    out.valid = true;
-    c.expect(sdk::failed(e.estimate(bad, out)) && !out.valid, "a NaN distance was accepted");
-    bad = d;
-    bad[0] = std::numeric_limits<double>::infinity();
-    out.valid = true;
-    c.expect(sdk::failed(e.estimate(bad, out)) && !out.valid, "an infinite distance was accepted");
-    std::vector<double> short_d(d.begin(), d.end() - 1);
-    out.valid = true;
-    c.expect(sdk::failed(e.estimate(short_d, out)) && !out.valid, "one distance too few was accepted");
-  }
-  {
-    Check c(report, "estimate() does not allocate (valid and failing calls)");
-    if (!count_allocations) {
-      c.not_checked(kNoAllocationCounter);
-    } else {
-      struct Call {
-        sdk::Estimator* e;
-        std::vector<double> good, bad;
-        sdk::PlaneEstimate out;
-        sdk::Result good_result, bad_result;
-      } call{&e, distances_to_plane(layout, on_axis, tilted_normal(0.01, 0.02)), d, {}, {}, {}};
-      call.bad[0] = sdk::kNaN;
-      const std::uint64_t n_alloc = count_allocations(
-          [](void* p) {
-            auto* k = static_cast<Call*>(p);
-            for (int i = 0; i < 100; ++i) {
-              k->good_result = k->e->estimate(k->good, k->out);
-              k->bad_result = k->e->estimate(k->bad, k->out);
-            }
-          },
-          &call);
-      c.expect(n_alloc == 0, str(n_alloc, " allocations in 200 calls"));
-      c.expect(call.good_result == sdk::Result::ok && sdk::failed(call.bad_result), "results changed under counting");
-    }
-  }
+  detail::check_square_plane(report, e, layout, on_axis, d, out);
+  detail::check_single_axis_tilts(report, e, layout, on_axis, d, out);
+  detail::check_deterministic(report, e, layout, on_axis, d);
+  detail::check_bad_distances(report, e, d, out);
+  detail::check_estimate_does_not_allocate(report, e, distances_to_plane(layout, on_axis, tilted_normal(0.01, 0.02)),
+                                           d, count_allocations);
   {
     Check c(report, "still works after the failures");
     d = distances_to_plane(layout, on_axis, sdk::Vec3::UnitZ());

@@ -62,6 +62,127 @@ inline std::string claim_names(sdk::DofSet s) {
     if (s.has(i)) out += (out.empty() ? "" : ", ") + std::string(sdk::kDofNames[i]);
   return out;
 }
+
+// The cycle the checks drive: one context, one robot state and the tick counter.
+struct ModuleDriver {
+  sdk::CycleContext ctx;
+  sdk::RobotState state;
+  std::uint64_t k = 0;
+  double period_s = 0.0;
+
+  explicit ModuleDriver(const ModuleContractOptions& opt) : period_s(opt.period_s) {
+    ctx.period_s = opt.period_s;
+    ctx.limits = opt.limits;
+    state.valid = true;
+  }
+  void tick(std::uint64_t t) {
+    ctx.tick = t;
+    ctx.now_ns = static_cast<sdk::TimeNs>(static_cast<double>(t) * period_s * 1e9);
+    state.stamp_ns = ctx.now_ns;
+    state.ipoc = t;
+  }
+};
+
+inline void check_channel_names(CheckReport& report, const ModuleUnderTest& mut, std::size_t channels_before) {
+  Check c(report, "its channels are named <instance>.<signal>");
+  if (!mut.channels) {
+    c.not_checked("no channel table given");
+    return;
+  }
+  const std::string prefix = mut.instance + ".";
+  std::size_t added = 0;
+  for (std::size_t i = channels_before; i < mut.channels->size(); ++i, ++added) {
+    const std::string& n = mut.channels->name(static_cast<sdk::ChannelId>(i));
+    c.expect(n.starts_with(prefix) && n.size() > prefix.size(), str("channel '", n, "' lacks the prefix '", prefix, "'"));
+  }
+  c.note(str(added, " channels"));
+}
+
+inline void check_commands_nothing_without_state(CheckReport& report, sdk::Module& m, ModuleDriver& drv) {
+  using namespace mint::sdk;
+  Check c(report, "without a valid robot state it commands nothing");
+  for (int variant = 0; variant < 2; ++variant) {
+    RobotState invalid;
+    invalid.valid = false;
+    drv.ctx.robot = variant == 0 ? nullptr : &invalid;
+    for (int i = 0; i < 10; ++i, ++drv.k) {
+      drv.tick(drv.k);
+      ModuleOutput out;
+      out.correction.delta.translation().x() = 1.0;  // garbage the module must overwrite
+      const Result r = m.update(drv.ctx, out);
+      const char* what = variant == 0 ? "no robot state" : "an invalid robot state";
+      if (!c.expect(r != Result::plugin_threw, str("update() threw with ", what))) break;
+      if (!c.expect(is_identity(out.correction.delta) && !out.correction.stop_requested,
+                    str("with ", what, " it commanded a non-identity increment or a stop"))) break;
+    }
+  }
+}
+
+inline void check_corrections_with_valid_state(CheckReport& report, sdk::Module& m, ModuleDriver& drv,
+                                               const ModuleContractOptions& opt) {
+  using namespace mint::sdk;
+  Check c(report, "with a valid state its corrections are finite rigid transforms");
+  drv.ctx.robot = &drv.state;
+  int threw = 0, bad = 0, failed_results = 0, unclaimed = 0, moved = 0;
+  double worst = 0.0;
+  const DofSet claims = m.claims();
+  for (int i = 0; i < opt.cycles; ++i, ++drv.k) {
+    drv.tick(drv.k);
+    ModuleOutput out;
+    const Result r = m.update(drv.ctx, out);
+    threw += r == Result::plugin_threw;
+    failed_results += failed(r);
+    bad += !is_rigid(out.correction.delta) || !is_rigid(out.pivot);
+    moved += !is_identity(out.correction.delta);
+    if (is_rigid(out.correction.delta) && is_rigid(out.pivot)) {
+      const double o = outside_claims(out.correction.delta, out.pivot, claims);
+      worst = std::max(worst, o);
+      unclaimed += o > opt.claim_tolerance;
+    }
+    drv.ctx.last_sent = out.correction.delta;
+    drv.state.fsoll = drv.state.fsoll * out.correction.delta;
+    drv.state.fist = drv.state.fsoll;
+  }
+  c.expect(threw == 0, str("update() threw ", threw, " times"));
+  c.expect(bad == 0, str(bad, " of ", opt.cycles, " corrections (or pivots) not finite rigid transforms"));
+  c.note(str(failed_results, " of ", opt.cycles, " updates returned a failure (allowed: nothing measured)"));
+  Check w(report, "what it commands stays within its claims");
+  w.expect(unclaimed == 0, str(unclaimed, " of ", opt.cycles, " increments moved outside its claims (",
+                               claim_names(claims), ") in its pivot frame, by up to ", worst,
+                               " mm or rad: the core removes that (docs/architecture.md)"));
+  w.note(str("claims ", claim_names(claims), "; ", moved, " of ", opt.cycles, " increments not identity"));
+}
+
+inline void check_update_does_not_allocate(CheckReport& report, sdk::Module& m, ModuleDriver& drv,
+                                           const ModuleContractOptions& opt) {
+  Check c(report, "update() does not allocate");
+  if (!opt.allocations.enabled()) {
+    c.not_checked(kNoAllocationCounter);
+    return;
+  }
+  sdk::ModuleOutput out;
+  opt.allocations.start();
+  for (int i = 0; i < opt.cycles; ++i, ++drv.k) {
+    drv.tick(drv.k);
+    (void)m.update(drv.ctx, out);
+  }
+  const std::uint64_t n = opt.allocations.stop();
+  c.expect(n == 0, str("update() allocated ", n, " times in ", opt.cycles, " calls"));
+}
+
+inline void check_reactivation(CheckReport& report, sdk::Module& m, ModuleDriver& drv) {
+  using namespace mint::sdk;
+  Check c(report, "survives deactivate / activate");
+  const Result r1 = m.deactivate();
+  const Result r2 = m.activate();
+  c.expect(r1 == Result::ok, str("deactivate() returned ", to_string(r1)));
+  c.expect(r2 == Result::ok, str("activate() again returned ", to_string(r2)));
+  drv.tick(++drv.k);
+  ModuleOutput out;
+  c.expect(m.update(drv.ctx, out) != Result::plugin_threw && is_rigid(out.correction.delta),
+           "update() after activate threw or gave a non-rigid correction");
+  m.deactivate();
+}
 }  // namespace detail
 
 inline CheckReport module_checks(const ModuleUnderTest& mut, const ModuleContractOptions& opt = {}) {
@@ -79,114 +200,17 @@ inline CheckReport module_checks(const ModuleUnderTest& mut, const ModuleContrac
     }
     if (!m) return report;
   }
-  {
-    Check c(report, "its channels are named <instance>.<signal>");
-    if (!mut.channels) {
-      c.not_checked("no channel table given");
-    } else {
-      const std::string prefix = mut.instance + ".";
-      std::size_t added = 0;
-      for (std::size_t i = channels_before; i < mut.channels->size(); ++i, ++added) {
-        const std::string& n = mut.channels->name(static_cast<ChannelId>(i));
-        c.expect(n.starts_with(prefix) && n.size() > prefix.size(), str("channel '", n, "' lacks the prefix '", prefix, "'"));
-      }
-      c.note(str(added, " channels"));
-    }
-  }
+  detail::check_channel_names(report, mut, channels_before);
   {
     Check c(report, "activate() succeeds");
     const Result r = m->activate();
     if (!c.expect(r == Result::ok, str("activate() returned ", to_string(r)))) return report;
   }
-  CycleContext ctx;
-  ctx.period_s = opt.period_s;
-  ctx.limits = opt.limits;
-  RobotState state;
-  state.valid = true;
-  auto tick = [&](std::uint64_t k) {
-    ctx.tick = k;
-    ctx.now_ns = static_cast<TimeNs>(static_cast<double>(k) * opt.period_s * 1e9);
-    state.stamp_ns = ctx.now_ns;
-    state.ipoc = k;
-  };
-  std::uint64_t k = 0;
-  {
-    Check c(report, "without a valid robot state it commands nothing");
-    for (int variant = 0; variant < 2; ++variant) {
-      RobotState invalid;
-      invalid.valid = false;
-      ctx.robot = variant == 0 ? nullptr : &invalid;
-      for (int i = 0; i < 10; ++i, ++k) {
-        tick(k);
-        ModuleOutput out;
-        out.correction.delta.translation().x() = 1.0;  // garbage the module must overwrite
-        const Result r = m->update(ctx, out);
-        const char* what = variant == 0 ? "no robot state" : "an invalid robot state";
-        if (!c.expect(r != Result::plugin_threw, str("update() threw with ", what))) break;
-        if (!c.expect(detail::is_identity(out.correction.delta) && !out.correction.stop_requested,
-                      str("with ", what, " it commanded a non-identity increment or a stop"))) break;
-      }
-    }
-  }
-  {
-    Check c(report, "with a valid state its corrections are finite rigid transforms");
-    ctx.robot = &state;
-    int threw = 0, bad = 0, failed_results = 0, unclaimed = 0, moved = 0;
-    double worst = 0.0;
-    const DofSet claims = m->claims();
-    for (int i = 0; i < opt.cycles; ++i, ++k) {
-      tick(k);
-      ModuleOutput out;
-      const Result r = m->update(ctx, out);
-      threw += r == Result::plugin_threw;
-      failed_results += failed(r);
-      bad += !detail::is_rigid(out.correction.delta) || !detail::is_rigid(out.pivot);
-      moved += !detail::is_identity(out.correction.delta);
-      if (detail::is_rigid(out.correction.delta) && detail::is_rigid(out.pivot)) {
-        const double o = detail::outside_claims(out.correction.delta, out.pivot, claims);
-        worst = std::max(worst, o);
-        unclaimed += o > opt.claim_tolerance;
-      }
-      ctx.last_sent = out.correction.delta;
-      state.fsoll = state.fsoll * out.correction.delta;
-      state.fist = state.fsoll;
-    }
-    c.expect(threw == 0, str("update() threw ", threw, " times"));
-    c.expect(bad == 0, str(bad, " of ", opt.cycles, " corrections (or pivots) not finite rigid transforms"));
-    c.note(str(failed_results, " of ", opt.cycles, " updates returned a failure (allowed: nothing measured)"));
-    Check w(report, "what it commands stays within its claims");
-    w.expect(unclaimed == 0, str(unclaimed, " of ", opt.cycles, " increments moved outside its claims (",
-                                 detail::claim_names(claims), ") in its pivot frame, by up to ", worst,
-                                 " mm or rad: the core removes that (docs/architecture.md)"));
-    w.note(str("claims ", detail::claim_names(claims), "; ", moved, " of ", opt.cycles, " increments not identity"));
-  }
-  {
-    Check c(report, "update() does not allocate");
-    if (!opt.allocations.enabled()) {
-      c.not_checked(kNoAllocationCounter);
-    } else {
-      ModuleOutput out;
-      opt.allocations.start();
-      for (int i = 0; i < opt.cycles; ++i, ++k) {
-        tick(k);
-        (void)m->update(ctx, out);
-      }
-      const std::uint64_t n = opt.allocations.stop();
-      c.expect(n == 0, str("update() allocated ", n, " times in ", opt.cycles, " calls"));
-    }
-  }
-  {
-    Check c(report, "survives deactivate / activate");
-    const Result r1 = m->deactivate();
-    const Result r2 = m->activate();
-    c.expect(r1 == Result::ok, str("deactivate() returned ", to_string(r1)));
-    c.expect(r2 == Result::ok, str("activate() again returned ", to_string(r2)));
-    tick(++k);
-    ModuleOutput out;
-    c.expect(m->update(ctx, out) != Result::plugin_threw && detail::is_rigid(out.correction.delta),
-             "update() after activate threw or gave a non-rigid correction");
-    m->deactivate();
-  }
+  detail::ModuleDriver drv(opt);
+  detail::check_commands_nothing_without_state(report, *m, drv);
+  detail::check_corrections_with_valid_state(report, *m, drv, opt);
+  detail::check_update_does_not_allocate(report, *m, drv, opt);
+  detail::check_reactivation(report, *m, drv);
   return report;
 }
 
