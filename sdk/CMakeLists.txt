@@ -4,6 +4,7 @@ add_library(mint_sdk SHARED
   src/channels.cpp
   src/plugin.cpp
   src/sources.cpp
+  src/csv.cpp
   src/transport/modbus_tcp_source.cpp
   src/transport/serial_source.cpp
 )

@@ -7,12 +7,12 @@
 
 #include "transport/transports.hpp"
 
+#include <mint/sdk/csv.hpp>
 #include <mint/sdk/sim_world.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <fstream>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -114,37 +114,6 @@ class ReplaySource final : public DistanceSource {
   TimeNs period_ns_;
 };
 
-std::vector<std::string> split_csv_line(const std::string& line) {
-  std::vector<std::string> cells;
-  std::string cell;
-  for (char ch : line) {
-    if (ch == ',') {
-      cells.push_back(cell);
-      cell.clear();
-    } else if (ch != '\r') {
-      cell.push_back(ch);
-    }
-  }
-  cells.push_back(cell);
-  for (auto& c : cells) {
-    const auto b = c.find_first_not_of(" \t\"");
-    const auto e = c.find_last_not_of(" \t\"");
-    c = (b == std::string::npos) ? std::string() : c.substr(b, e - b + 1);
-  }
-  return cells;
-}
-
-// An empty cell or "nan" is a missing reading; anything else must be a number.
-bool parse_cell(const std::string& s, double& v) {
-  if (s.empty()) {
-    v = kNaN;
-    return true;
-  }
-  char* end = nullptr;
-  v = std::strtod(s.c_str(), &end);
-  return end && *end == '\0';
-}
-
 std::unique_ptr<DistanceSource> make_replay(const Params& source, const CreateContext& ctx) {
   source.reject_unknown_keys({"kind", "file", "column", "index"});
   const std::string file = source.file_path("file");
@@ -156,43 +125,35 @@ std::unique_ptr<DistanceSource> make_replay(const Params& source, const CreateCo
   const auto index = index_name == "time" ? ReplaySource::Index::time : ReplaySource::Index::tick;
   const std::string key_column = index == ReplaySource::Index::time ? "time_s" : "tick";
 
-  std::ifstream in(file);
-  if (!in) source.fail("file", "cannot open replay file '" + file + "'");
-  std::string line;
-  if (!std::getline(in, line)) source.fail("file", "replay file '" + file + "' is empty");
-  const auto header = split_csv_line(line);
-  auto find_col = [&](const std::string& name) -> std::size_t {
-    for (std::size_t i = 0; i < header.size(); ++i)
-      if (header[i] == name) return i;
-    return header.size();
-  };
-  const std::size_t vcol = find_col(column);
-  if (vcol == header.size())
+  CsvTable table;
+  try {
+    table = read_csv(file);
+  } catch (const CsvError& e) {
+    if (e.line() == 0 && !std::filesystem::exists(file)) source.fail("file", "cannot open replay file '" + file + "'");
+    if (e.line() == 0) source.fail("file", "replay file '" + file + "': " + e.problem());
+    throw ConfigError(e.file(), e.line(), e.column(), source.path() + ".file", e.problem());
+  }
+  const std::size_t vcol = table.find(column);
+  if (vcol == table.header.size())
     source.fail("column", "replay file '" + file + "' has no column '" + column + "'");
-  const std::size_t kcol = find_col(key_column);
-  if (kcol == header.size())
+  const std::size_t kcol = table.find(key_column);
+  if (kcol == table.header.size())
     source.fail("index", "replay file '" + file + "' has no column '" + key_column +
                              "' to index by");
 
+  // The CSV reader's errors name file:line:column and the column; here they also name the key.
   std::vector<double> keys, values;
-  int line_no = 1;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (line.empty() || line == "\r") continue;
-    const auto cells = split_csv_line(line);
-    double k = 0, v = 0;
-    const bool ok = cells.size() == header.size() && parse_cell(cells[kcol], k) &&
-                    parse_cell(cells[vcol], v) && std::isfinite(k);
-    if (!ok)
-      throw ConfigError(file, line_no, 0, source.path() + ".file",
-                        "malformed row (expected " + std::to_string(header.size()) +
-                            " cells with a finite '" + key_column + "' and a number or empty '" +
-                            column + "')");
-    if (!keys.empty() && k <= keys.back())
-      throw ConfigError(file, line_no, 0, source.path() + ".file",
-                        "'" + key_column + "' must increase from row to row");
-    keys.push_back(k);
-    values.push_back(v);
+  keys.reserve(table.row_count());
+  values.reserve(table.row_count());
+  try {
+    for (std::size_t r = 0; r < table.row_count(); ++r) {
+      const double k = table.number(r, kcol);
+      if (!keys.empty() && k <= keys.back()) table.fail(r, kcol, "must increase from row to row");
+      keys.push_back(k);
+      values.push_back(table.number_or_nan(r, vcol));
+    }
+  } catch (const CsvError& e) {
+    throw ConfigError(e.file(), e.line(), e.column(), source.path() + ".file", e.problem());
   }
   if (keys.empty()) source.fail("file", "replay file '" + file + "' has no data rows");
   return std::make_unique<ReplaySource>(std::move(keys), std::move(values), index,

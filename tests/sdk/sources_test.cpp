@@ -122,8 +122,8 @@ TEST_F(ReplayFile, ErrorsNameTheFileTheColumnAndTheRow) {
             std::string::npos);
   std::ofstream(file_, std::ios::app) << "0.048,4,10,abc,93\n";
   const std::string bad = error_of("{ kind: replay, file: " + file_ + ", column: perp.S1.raw_mm }");
-  EXPECT_NE(bad.find(file_ + ":6:"), std::string::npos) << bad;
-  EXPECT_NE(bad.find("malformed row"), std::string::npos) << bad;
+  EXPECT_NE(bad.find(file_ + ":6:12: "), std::string::npos) << bad;
+  EXPECT_NE(bad.find("column 'perp.S1.raw_mm': expected a finite number, got 'abc'"), std::string::npos) << bad;
 }
 
 TEST_F(ReplayFile, SensorPassesReplayedMeasurementsThrough) {

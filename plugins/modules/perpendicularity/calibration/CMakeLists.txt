@@ -2,7 +2,6 @@
 # sensor beam poses (F_H_Si) from readings on a flat plate at known robot poses, and simulated
 # data sets to try both. Used by `mint calibrate` (tools/cmd_calibrate.cpp).
 add_library(mint_calibration STATIC
-  src/csv.cpp
   src/offsets.cpp
   src/plate_readings.cpp
   src/pose_fit.cpp

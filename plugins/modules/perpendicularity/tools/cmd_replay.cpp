@@ -2,7 +2,7 @@
 #include "perp_commands.hpp"
 #include "perp_tools.hpp"
 
-#include <mint/experiment/csv.hpp>
+#include <mint/sdk/csv.hpp>
 #include <mint/sdk/geometry.hpp>
 
 #include <fmt/core.h>
@@ -50,7 +50,7 @@ int run_replay(const ReplayArgs& a) {
         a.estimator.empty() ? tools.module->params.child("estimator").string("plugin") : a.estimator;
     if (a.distances != "filtered" && a.distances != "raw")
       throw std::runtime_error("--distances must be filtered or raw, got '" + a.distances + "'");
-    const auto table = experiment::read_csv(a.csv);
+    const auto table = sdk::read_csv_columns(a.csv);
     const std::string& perp = tools.module->instance;
     std::vector<const std::vector<double>*> cols;
     for (const auto& s : tools.layout.sensors)

@@ -9,7 +9,7 @@
 
 namespace mint::calibration {
 
-std::vector<GaugeReading> gauge_readings_from(const CsvTable& t) {
+std::vector<GaugeReading> gauge_readings_from(const sdk::CsvTable& t) {
   const std::size_t cs = t.column("sensor");
   const std::size_t cx = t.column("reference_mm");
   const std::size_t cy = t.column("reading_mm");
@@ -24,7 +24,7 @@ std::vector<GaugeReading> gauge_readings_from(const CsvTable& t) {
 }
 
 std::vector<GaugeReading> read_gauge_csv(const std::string& path) {
-  return gauge_readings_from(read_csv(path));
+  return gauge_readings_from(sdk::read_csv(path));
 }
 
 namespace {

@@ -6,7 +6,7 @@
 
 namespace mint::calibration {
 
-std::vector<PlateReading> plate_readings_from(const CsvTable& t,
+std::vector<PlateReading> plate_readings_from(const sdk::CsvTable& t,
                                               const std::vector<std::string>& names) {
   const std::size_t cx = t.column("x_mm"), cy = t.column("y_mm"), cz = t.column("z_mm");
   const std::size_t ca = t.column("a_deg"), cb = t.column("b_deg"), cc = t.column("c_deg");
@@ -38,7 +38,7 @@ std::vector<PlateReading> plate_readings_from(const CsvTable& t,
 
 std::vector<PlateReading> read_plate_csv(const std::string& path,
                                          const std::vector<std::string>& names) {
-  return plate_readings_from(read_csv(path), names);
+  return plate_readings_from(sdk::read_csv(path), names);
 }
 
 std::string plate_csv(const std::vector<PlateReading>& readings,

@@ -22,7 +22,7 @@ int write_experiment_outputs(const fs::path& run_dir, const ExperimentColumns& c
       err << "experiment: " << csv.string() << " does not exist\n";
       return 1;
     }
-    const CsvTable table = read_csv(csv);
+    const sdk::CsvColumns table = sdk::read_csv_columns(csv);
     const RunMetrics metrics = compute_metrics(table, columns, tolerances, read_summary(run_dir / "summary.json"));
     {
       std::ofstream out(run_dir / "metrics.json");

@@ -122,14 +122,14 @@ int write_comparison(const std::vector<std::pair<std::string, fs::path>>& runs, 
     return 1;
   }
   std::vector<std::pair<std::string, FlatMetrics>> flat;
-  std::vector<CsvTable> tables;
+  std::vector<sdk::CsvColumns> tables;
   std::vector<std::string> names;
   try {
     for (const auto& [name, dir] : runs) {
       const fs::path metrics = dir / "metrics.json";
       const fs::path csv = dir / "run.csv";
       const bool have_csv = fs::exists(csv);
-      tables.push_back(have_csv ? read_csv(csv) : CsvTable{});
+      tables.push_back(have_csv ? sdk::read_csv_columns(csv) : sdk::CsvColumns{});
       if (fs::exists(metrics)) {
         flat.emplace_back(name, flatten_metrics_json(read_text(metrics), metrics.string()));
       } else if (have_csv) {
@@ -153,7 +153,7 @@ int write_comparison(const std::vector<std::pair<std::string, fs::path>>& runs, 
 
   // Overlays: the tracking error of each axis, then any requested channel.
   auto overlay = [&](const std::string& label, const std::string& figure,
-                     const std::function<Series(const CsvTable&)>& pick) {
+                     const std::function<Series(const sdk::CsvColumns&)>& pick) {
     std::vector<Series> series;
     std::vector<std::string> used;
     for (std::size_t i = 0; i < tables.size(); ++i) {
@@ -172,13 +172,13 @@ int write_comparison(const std::vector<std::pair<std::string, fs::path>>& runs, 
   };
   const auto& c = options.columns;
   overlay("θ_{Rx} tracking error (°)", "overlay_error_rx",
-          [&](const CsvTable& t) { return axis_error(t, c.time, c.rx); });
+          [&](const sdk::CsvColumns& t) { return axis_error(t, c.time, c.rx); });
   overlay("θ_{Ry} tracking error (°)", "overlay_error_ry",
-          [&](const CsvTable& t) { return axis_error(t, c.time, c.ry); });
+          [&](const sdk::CsvColumns& t) { return axis_error(t, c.time, c.ry); });
   for (std::size_t i = 0; i < options.overlay_channels.size(); ++i) {
     const auto& ch = options.overlay_channels[i];
     overlay(ch, "overlay_channel_" + std::to_string(i + 1),
-            [&](const CsvTable& t) { return series_of(t, c.time, ch); });
+            [&](const sdk::CsvColumns& t) { return series_of(t, c.time, ch); });
   }
   return 0;
 }

@@ -165,7 +165,7 @@ void write_plot_data(const fs::path& file, const std::vector<double>& t,
   }
 }
 
-PlotResult plot_run(const CsvTable& run, const ExperimentColumns& columns,
+PlotResult plot_run(const sdk::CsvColumns& run, const ExperimentColumns& columns,
                     const Tolerances& tolerances, const fs::path& plot_dir,
                     const PlotOptions& options) {
   PlotResult result;

@@ -34,7 +34,7 @@ std::optional<double> find_number(const YAML::Node& root, const std::vector<cons
 
 double ms(double s) { return s * 1000.0; }
 
-AxisMetrics analyse_axis(const CsvTable& run, const ExperimentColumns& columns,
+AxisMetrics analyse_axis(const sdk::CsvColumns& run, const ExperimentColumns& columns,
                          const AxisColumns& axis, double tolerance_deg,
                          const std::vector<Hold>& holds, const Tolerances& tol) {
   AxisMetrics m;
@@ -112,14 +112,14 @@ RunSummary read_summary(const std::filesystem::path& file) {
   return s;
 }
 
-Series series_of(const CsvTable& run, const std::string& time_column, const std::string& column) {
+Series series_of(const sdk::CsvColumns& run, const std::string& time_column, const std::string& column) {
   Series s{run.column(time_column), {}};
   const auto* c = column.empty() ? nullptr : run.find(column);
   s.y = c ? *c : std::vector<double>(s.t.size(), kNaN);
   return s;
 }
 
-Series axis_error(const CsvTable& run, const std::string& time_column, const AxisColumns& axis,
+Series axis_error(const sdk::CsvColumns& run, const std::string& time_column, const AxisColumns& axis,
                   std::string* source) {
   if (!axis.error.empty() && run.find(axis.error)) {
     if (source) *source = axis.error;
@@ -130,7 +130,7 @@ Series axis_error(const CsvTable& run, const std::string& time_column, const Axi
                     series_of(run, time_column, axis.response));
 }
 
-RunMetrics compute_metrics(const CsvTable& run, const ExperimentColumns& columns,
+RunMetrics compute_metrics(const sdk::CsvColumns& run, const ExperimentColumns& columns,
                            const Tolerances& tolerances, const RunSummary& summary) {
   RunMetrics m;
   const auto& t = run.column(columns.time);

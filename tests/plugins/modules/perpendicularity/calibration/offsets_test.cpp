@@ -7,6 +7,8 @@
 #include <cmath>
 
 using namespace mint::calibration;
+using mint::sdk::CsvError;
+using mint::sdk::parse_csv;
 
 TEST(Offsets, ExactLineGivesItsInverse) {
   // Reads 0.5 + 1.01·x: the correction is x = (y − 0.5)/1.01 = −0.5/1.01 + y/1.01.
@@ -88,14 +90,14 @@ TEST(Offsets, CsvRowsAreReadAndErrorsLocated) {
   try {
     gauge_readings_from(parse_csv("sensor,reference_mm,reading_mm\nS1,60,6o.1\n", "g.csv"));
     FAIL();
-  } catch (const CalibrationError& e) {
-    EXPECT_EQ(std::string(e.what()), "g.csv:2: column 'reading_mm': '6o.1' is not a finite number");
+  } catch (const CsvError& e) {
+    EXPECT_EQ(std::string(e.what()), "g.csv:2:7: column 'reading_mm': expected a finite number, got '6o.1'");
   }
   try {
     gauge_readings_from(parse_csv("sensor,distance\nS1,60\n", "g.csv"));
     FAIL();
-  } catch (const CalibrationError& e) {
-    EXPECT_EQ(std::string(e.what()), "g.csv:1: no column 'reference_mm' (the header has: sensor, distance)");
+  } catch (const CsvError& e) {
+    EXPECT_EQ(std::string(e.what()), "g.csv:1: no column 'reference_mm' (columns: sensor, distance)");
   }
-  EXPECT_THROW(parse_csv("a,b\n1,2,3\n", "x.csv"), CalibrationError);
+  EXPECT_THROW(parse_csv("a,b\n1,2,3\n", "x.csv"), CsvError);
 }

@@ -63,14 +63,14 @@ TEST(PlateCsv, RoundTripKeepsPosesAndReadings) {
   sim.tilt_steps = 2;
   sim.slide_steps = 0;
   const auto data = simulate_plate_readings(sim);
-  const auto back = plate_readings_from(parse_csv(plate_csv(data.readings, dfp_names()), "p.csv"), dfp_names());
+  const auto back = plate_readings_from(sdk::parse_csv(plate_csv(data.readings, dfp_names()), "p.csv"), dfp_names());
   ASSERT_EQ(back.size(), data.readings.size());
   for (std::size_t k = 0; k < back.size(); ++k) {
     EXPECT_EQ(back[k].sensor, data.readings[k].sensor);
     EXPECT_NEAR(back[k].reading_mm, data.readings[k].reading_mm, 1e-6);
     EXPECT_TRUE(back[k].base_T_flange.isApprox(data.readings[k].base_T_flange, 1e-7));
   }
-  EXPECT_THROW(plate_readings_from(parse_csv("x_mm,y_mm,z_mm,a_deg,b_deg,c_deg,sensor,reading_mm\n0,0,0,0,0,0,S9,80\n", "p.csv"),
+  EXPECT_THROW(plate_readings_from(sdk::parse_csv("x_mm,y_mm,z_mm,a_deg,b_deg,c_deg,sensor,reading_mm\n0,0,0,0,0,0,S9,80\n", "p.csv"),
                                    dfp_names()),
                CalibrationError);
 }

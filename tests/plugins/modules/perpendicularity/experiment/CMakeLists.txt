@@ -1,4 +1,4 @@
-# Tests of plugins/modules/perpendicularity/experiment: pattern files, CSV, metrics on closed forms, budget,
+# Tests of plugins/modules/perpendicularity/experiment: pattern files, JSON, metrics on closed forms, budget,
 # outputs of a synthetic run (plots when gnuplot is installed), comparison, progress bar.
 file(GLOB experiment_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp")
 mint_add_test(mint_experiment_tests

@@ -150,7 +150,7 @@ TEST(StaticError, DeadZoneLeavesTheKnownResidual) {
   // Steps of 0.3 deg against a 0.5 deg dead zone: the response jumps to the target only when
   // the error exceeds the band, so the holds alternate between 0 and 0.3 deg of error.
   const std::vector<double> levels = {0.0, 0.3, 0.6, 0.9, 1.2, 1.5};
-  CsvTable run;
+  mint::sdk::CsvColumns run;
   run.names = {"time_s", "tgt", "resp"};
   run.columns.resize(3);
   double resp = 0.0;

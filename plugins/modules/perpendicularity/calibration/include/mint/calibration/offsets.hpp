@@ -6,7 +6,8 @@
 // turns a reading back into a distance is its inverse:
 //   corrected_mm = offset_mm + gain · reading_mm,   offset_mm = −a/b,  gain = 1/b.
 // This is what a sensor's `calibration: { offset_mm, gain }` parameter applies.
-#include <mint/calibration/csv.hpp>
+#include <mint/calibration/error.hpp>
+#include <mint/sdk/csv.hpp>
 
 #include <string>
 #include <vector>
@@ -39,9 +40,9 @@ struct OffsetFit {
 };
 
 // Reads `sensor,reference_mm,reading_mm` rows (more columns are allowed; rows whose reading is
-// empty or nan are skipped). Throws CalibrationError.
+// empty or nan are skipped). Throws sdk::CsvError (the file) or CalibrationError (the data).
 std::vector<GaugeReading> read_gauge_csv(const std::string& path);
-std::vector<GaugeReading> gauge_readings_from(const CsvTable& table);
+std::vector<GaugeReading> gauge_readings_from(const sdk::CsvTable& table);
 
 // One fit per sensor, in order of first appearance. Throws CalibrationError when a sensor has
 // fewer than two distinct references or fewer than three readings.

@@ -4,7 +4,8 @@
 // CSV: `x_mm,y_mm,z_mm,a_deg,b_deg,c_deg,sensor,reading_mm` — FIST (B_H_F, KUKA X Y Z A B C)
 // and one sensor's reading; several rows may share a pose (one per sensor, repeated readings).
 // An empty or nan reading (no target) is skipped.
-#include <mint/calibration/csv.hpp>
+#include <mint/calibration/error.hpp>
+#include <mint/sdk/csv.hpp>
 #include <mint/sdk/types.hpp>
 
 #include <string>
@@ -20,7 +21,7 @@ struct PlateReading {
 };
 
 // `sensor_names` in layout order; a row naming another sensor is an error.
-std::vector<PlateReading> plate_readings_from(const CsvTable& table,
+std::vector<PlateReading> plate_readings_from(const sdk::CsvTable& table,
                                               const std::vector<std::string>& sensor_names);
 std::vector<PlateReading> read_plate_csv(const std::string& path,
                                          const std::vector<std::string>& sensor_names);

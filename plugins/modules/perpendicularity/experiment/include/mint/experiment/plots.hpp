@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include <mint/experiment/csv.hpp>
+#include <mint/sdk/csv.hpp>
 #include <mint/experiment/run_metrics.hpp>
 
 namespace mint::experiment {
@@ -35,7 +35,7 @@ struct PlotResult {
 };
 
 // Figures 9, 10, 11 of the paper for one run, into `plot_dir` (created).
-PlotResult plot_run(const CsvTable& run, const ExperimentColumns& columns,
+PlotResult plot_run(const sdk::CsvColumns& run, const ExperimentColumns& columns,
                     const Tolerances& tolerances, const std::filesystem::path& plot_dir,
                     const PlotOptions& options = {});
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include <mint/experiment/csv.hpp>
+#include <mint/sdk/csv.hpp>
 #include <mint/experiment/json.hpp>
 #include <mint/experiment/metrics.hpp>
 
@@ -84,18 +84,18 @@ struct RunMetrics {
   std::vector<Hold> hold_list;
 };
 
-// Throws CsvError when the time column is missing; other missing columns are reported in
+// Throws sdk::CsvError when the time column is missing; other missing columns are reported in
 // `missing_columns` and their metrics are NaN (null in JSON).
-RunMetrics compute_metrics(const CsvTable& run, const ExperimentColumns& columns,
+RunMetrics compute_metrics(const sdk::CsvColumns& run, const ExperimentColumns& columns,
                            const Tolerances& tolerances, const RunSummary& summary = {});
 
 // metrics.json (keys in docs/metrics.md).
 JsonObject metrics_json(const RunMetrics& m);
 
 // An axis's series from the table (NaN-filled when the column is absent).
-Series series_of(const CsvTable& run, const std::string& time_column, const std::string& column);
+Series series_of(const sdk::CsvColumns& run, const std::string& time_column, const std::string& column);
 // The error series an axis's metrics use (module-frame error column, else target - response).
-Series axis_error(const CsvTable& run, const std::string& time_column, const AxisColumns& axis,
+Series axis_error(const sdk::CsvColumns& run, const std::string& time_column, const AxisColumns& axis,
                   std::string* source = nullptr);
 
 }  // namespace mint::experiment
