@@ -64,14 +64,14 @@ class @CLASS@ final : public DistanceSensor {
  public:
   // Every parameter is declared here: the host refuses any other key before creating the plugin.
   static constexpr ParamSpec kParams[] = {
-      {"source", ParamType::any, true, "", "raw distance: sim | {kind: fixed, distance_mm} | {kind: replay, file, column}"},
-      {"noise_std_mm", ParamType::number, false, "mm", "repeatability, one standard deviation", 0.0, 10.0},
+      {"source", ParamType::any, true, "", nullptr, "raw distance: sim | {kind: fixed, distance_mm} | {kind: replay, file, column}"},
+      {"noise_std_mm", ParamType::number, false, "mm", "0.01", "repeatability, one standard deviation", 0.0, 10.0},
   };
 
   // Configure here (read parameters, allocate); a ConfigError names the file, line and key.
   explicit @CLASS@(const CreateContext& ctx)
       : source_(make_source(ctx.params.child("source"), ctx)),
-        noise_std_mm_(ctx.params.number_or("noise_std_mm", 0.01)),
+        noise_std_mm_(ctx.params.number("noise_std_mm")),
         state_(ctx.seed | 1u) {}
 
   SensorSpec spec() const noexcept override {
@@ -200,7 +200,7 @@ class @CLASS@ final : public Module {
  public:
   // Every parameter is declared here: the host refuses any other key before creating the plugin.
   static constexpr ParamSpec kParams[] = {
-      {"gain", ParamType::number, true, "", "an example parameter", 0.0, 1.0},
+      {"gain", ParamType::number, true, "", nullptr, "an example parameter", 0.0, 1.0},
   };
 
   // Configure here (read parameters, add channels, create sub-plugins through ctx.factory).

@@ -16,7 +16,7 @@ void print_schema(const sdk::PluginInfo& info) {
     fmt::print("No parameters.\n\n");
     return;
   }
-  fmt::print("| key | type | required | unit | range | meaning |\n|---|---|---|---|---|---|\n");
+  fmt::print("| key | type | required | default | unit | range | meaning |\n|---|---|---|---|---|---|---|\n");
   for (std::size_t i = 0; i < info.param_count; ++i) {
     const sdk::ParamSpec& p = info.params[i];
     std::string range;
@@ -26,8 +26,11 @@ void print_schema(const sdk::PluginInfo& info) {
     std::string help = p.help ? p.help : "";
     for (auto& c : help)
       if (c == '|') c = '/';
-    fmt::print("| `{}` | {} | {} | {} | {} | {} |\n", p.key, sdk::to_string(p.type), p.required ? "yes" : "no",
-               p.unit ? p.unit : "", range, help);
+    std::string default_value = p.default_value ? fmt::format("`{}`", p.default_value) : "";
+    for (auto& c : default_value)
+      if (c == '|') c = '/';
+    fmt::print("| `{}` | {} | {} | {} | {} | {} | {} |\n", p.key, sdk::to_string(p.type), p.required ? "yes" : "no",
+               default_value, p.unit ? p.unit : "", range, help);
   }
   fmt::print("\n");
 }

@@ -21,10 +21,10 @@ class @CLASS@ final : public Filter {
  public:
   // Every parameter is declared here: the host refuses any other key before creating the plugin.
   static constexpr ParamSpec kParams[] = {
-      {"tau_ms", ParamType::number, false, "ms", "time constant of the low-pass (default 20)", 0.0, 10000.0},
+      {"tau_ms", ParamType::number, false, "ms", "20", "time constant of the low-pass", 0.0, 10000.0},
   };
 
-  explicit @CLASS@(const CreateContext& ctx) : tau_s_(ctx.params.number_or("tau_ms", 20.0) * 1e-3) {}
+  explicit @CLASS@(const CreateContext& ctx) : tau_s_(ctx.params.number("tau_ms") * 1e-3) {}
 
  protected:
   Result on_prepare(std::size_t channels, double period_s) override {
@@ -201,12 +201,12 @@ class @CLASS@ final : public Compensator {
   // Every parameter is declared here: the host refuses any other key before creating the plugin.
   // The per-cycle limit is required: no silent default for a safety limit.
   static constexpr ParamSpec kParams[] = {
-      {"gain", ParamType::number, false, "", "proportional gain (default 0.5)", 0.0, 1.0},
-      {"max_step_deg", ParamType::number, true, "deg", "largest increment per cycle", 0.0, 10.0},
+      {"gain", ParamType::number, false, "", "0.5", "proportional gain", 0.0, 1.0},
+      {"max_step_deg", ParamType::number, true, "deg", nullptr, "largest increment per cycle", 0.0, 10.0},
   };
 
   explicit @CLASS@(const CreateContext& ctx)
-      : gain_(ctx.params.number_or("gain", 0.5)), max_step_rad_(deg2rad(ctx.params.number("max_step_deg"))) {}
+      : gain_(ctx.params.number("gain")), max_step_rad_(deg2rad(ctx.params.number("max_step_deg"))) {}
 
  protected:
   // The cycle: no allocation, no lock, no exception.
@@ -269,15 +269,15 @@ class @CLASS@ final : public RobotInterface {
   // Every parameter is declared here: the host refuses any other key before creating the plugin.
   // The robot's own per-cycle limits are required: no silent default for a safety limit.
   static constexpr ParamSpec kParams[] = {
-      {"max_step_rotation_deg", ParamType::number, true, "deg", "the controller's per-cycle rotation limit", 0.0, 10.0},
-      {"max_step_translation_mm", ParamType::number, true, "mm", "the controller's per-cycle translation limit", 0.0, 100.0},
-      {"transport_delay_cycles", ParamType::integer, false, "cycles", "cycles until an increment shows in FSOLL (0)", 0, 16},
+      {"max_step_rotation_deg", ParamType::number, true, "deg", nullptr, "the controller's per-cycle rotation limit", 0.0, 10.0},
+      {"max_step_translation_mm", ParamType::number, true, "mm", nullptr, "the controller's per-cycle translation limit", 0.0, 100.0},
+      {"transport_delay_cycles", ParamType::integer, false, "cycles", "0", "cycles until an increment shows in FSOLL", 0, 16},
   };
 
   explicit @CLASS@(const CreateContext& ctx) {
     limits_.max_step_rotation_rad = deg2rad(ctx.params.number("max_step_rotation_deg"));
     limits_.max_step_translation_mm = ctx.params.number("max_step_translation_mm");
-    limits_.transport_delay_cycles = static_cast<int>(ctx.params.integer_or("transport_delay_cycles", 0));
+    limits_.transport_delay_cycles = static_cast<int>(ctx.params.integer("transport_delay_cycles"));
   }
 
   RobotLimits limits() const noexcept override { return limits_; }

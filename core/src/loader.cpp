@@ -329,13 +329,21 @@ sdk::Owned<sdk::Plugin> PluginLoader::create(const sdk::PluginInfo& info, const 
   const Entry* e = entry_of(info);
   if (!e) throw LoadError(std::string("plugin '") + text_or_empty(info.name) +
                           "' was not opened by this loader");
-  sdk::validate(ctx.params, info.params, info.param_count);  // ConfigError propagates, located
+  // ConfigError propagates, located. The plugin reads its params with the schema attached.
+  sdk::Params checked = sdk::validate(ctx.params, info.params, info.param_count);
+  const bool attached = info.param_count == 0 || ctx.params.spec(info.params[0].key) == &info.params[0];
+  if (!attached) attached_params_.push_back(std::make_unique<sdk::Params>(std::move(checked)));
+  const sdk::CreateContext with_schema{ctx.instance_name, attached ? ctx.params : *attached_params_.back(),
+                                       ctx.log,           ctx.events,
+                                       ctx.services,      ctx.channels,
+                                       ctx.factory,       ctx.cycle,
+                                       ctx.seed};
 
   const std::string prefix = e->file.string() + ": plugin '" + info.name + "' failed to create: ";
   char error[2048] = {0};
   sdk::Plugin* object = nullptr;
   try {
-    object = info.create(ctx, error, sizeof error);
+    object = info.create(with_schema, error, sizeof error);
   } catch (const std::exception& ex) {  // a hand-written factory that lets an exception out
     throw LoadError(prefix + ex.what());
   } catch (...) {

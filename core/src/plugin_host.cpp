@@ -24,7 +24,7 @@ sdk::Owned<sdk::Plugin> PluginHost::create(sdk::PluginKind kind, std::string_vie
   } catch (const LoadError& e) {
     throw sdk::ConfigError(params.file(), params.line(), params.column(), params.path(), e.what());
   }
-  kept_params_.push_back(params);
+  kept_params_.push_back(params.with_schema(info->params, info->param_count));  // its defaults apply
   kept_names_.emplace_back(instance_name);
   const sdk::CreateContext ctx{kept_names_.back(), kept_params_.back(), *log_,    events_,
                                services_,          channels_,           *this,    cycle_,

@@ -19,6 +19,8 @@ struct ParamsNode {
   std::string path;
   int line = 0;    // 1-based; 0 unknown
   int column = 0;  // 1-based; 0 unknown
+  const ParamSpec* specs = nullptr;  // the schema attached by with_schema(), if any
+  std::size_t spec_count = 0;
 };
 }  // namespace detail
 
@@ -104,7 +106,7 @@ ConfigError::ConfigError(std::string file, int line, int column, std::string key
       column_(column) {}
 
 Params::Params() : Params(std::make_shared<detail::ParamsNode>(
-                              detail::ParamsNode{YAML::Node(YAML::NodeType::Map), "", "", 0, 0})) {}
+                              detail::ParamsNode{YAML::Node(YAML::NodeType::Map), "", "", 0, 0, nullptr, 0})) {}
 
 Params::Params(std::shared_ptr<const detail::ParamsNode> n) : node_(std::move(n)) {}
 
@@ -191,13 +193,43 @@ void Params::fail(std::string_view key, const std::string& problem) const {
 }
 
 Params Params::child(std::string_view key) const {
-  if (!node_->node.IsMap()) fail("", std::string("expected a map, got ") + kind_name(node_->node));
-  for (const auto& kv : node_->node) {
-    if (kv.first.Scalar() == key) {
-      return wrap(&kv.second, node_->file, join_path(node_->path, key));
+  if (node_->node.IsMap()) {
+    for (const auto& kv : node_->node) {
+      if (kv.first.Scalar() == key) {
+        return wrap(&kv.second, node_->file, join_path(node_->path, key));
+      }
     }
   }
+  if (const ParamSpec* s = spec(key); s && s->default_value) {
+    // The schema's default, located at the block that omits it.
+    auto n = std::make_shared<detail::ParamsNode>();
+    n->node = YAML::Load(s->default_value);  // checked by validate() / default_problem()
+    n->file = node_->file;
+    n->path = join_path(node_->path, key);
+    n->line = node_->line;
+    n->column = node_->column;
+    return Params(std::move(n));
+  }
+  if (!node_->node.IsMap()) fail("", std::string("expected a map, got ") + kind_name(node_->node));
   fail(key, "missing required key");
+}
+
+Params Params::with_schema(const ParamSpec* specs, std::size_t count) const {
+  auto n = std::make_shared<detail::ParamsNode>(*node_);
+  n->specs = specs;
+  n->spec_count = specs ? count : 0;
+  return Params(std::move(n));
+}
+
+const ParamSpec* Params::spec(std::string_view key) const {
+  for (std::size_t i = 0; i < node_->spec_count; ++i)
+    if (node_->specs[i].key && key == node_->specs[i].key) return &node_->specs[i];
+  return nullptr;
+}
+
+bool Params::is_default(std::string_view key) const {
+  const ParamSpec* s = spec(key);
+  return s && s->default_value && !has(key);
 }
 
 Params Params::child_or_empty(std::string_view key) const {
@@ -252,6 +284,22 @@ double Params::number_in(std::string_view key, double min, double max) const {
   return v;
 }
 
+std::size_t Params::choice(std::string_view key, std::initializer_list<std::string_view> options) const {
+  const std::string v = string(key);
+  std::size_t i = 0;
+  for (auto o : options) {
+    if (o == v) return i;
+    ++i;
+  }
+  std::string list;
+  i = 0;
+  for (auto o : options) {
+    list += (i == 0 ? "" : (i + 1 == options.size() ? " or " : ", ")) + std::string(o);
+    ++i;
+  }
+  child(key).fail("", "expected " + list + ", got '" + v + "'");
+}
+
 std::int64_t Params::integer(std::string_view key) const {
   const Params c = child(key);
   std::int64_t v = 0;
@@ -281,16 +329,32 @@ std::vector<double> Params::numbers(std::string_view key) const {
   return out;
 }
 
+namespace {
+// A fallback in the code for a key whose schema has a default: two defaults, the bug ParamSpec's
+// default_value exists to prevent.
+void refuse_second_default(const Params& p, std::string_view key, const char* accessor) {
+  const ParamSpec* s = p.spec(key);
+  if (s && s->default_value)
+    p.fail(key, std::string("the plugin reads this key with ") + accessor +
+                    "(key, fallback) but its schema gives the default '" + s->default_value +
+                    "': a plugin bug, it should read the key without a fallback");
+}
+}  // namespace
+
 double Params::number_or(std::string_view key, double fallback) const {
+  refuse_second_default(*this, key, "number_or");
   return has(key) ? number(key) : fallback;
 }
 std::int64_t Params::integer_or(std::string_view key, std::int64_t fallback) const {
+  refuse_second_default(*this, key, "integer_or");
   return has(key) ? integer(key) : fallback;
 }
 bool Params::boolean_or(std::string_view key, bool fallback) const {
+  refuse_second_default(*this, key, "boolean_or");
   return has(key) ? boolean(key) : fallback;
 }
 std::string Params::string_or(std::string_view key, std::string fallback) const {
+  refuse_second_default(*this, key, "string_or");
   return has(key) ? string(key) : std::move(fallback);
 }
 
@@ -338,8 +402,75 @@ const char* to_string(ParamType t) noexcept {
   return "unknown";
 }
 
-void validate(const Params& block, const ParamSpec* specs, std::size_t count) {
+namespace {
+
+std::string range_problem(double v, const ParamSpec& s) {
+  std::ostringstream os;
+  os << "value " << v << " out of range [" << s.min << ", " << s.max << "]";
+  return os.str();
+}
+
+// Checks the value of s.key in `block` (present, or the schema's default) against its type and
+// range. Throws ConfigError located at the value.
+void check_value(const Params& block, const ParamSpec& s) {
+  const Params c = block.child(s.key);
+  switch (s.type) {
+    case ParamType::number: {
+      const double v = c.as_number();
+      if (v < s.min || v > s.max) c.fail("", range_problem(v, s));
+      break;
+    }
+    case ParamType::integer: {
+      const auto v = block.integer(s.key);
+      if (static_cast<double>(v) < s.min || static_cast<double>(v) > s.max)
+        c.fail("", range_problem(static_cast<double>(v), s));
+      break;
+    }
+    case ParamType::boolean: block.boolean(s.key); break;
+    case ParamType::string: c.as_string(); break;
+    case ParamType::number_list:
+      for (double v : block.numbers(s.key))
+        if (v < s.min || v > s.max) c.fail("", range_problem(v, s));
+      break;
+    case ParamType::map:
+      if (!c.is_map()) c.fail("", "expected a map");
+      break;
+    case ParamType::list:
+      if (!c.is_list()) c.fail("", "expected a list");
+      break;
+    case ParamType::any: break;
+  }
+}
+
+}  // namespace
+
+std::string default_problem(const ParamSpec& s) {
+  if (!s.default_value) return "";
+  const std::string text = s.default_value;
+  if (s.required) return "a required key has a default ('" + text + "'): drop one of them";
+  YAML::Node value;
+  try {
+    value = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    return "default '" + text + "' is not valid YAML: " + e.msg;
+  }
+  YAML::Node holder(YAML::NodeType::Map);
+  holder[s.key ? s.key : ""] = value;
+  try {
+    check_value(Params::wrap(&holder, "<default>", ""), s);
+  } catch (const ConfigError& e) {
+    return "default '" + text + "': " + e.problem();
+  }
+  return "";
+}
+
+Params validate(const Params& block, const ParamSpec* specs, std::size_t count) {
   if (!block.is_null() && !block.is_map()) block.fail("", "expected a map of parameters");
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::string problem = default_problem(specs[i]);
+    if (!problem.empty())
+      block.fail(specs[i].key, "the plugin's schema is wrong (not this configuration): " + problem);
+  }
   std::vector<std::string_view> allowed;
   allowed.reserve(count);
   for (std::size_t i = 0; i < count; ++i) allowed.emplace_back(specs[i].key);
@@ -355,39 +486,9 @@ void validate(const Params& block, const ParamSpec* specs, std::size_t count) {
       }
       continue;
     }
-    const Params c = block.child(s.key);
-    switch (s.type) {
-      case ParamType::number: block.number_in(s.key, s.min, s.max); break;
-      case ParamType::integer: {
-        const auto v = block.integer(s.key);
-        if (static_cast<double>(v) < s.min || static_cast<double>(v) > s.max) {
-          std::ostringstream os;
-          os << "value " << v << " out of range [" << s.min << ", " << s.max << "]";
-          block.fail(s.key, os.str());
-        }
-        break;
-      }
-      case ParamType::boolean: block.boolean(s.key); break;
-      case ParamType::string: block.string(s.key); break;
-      case ParamType::number_list: {
-        for (double v : block.numbers(s.key)) {
-          if (v < s.min || v > s.max) {
-            std::ostringstream os;
-            os << "value " << v << " out of range [" << s.min << ", " << s.max << "]";
-            block.fail(s.key, os.str());
-          }
-        }
-        break;
-      }
-      case ParamType::map:
-        if (!c.is_map()) c.fail("", "expected a map");
-        break;
-      case ParamType::list:
-        if (!c.is_list()) c.fail("", "expected a list");
-        break;
-      case ParamType::any: break;
-    }
+    check_value(block, s);
   }
+  return block.with_schema(specs, count);
 }
 
 }  // namespace mint::sdk

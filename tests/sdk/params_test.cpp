@@ -90,8 +90,8 @@ TEST(Params, FilePathIsRelativeToTheConfigFile) {
 
 TEST(Validate, SchemaErrors) {
   static constexpr ParamSpec specs[] = {
-      {"noise_mm", ParamType::number, true, "mm", "repeatability (1 sigma)", 0.0, 10.0},
-      {"name", ParamType::string, false, "", "label"},
+      {"noise_mm", ParamType::number, true, "mm", nullptr, "repeatability (1 sigma)", 0.0, 10.0},
+      {"name", ParamType::string, false, "", nullptr, "label"},
   };
   EXPECT_NO_THROW(mint::sdk::validate(Params::parse("noise_mm: 0.2\n", "s.yaml"), specs, 2));
   EXPECT_EQ(error_of([] { mint::sdk::validate(Params::parse("noise_mm: 20\n", "s.yaml"), specs, 2); }),
@@ -100,4 +100,64 @@ TEST(Validate, SchemaErrors) {
             "s.yaml:1:1: noise_mm: missing required key (number, mm): repeatability (1 sigma)");
   EXPECT_EQ(error_of([] { mint::sdk::validate(Params::parse("noise_mm: 1\nnoize: 2\n", "s.yaml"), specs, 2); }),
             "s.yaml:2:1: noize: unknown key (allowed here: noise_mm, name)");
+}
+
+namespace {
+constexpr ParamSpec kWithDefaults[] = {
+    {"delay_cycles", ParamType::integer, false, "cycles", "2", "transport delay", 0, 100},
+    {"gain", ParamType::number, false, "", "0.5", "gain", 0.0, 1.0},
+    {"mode", ParamType::string, false, "", "host", "host | internal"},
+    {"enabled", ParamType::boolean, false, "", "true", "on or off"},
+    {"band_deg", ParamType::number_list, false, "deg", "[0, 0.5]", "zone", 0.0, 10.0},
+    {"limit_mm", ParamType::number, false, "mm", nullptr, "optional; absent = no limit", 0.0, 1e3},
+};
+}  // namespace
+
+TEST(Defaults, AnOmittedKeyReadsAsItsSchemaDefault) {
+  const Params p = mint::sdk::validate(Params::parse("gain: 0.25\n", "d.yaml"), kWithDefaults, std::size(kWithDefaults));
+  EXPECT_EQ(p.integer("delay_cycles"), 2);
+  EXPECT_DOUBLE_EQ(p.number("gain"), 0.25);  // the configured value wins
+  EXPECT_EQ(p.string("mode"), "host");
+  EXPECT_TRUE(p.boolean("enabled"));
+  EXPECT_EQ((p.numbers<2>("band_deg")), (std::array<double, 2>{0.0, 0.5}));
+  EXPECT_FALSE(p.has("delay_cycles"));  // has() is what the file holds
+  EXPECT_TRUE(p.is_default("delay_cycles"));
+  EXPECT_FALSE(p.is_default("gain"));
+  EXPECT_FALSE(p.is_default("limit_mm"));
+  EXPECT_EQ(p.keys(), (std::vector<std::string>{"gain"}));
+  // No default: still missing, and *_or serves such keys.
+  EXPECT_EQ(error_of([&] { p.number("limit_mm"); }), "d.yaml:1:1: limit_mm: missing required key");
+  EXPECT_DOUBLE_EQ(p.number_or("limit_mm", 7.0), 7.0);
+  // A fallback for a key that has a schema default is the plugin's bug (two defaults).
+  EXPECT_NE(error_of([&] { p.integer_or("delay_cycles", 3); }).find("its schema gives the default '2'"),
+            std::string::npos);
+  // Without the schema (a Params of its own) nothing is filled in.
+  EXPECT_THROW(Params::parse("{}").integer("delay_cycles"), ConfigError);
+  EXPECT_EQ(Params::parse("{}").with_schema(kWithDefaults).integer("delay_cycles"), 2);
+}
+
+TEST(Defaults, AnInvalidDefaultIsRefusedWithItsPlace) {
+  static constexpr ParamSpec bad_range[] = {
+      {"delay_cycles", ParamType::integer, false, "cycles", "200", "transport delay", 0, 100}};
+  static constexpr ParamSpec bad_type[] = {{"gain", ParamType::number, false, "", "high", "gain", 0.0, 1.0}};
+  static constexpr ParamSpec required_with_default[] = {{"gain", ParamType::number, true, "", "1", "gain"}};
+  EXPECT_EQ(mint::sdk::default_problem(bad_range[0]), "default '200': value 200 out of range [0, 100]");
+  EXPECT_EQ(mint::sdk::default_problem(bad_type[0]), "default 'high': expected a finite number, got 'high'");
+  EXPECT_EQ(mint::sdk::default_problem(required_with_default[0]),
+            "a required key has a default ('1'): drop one of them");
+  EXPECT_EQ(mint::sdk::default_problem(kWithDefaults[0]), "");
+  // validate() refuses the plugin whatever the configuration says, located at its block.
+  EXPECT_EQ(error_of([] {
+              mint::sdk::validate(Params::parse("x: 1\n", "d.yaml").child_or_empty("params"), bad_range, 1);
+            }),
+            "d.yaml:1:1: params.delay_cycles: the plugin's schema is wrong (not this configuration): "
+            "default '200': value 200 out of range [0, 100]");
+}
+
+TEST(Params, ChoiceGivesTheIndexOrALocatedError) {
+  const Params p = Params::parse("prediction: internal\nmodel: fast\n", "c.yaml");
+  EXPECT_EQ(p.choice("prediction", {"host", "internal"}), 1u);
+  EXPECT_EQ(error_of([&] { p.choice("model", {"constant_velocity", "constant_position", "none"}); }),
+            "c.yaml:2:8: model: expected constant_velocity, constant_position or none, got 'fast'");
+  EXPECT_EQ(Params::parse("{}").with_schema(kWithDefaults).choice("mode", {"host", "internal"}), 0u);
 }

@@ -48,8 +48,7 @@ struct PluginHost : sdk::PluginFactory {
     const sdk::PluginInfo* info = lib->get<InfoFn>("mint_plugin_info")();
     if (info->kind != kind)
       throw std::runtime_error(file.string() + ": is a " + sdk::to_string(info->kind) + " plugin");
-    sdk::validate(params, info->params, info->param_count);
-    kept_params.push_back(std::make_unique<sdk::Params>(params));
+    kept_params.push_back(std::make_unique<sdk::Params>(sdk::validate(params, info->params, info->param_count)));
     sdk::CreateContext ctx{instance,  *kept_params.back(), *logger, events, services,
                            channels,  *this,               cycle,   cycle.seed};
     char error[1024] = {0};

@@ -19,41 +19,33 @@ namespace pm = mint::plane_math;
 // Longest transport delay the internal prediction can hold (cycles).
 constexpr int kMaxDelayCycles = 32;
 
-bool parse_internal_prediction(const sdk::Params& p) {
-  const std::string v = p.string_or("prediction", "host");
-  if (v == "host") return false;
-  if (v == "internal") return true;
-  p.fail("prediction", "expected host or internal, got '" + v + "'");
-}
-
 class Deadbeat final : public sdk::Compensator {
  public:
   static constexpr sdk::ParamSpec kParams[] = {
-      {"max_step_deg", sdk::ParamType::number, true, "deg",
+      {"max_step_deg", sdk::ParamType::number, true, "deg", nullptr,
        "largest rotation commanded in one cycle (norm of the increment); the robot's own limit "
        "applies too when smaller",
        0.0, 180.0},
-      {"gain", sdk::ParamType::number, false, "1 (per cycle)",
-       "fraction of the remaining predicted error commanded each cycle, in (0, 1]; default 1 "
-       "(deadbeat)",
+      {"gain", sdk::ParamType::number, false, "1 (per cycle)", "1",
+       "fraction of the remaining predicted error commanded each cycle, in (0, 1]; 1 = deadbeat",
        0.0, 1.0},
-      {"max_accel_deg_per_s2", sdk::ParamType::number, false, "deg/s^2",
+      {"max_accel_deg_per_s2", sdk::ParamType::number, false, "deg/s^2", "0",
        "largest change of the rotation rate; the increment ramps up and brakes so as to stop on "
-       "the target; default 0 (no limit)",
+       "the target; 0 = no limit",
        0.0, 1e9},
-      {"prediction", sdk::ParamType::string, false, "",
-       "host (default): use error_rad, the host's prediction over the increments in flight; "
+      {"prediction", sdk::ParamType::string, false, "", "host",
+       "host: use error_rad, the host's prediction over the increments in flight; "
        "internal: measured_error_rad minus this compensator's own last delay_cycles increments "
        "(a Smith predictor, independent of how the host counts in-flight increments)"},
-      {"deadband_deg", sdk::ParamType::number_list, false, "deg",
-       "[x, y] tolerance zone on the measured error per axis; default [0, 0]"},
+      {"deadband_deg", sdk::ParamType::number_list, false, "deg", "[0, 0]",
+       "[x, y] tolerance zone on the measured error per axis"},
   };
 
   explicit Deadbeat(const sdk::CreateContext& ctx)
       : max_step_rad_(pm::read_max_step_rad(ctx.params)),
-        gain_(ctx.params.number_or("gain", 1.0)),
-        max_accel_rad_per_s2_(sdk::deg2rad(ctx.params.number_or("max_accel_deg_per_s2", 0.0))),
-        internal_prediction_(parse_internal_prediction(ctx.params)),
+        gain_(ctx.params.number("gain")),
+        max_accel_rad_per_s2_(sdk::deg2rad(ctx.params.number("max_accel_deg_per_s2"))),
+        internal_prediction_(ctx.params.choice("prediction", {"host", "internal"}) == 1),
         deadband_rad_(pm::read_deadband_rad(ctx.params)) {
     if (!(gain_ > 0.0)) ctx.params.fail("gain", "must be greater than 0");
   }

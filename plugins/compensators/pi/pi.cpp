@@ -13,18 +13,18 @@ namespace pm = mint::plane_math;
 class Pi final : public sdk::Compensator {
  public:
   static constexpr sdk::ParamSpec kParams[] = {
-      {"max_step_deg", sdk::ParamType::number, true, "deg",
+      {"max_step_deg", sdk::ParamType::number, true, "deg", nullptr,
        "largest rotation commanded in one cycle (norm of the increment); the robot's own limit "
        "applies too when smaller",
        0.0, 180.0},
-      {"kp", sdk::ParamType::number, true, "1 (per cycle)",
+      {"kp", sdk::ParamType::number, true, "1 (per cycle)", nullptr,
        "fraction of the predicted error commanded each cycle; stable in (0, 2), 1 = deadbeat", 0.0,
        2.0},
-      {"ki", sdk::ParamType::number, true, "1/s",
+      {"ki", sdk::ParamType::number, true, "1/s", nullptr,
        "integral gain: increment += ki * integral of the predicted error over time (rad*s)", 0.0,
        1e6},
-      {"deadband_deg", sdk::ParamType::number_list, false, "deg",
-       "[x, y] tolerance zone on the measured error per axis; default [0, 0]"},
+      {"deadband_deg", sdk::ParamType::number_list, false, "deg", "[0, 0]",
+       "[x, y] tolerance zone on the measured error per axis"},
   };
 
   explicit Pi(const sdk::CreateContext& ctx)

@@ -10,32 +10,25 @@ namespace {
 using namespace mint;
 namespace pm = mint::plane_math;
 
-bool parse_deadband_on_measured(const sdk::Params& p) {
-  const std::string v = p.string_or("deadband_on", "measured");
-  if (v == "measured") return true;
-  if (v == "predicted") return false;
-  p.fail("deadband_on", "expected measured or predicted, got '" + v + "'");
-}
-
 class UnitySaturation final : public sdk::Compensator {
  public:
   static constexpr sdk::ParamSpec kParams[] = {
-      {"max_step_deg", sdk::ParamType::number, true, "deg",
+      {"max_step_deg", sdk::ParamType::number, true, "deg", nullptr,
        "largest rotation commanded in one cycle (norm of the increment); the robot's own limit "
        "applies too when smaller",
        0.0, 180.0},
-      {"deadband_deg", sdk::ParamType::number_list, false, "deg",
+      {"deadband_deg", sdk::ParamType::number_list, false, "deg", "[0, 0]",
        "[x, y] tolerance zone per axis: no correction about an axis while its error is inside "
-       "(paper: [0.5, 1.5]); default [0, 0]"},
-      {"deadband_on", sdk::ParamType::string, false, "",
-       "which error the zone tests: measured (default; the measured deviation, as in the paper) or "
+       "(paper: [0.5, 1.5])"},
+      {"deadband_on", sdk::ParamType::string, false, "", "measured",
+       "which error the zone tests: measured (the measured deviation, as in the paper) or "
        "predicted (after in-flight increments)"},
   };
 
   explicit UnitySaturation(const sdk::CreateContext& ctx)
       : max_step_rad_(pm::read_max_step_rad(ctx.params)),
         deadband_rad_(pm::read_deadband_rad(ctx.params)),
-        deadband_on_measured_(parse_deadband_on_measured(ctx.params)) {}
+        deadband_on_measured_(ctx.params.choice("deadband_on", {"measured", "predicted"}) == 0) {}
 
  protected:
   sdk::Result on_compensate(const sdk::CompensatorInput& in, sdk::Vec3& increment) override {

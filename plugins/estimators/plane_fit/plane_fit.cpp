@@ -19,17 +19,17 @@ namespace pm = mint::plane_math;
 class PlaneFit final : public sdk::Estimator {
  public:
   static constexpr sdk::ParamSpec kParams[] = {
-      {"min_spread_ratio", sdk::ParamType::number, false, "",
+      {"min_spread_ratio", sdk::ParamType::number, false, "", "0.005",
        "smallest sqrt(middle/largest eigenvalue) of the spots' covariance accepted; below it the "
-       "spots are collinear; default 0.005",
+       "spots are collinear",
        0.0, 1.0},
-      {"max_incidence_deg", sdk::ParamType::number, false, "deg",
-       "largest angle between a beam and the plane normal accepted; default 80", 0.0, 89.9},
+      {"max_incidence_deg", sdk::ParamType::number, false, "deg", "80",
+       "largest angle between a beam and the plane normal accepted", 0.0, 89.9},
   };
 
   explicit PlaneFit(const sdk::CreateContext& ctx)
-      : min_spread_ratio_(ctx.params.number_or("min_spread_ratio", 0.005)),
-        min_cos_incidence_(std::cos(sdk::deg2rad(ctx.params.number_or("max_incidence_deg", 80.0)))) {}
+      : min_spread_ratio_(ctx.params.number("min_spread_ratio")),
+        min_cos_incidence_(std::cos(sdk::deg2rad(ctx.params.number("max_incidence_deg")))) {}
 
  protected:
   sdk::Result on_set_geometry(std::span<const sdk::Beam> beams, std::string* why) override {

@@ -23,20 +23,20 @@ constexpr double kMinLeverMm = 1.0;
 class Tangent final : public sdk::Estimator {
  public:
   static constexpr sdk::ParamSpec kParams[] = {
-      {"parallel_tolerance_deg", sdk::ParamType::number, false, "deg",
-       "largest angle between a beam and S's +z for the layout to count as orthogonal; default 0.05",
+      {"parallel_tolerance_deg", sdk::ParamType::number, false, "deg", "0.05",
+       "largest angle between a beam and S's +z for the layout to count as orthogonal",
        0.0, 10.0},
-      {"layout_tolerance_mm", sdk::ParamType::number, false, "mm",
-       "largest sideways offset (S2 off S's x axis, S3 off S's y axis) accepted; default 0.05",
+      {"layout_tolerance_mm", sdk::ParamType::number, false, "mm", "0.05",
+       "largest sideways offset (S2 off S's x axis, S3 off S's y axis) accepted",
        0.0, 100.0},
-      {"max_incidence_deg", sdk::ParamType::number, false, "deg",
-       "largest angle between a beam and the plane normal accepted; default 80", 0.0, 89.9},
+      {"max_incidence_deg", sdk::ParamType::number, false, "deg", "80",
+       "largest angle between a beam and the plane normal accepted", 0.0, 89.9},
   };
 
   explicit Tangent(const sdk::CreateContext& ctx)
-      : parallel_tolerance_rad_(sdk::deg2rad(ctx.params.number_or("parallel_tolerance_deg", 0.05))),
-        layout_tolerance_mm_(ctx.params.number_or("layout_tolerance_mm", 0.05)),
-        min_cos_incidence_(std::cos(sdk::deg2rad(ctx.params.number_or("max_incidence_deg", 80.0)))) {}
+      : parallel_tolerance_rad_(sdk::deg2rad(ctx.params.number("parallel_tolerance_deg"))),
+        layout_tolerance_mm_(ctx.params.number("layout_tolerance_mm")),
+        min_cos_incidence_(std::cos(sdk::deg2rad(ctx.params.number("max_incidence_deg")))) {}
 
  protected:
   sdk::Result on_set_geometry(std::span<const sdk::Beam> beams, std::string* why) override {

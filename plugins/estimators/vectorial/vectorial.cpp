@@ -17,17 +17,16 @@ namespace pm = mint::plane_math;
 class Vectorial final : public sdk::Estimator {
  public:
   static constexpr sdk::ParamSpec kParams[] = {
-      {"max_condition", sdk::ParamType::number, false, "",
-       "largest spot-triangle condition figure accepted (1 = equilateral, 1.155 = square module); "
-       "default 100",
+      {"max_condition", sdk::ParamType::number, false, "", "100",
+       "largest spot-triangle condition figure accepted (1 = equilateral, 1.155 = square module)",
        1.0, 1e12},
-      {"max_incidence_deg", sdk::ParamType::number, false, "deg",
-       "largest angle between a beam and the plane normal accepted; default 80", 0.0, 89.9},
+      {"max_incidence_deg", sdk::ParamType::number, false, "deg", "80",
+       "largest angle between a beam and the plane normal accepted", 0.0, 89.9},
   };
 
   explicit Vectorial(const sdk::CreateContext& ctx)
-      : max_condition_(ctx.params.number_or("max_condition", 100.0)),
-        min_cos_incidence_(std::cos(sdk::deg2rad(ctx.params.number_or("max_incidence_deg", 80.0)))) {}
+      : max_condition_(ctx.params.number("max_condition")),
+        min_cos_incidence_(std::cos(sdk::deg2rad(ctx.params.number("max_incidence_deg")))) {}
 
  protected:
   sdk::Result on_set_geometry(std::span<const sdk::Beam> beams, std::string* why) override {

@@ -15,10 +15,8 @@ using kalman::ChannelKalman;
 using kalman::Model;
 
 Model parse_model(const sdk::Params& p) {
-  const std::string m = p.string_or("model", "constant_velocity");
-  if (m == "constant_velocity") return Model::constant_velocity;
-  if (m == "constant_position") return Model::constant_position;
-  p.fail("model", "expected constant_velocity or constant_position, got '" + m + "'");
+  return p.choice("model", {"constant_velocity", "constant_position"}) == 0 ? Model::constant_velocity
+                                                                            : Model::constant_position;
 }
 
 double parse_sigma(const sdk::Params& p, Model model) {
@@ -26,29 +24,29 @@ double parse_sigma(const sdk::Params& p, Model model) {
   const char* other = model == Model::constant_velocity ? "process_noise_mm_per_s" : "process_noise_mm_per_s2";
   if (p.has(other))
     p.fail(other, std::string("does not apply to this model; use ") + mine);
-  return p.number_or(mine, model == Model::constant_velocity ? 100.0 : 10.0);
+  return p.number(mine);
 }
 
 class Kalman final : public sdk::Filter {
  public:
   static constexpr sdk::ParamSpec kParams[] = {
-      {"model", sdk::ParamType::string, false, "",
-       "constant_velocity (default; follows ramps without lag, ~18 % overshoot on a step) or "
+      {"model", sdk::ParamType::string, false, "", "constant_velocity",
+       "constant_velocity (follows ramps without lag, ~18 % overshoot on a step) or "
        "constant_position (no overshoot, lags ramps)"},
-      {"process_noise_mm_per_s2", sdk::ParamType::number, false, "mm/s^2",
-       "constant_velocity: std of the distance's acceleration; default 100", 1e-6, 1e9},
-      {"process_noise_mm_per_s", sdk::ParamType::number, false, "mm/s",
-       "constant_position: std of the distance's rate; default 10", 1e-6, 1e9},
-      {"measurement_variance_mm2", sdk::ParamType::number, false, "mm^2",
-       "overrides each sample's variance_mm2 (default: use the sample's)", 1e-18, 1e9},
-      {"initial_rate_sigma_mm_per_s", sdk::ParamType::number, false, "mm/s",
-       "constant_velocity: std of the rate when a channel starts; default 100", 0.0, 1e9},
-      {"max_coast_cycles", sdk::ParamType::integer, false, "cycles",
-       "invalid samples in a row for which the prediction is output as valid; default 0 (never)",
+      {"process_noise_mm_per_s2", sdk::ParamType::number, false, "mm/s^2", "100",
+       "constant_velocity: std of the distance's acceleration", 1e-6, 1e9},
+      {"process_noise_mm_per_s", sdk::ParamType::number, false, "mm/s", "10",
+       "constant_position: std of the distance's rate", 1e-6, 1e9},
+      {"measurement_variance_mm2", sdk::ParamType::number, false, "mm^2", nullptr,
+       "overrides each sample's variance_mm2 (absent: use the sample's)", 1e-18, 1e9},
+      {"initial_rate_sigma_mm_per_s", sdk::ParamType::number, false, "mm/s", "100",
+       "constant_velocity: std of the rate when a channel starts", 0.0, 1e9},
+      {"max_coast_cycles", sdk::ParamType::integer, false, "cycles", "0",
+       "invalid samples in a row for which the prediction is output as valid; 0 = never",
        0, 1000},
-      {"reset_after_invalid_cycles", sdk::ParamType::integer, false, "cycles",
+      {"reset_after_invalid_cycles", sdk::ParamType::integer, false, "cycles", "10",
        "invalid samples in a row after which a channel restarts from its next valid sample; "
-       "default 10; must be >= max_coast_cycles",
+       "must be >= max_coast_cycles",
        1, 100000},
   };
 
@@ -58,9 +56,9 @@ class Kalman final : public sdk::Filter {
         model_(parse_model(ctx.params)),
         sigma_(parse_sigma(ctx.params, model_)),
         fixed_variance_mm2_(ctx.params.number_or("measurement_variance_mm2", 0.0)),
-        initial_rate_sigma_(ctx.params.number_or("initial_rate_sigma_mm_per_s", 100.0)),
-        max_coast_(static_cast<int>(ctx.params.integer_or("max_coast_cycles", 0))),
-        reset_after_(static_cast<int>(ctx.params.integer_or("reset_after_invalid_cycles", 10))) {
+        initial_rate_sigma_(ctx.params.number("initial_rate_sigma_mm_per_s")),
+        max_coast_(static_cast<int>(ctx.params.integer("max_coast_cycles"))),
+        reset_after_(static_cast<int>(ctx.params.integer("reset_after_invalid_cycles"))) {
     if (reset_after_ < max_coast_)
       ctx.params.fail("reset_after_invalid_cycles", "must be at least max_coast_cycles (" +
                                                         std::to_string(max_coast_) + ")");

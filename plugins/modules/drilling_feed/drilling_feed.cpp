@@ -50,16 +50,16 @@ sdk::Pose read_mount(const sdk::Params& m) {
 class DrillingFeed final : public sdk::Module {
  public:
   static constexpr ParamSpec kParams[] = {
-      {"mount", ParamType::map, true, "", "F_H_T: the tool frame in the flange frame {xyz_mm, abc_deg}; the feed is along its +z"},
-      {"perpendicularity", ParamType::string, true, "", "instance name of the perpendicularity module; reads <name>.square"},
-      {"square_cycles", ParamType::integer, true, "cycles", "square this many cycles in a row before the feed starts", 1, 1e6},
-      {"depth_mm", ParamType::number, true, "mm", "feed travel along the tool axis from where the feed starts", 0.01, 200.0},
-      {"feed_speed_mm_s", ParamType::number, true, "mm/s", "feed speed going in", 0.001, 200.0},
-      {"accel_mm_s2", ParamType::number, true, "mm/s^2", "ramp: acceleration and braking of the feed", 0.01, 1e4},
-      {"retract_speed_mm_s", ParamType::number, false, "mm/s", "speed coming out (default: feed_speed_mm_s)", 0.001, 200.0},
-      {"dwell_s", ParamType::number, false, "s", "time at depth before retracting (default 0)", 0.0, 600.0},
-      {"on_square_lost", ParamType::string, false, "", "retract (default) | hold: what to do if square is lost going in"},
-      {"stop_when_done", ParamType::boolean, false, "", "ask the robot to end the motion once retracted (default false)"},
+      {"mount", ParamType::map, true, "", nullptr, "F_H_T: the tool frame in the flange frame {xyz_mm, abc_deg}; the feed is along its +z"},
+      {"perpendicularity", ParamType::string, true, "", nullptr, "instance name of the perpendicularity module; reads <name>.square"},
+      {"square_cycles", ParamType::integer, true, "cycles", nullptr, "square this many cycles in a row before the feed starts", 1, 1e6},
+      {"depth_mm", ParamType::number, true, "mm", nullptr, "feed travel along the tool axis from where the feed starts", 0.01, 200.0},
+      {"feed_speed_mm_s", ParamType::number, true, "mm/s", nullptr, "feed speed going in", 0.001, 200.0},
+      {"accel_mm_s2", ParamType::number, true, "mm/s^2", nullptr, "ramp: acceleration and braking of the feed", 0.01, 1e4},
+      {"retract_speed_mm_s", ParamType::number, false, "mm/s", nullptr, "speed coming out (absent: feed_speed_mm_s)", 0.001, 200.0},
+      {"dwell_s", ParamType::number, false, "s", "0", "time at depth before retracting", 0.0, 600.0},
+      {"on_square_lost", ParamType::string, false, "", "retract", "retract | hold: what to do if square is lost going in"},
+      {"stop_when_done", ParamType::boolean, false, "", "false", "ask the robot to end the motion once retracted"},
   };
 
   explicit DrillingFeed(const sdk::CreateContext& ctx) : channels_(ctx.channels) {
@@ -75,12 +75,9 @@ class DrillingFeed final : public sdk::Module {
     depth_mm_ = p.number("depth_mm");
     feed_ = {p.number("feed_speed_mm_s"), p.number("accel_mm_s2")};
     retract_ = {p.number_or("retract_speed_mm_s", feed_.speed_mm_s), feed_.accel_mm_s2};
-    dwell_s_ = p.number_or("dwell_s", 0.0);
-    const std::string lost = p.string_or("on_square_lost", "retract");
-    if (lost == "retract") policy_ = LostPolicy::retract;
-    else if (lost == "hold") policy_ = LostPolicy::hold;
-    else p.fail("on_square_lost", "expected retract or hold, got '" + lost + "'");
-    stop_when_done_ = p.boolean_or("stop_when_done", false);
+    dwell_s_ = p.number("dwell_s");
+    policy_ = p.choice("on_square_lost", {"retract", "hold"}) == 0 ? LostPolicy::retract : LostPolicy::hold;
+    stop_when_done_ = p.boolean("stop_when_done");
 
     const std::string prefix(ctx.instance_name);
     ch_phase_ = ctx.channels.add(prefix + ".phase");

@@ -64,21 +64,21 @@ struct EstimateChannels {
 class Perpendicularity final : public sdk::Module {
  public:
   static constexpr ParamSpec kParams[] = {
-      {"mount", ParamType::map, true, "", "F_H_S: the module frame in the flange frame {xyz_mm, abc_deg}"},
-      {"sensors", ParamType::list, true, "", "3..8 sensors {name, plugin, pose: {xyz_mm, abc_deg}, params}; S1 first"},
-      {"filter", ParamType::map, false, "", "distance filter {plugin, params}; none when absent"},
-      {"estimator", ParamType::map, true, "", "primary plane estimator {plugin, params}"},
-      {"shadow_estimators", ParamType::list, false, "", "estimators run on the same distances, recorded only"},
-      {"compensator", ParamType::map, true, "", "compensator G_C {plugin, params}"},
-      {"inflight", ParamType::string, false, "", "in-flight increments Eq. 8 compensates: all (default) | last | none"},
-      {"pivot", ParamType::string, false, "", "turn about: spot (A, default) | flange (flange origin)"},
-      {"square_tolerance_deg", ParamType::number_list, true, "deg",
+      {"mount", ParamType::map, true, "", nullptr, "F_H_S: the module frame in the flange frame {xyz_mm, abc_deg}"},
+      {"sensors", ParamType::list, true, "", nullptr, "3..8 sensors {name, plugin, pose: {xyz_mm, abc_deg}, params}; S1 first"},
+      {"filter", ParamType::map, false, "", nullptr, "distance filter {plugin, params}; none when absent"},
+      {"estimator", ParamType::map, true, "", nullptr, "primary plane estimator {plugin, params}"},
+      {"shadow_estimators", ParamType::list, false, "", nullptr, "estimators run on the same distances, recorded only"},
+      {"compensator", ParamType::map, true, "", nullptr, "compensator G_C {plugin, params}"},
+      {"inflight", ParamType::string, false, "", "all", "in-flight increments Eq. 8 compensates: all | last | none"},
+      {"pivot", ParamType::string, false, "", "spot", "turn about: spot (A) | flange (flange origin)"},
+      {"square_tolerance_deg", ParamType::number_list, true, "deg", nullptr,
        "[rx, ry]: |theta| within these for square_cycles cycles = square", 0.0, 45.0},
-      {"square_cycles", ParamType::integer, false, "cycles", "cycles within tolerance before `square` (10)", 1, 1e6},
-      {"measurement_delay_ms", ParamType::number, false, "ms",
+      {"square_cycles", ParamType::integer, false, "cycles", "10", "cycles within tolerance before `square`", 1, 1e6},
+      {"measurement_delay_ms", ParamType::number, false, "ms", nullptr,
        "how old the distances are when they arrive (Eq. 7 pairs them with FIST of that time); "
        "default: the slowest sensor's declared response time", 0, 1000},
-      {"fault_detection", ParamType::map, false, "",
+      {"fault_detection", ParamType::map, false, "", nullptr,
        "sensor-fault detection {stuck_cycles (0 = off), max_rate_mm_s (0 = off), max_age_ms, recover_cycles}; "
        "see docs/safety.md"},
   };
@@ -131,17 +131,12 @@ class Perpendicularity final : public sdk::Module {
       compensator_ = ctx.factory.create<sdk::Compensator>(c.plugin, c.instance, c.params);
     }
 
-    const std::string inflight = p.string_or("inflight", "all");
-    if (inflight == "all") inflight_ = InflightPolicy::all;
-    else if (inflight == "last") inflight_ = InflightPolicy::last;
-    else if (inflight == "none") inflight_ = InflightPolicy::none;
-    else p.fail("inflight", "expected all, last or none, got '" + inflight + "'");
-    const std::string pivot = p.string_or("pivot", "spot");
-    if (pivot != "spot" && pivot != "flange") p.fail("pivot", "expected spot or flange, got '" + pivot + "'");
-    pivot_about_spot_ = pivot == "spot";
+    constexpr InflightPolicy kInflight[] = {InflightPolicy::all, InflightPolicy::last, InflightPolicy::none};
+    inflight_ = kInflight[p.choice("inflight", {"all", "last", "none"})];
+    pivot_about_spot_ = p.choice("pivot", {"spot", "flange"}) == 0;
     const auto tol = p.numbers<2>("square_tolerance_deg");
     square_tol_rad_ = {sdk::deg2rad(tol[0]), sdk::deg2rad(tol[1])};
-    square_cycles_ = p.integer_or("square_cycles", 10);
+    square_cycles_ = p.integer("square_cycles");
 
     world_ = ctx.services.find<sdk::SimWorld>();
 

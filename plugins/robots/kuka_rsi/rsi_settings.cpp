@@ -12,14 +12,14 @@ RsiSettings read_settings(const sdk::Params& p) {
   if (!listen) p.fail("listen", error);
   s.listen = *listen;
 
-  const std::string type = p.string_or("sen_type", "ImFree");
+  const std::string type = p.string("sen_type");
   if (type.empty() || !s.sen_type.assign(type))
     p.fail("sen_type", "expected 1 to " + std::to_string(rsi::kMaxTypeChars) + " characters");
   for (char c : type)
     if (!((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-'))
       p.fail("sen_type", "'" + type + "': use letters, digits, '_' or '-' (it must match SENTYPE)");
 
-  const std::string controller = p.string_or("controller", "auto");
+  const std::string controller = p.string("controller");
   if (controller != "auto") {
     const auto ip = rsi::parse_address(controller, error);
     if (!ip) p.fail("controller", "expected \"auto\" or an IP address: " + error);
@@ -29,12 +29,12 @@ RsiSettings read_settings(const sdk::Params& p) {
     s.receive_timeout_ns = static_cast<std::int64_t>(p.number_in("receive_timeout_ms", 0.1, 60'000.0) * 1e6);
   s.max_step_rotation_rad = sdk::deg2rad(p.number_in("max_step_rotation_deg", 0.0, 5.0));
   s.max_step_translation_mm = p.number_in("max_step_translation_mm", 0.0, 50.0);
-  s.late_limit = p.integer_or("late_limit", 100);
+  s.late_limit = p.integer("late_limit");
   if (s.late_limit < 1) p.fail("late_limit", "must be at least 1");
-  s.transport_delay_cycles = static_cast<int>(p.integer_or("transport_delay_cycles", 2));
+  s.transport_delay_cycles = static_cast<int>(p.integer("transport_delay_cycles"));
   if (s.transport_delay_cycles < 0 || s.transport_delay_cycles > 100)
     p.fail("transport_delay_cycles", "expected 0 to 100");
-  s.decimals = static_cast<int>(p.integer_or("decimals", 6));
+  s.decimals = static_cast<int>(p.integer("decimals"));
   if (s.decimals < 1 || s.decimals > 9) p.fail("decimals", "expected 1 to 9");
   if (p.has("end_after_silence_ms"))
     s.end_after_silence_ns = static_cast<std::int64_t>(p.number_in("end_after_silence_ms", 1.0, 600'000.0) * 1e6);

@@ -39,23 +39,23 @@ double positive(const sdk::Params& p, std::string_view key) {
 class SimKuka final : public sdk::RobotInterface, public sdk::SimWorld {
  public:
   static constexpr sdk::ParamSpec kParams[] = {
-      {"start_flange", sdk::ParamType::map, true, "",
+      {"start_flange", sdk::ParamType::map, true, "", nullptr,
        "B_H_F at the start: { xyz_mm: [x, y, z], abc_deg: [a, b, c] }"},
-      {"world", sdk::ParamType::map, true, "",
+      {"world", sdk::ParamType::map, true, "", nullptr,
        "{ plane: { xyz_mm, abc_deg }, pattern: <file>, actuation_noise_deg, stop_at_pattern_end }"},
-      {"transport_delay_cycles", sdk::ParamType::integer, false, "cycles",
-       "cycles from send() to the increment's effect in FSOLL (default 2)", 1, 100},
-      {"servo_lag_ms", sdk::ParamType::number, false, "ms",
-       "first-order lag of FIST behind FSOLL; 0 = none (default)", 0, 1e4},
-      {"max_step_rotation_deg", sdk::ParamType::number, true, "deg",
+      {"transport_delay_cycles", sdk::ParamType::integer, false, "cycles", "2",
+       "cycles from send() to the increment's effect in FSOLL", 1, 100},
+      {"servo_lag_ms", sdk::ParamType::number, false, "ms", "0",
+       "first-order lag of FIST behind FSOLL; 0 = none", 0, 1e4},
+      {"max_step_rotation_deg", sdk::ParamType::number, true, "deg", nullptr,
        "per-cycle limit of the increment's rotation angle; beyond it the increment is clipped", 0, 180},
-      {"max_step_translation_mm", sdk::ParamType::number, true, "mm",
+      {"max_step_translation_mm", sdk::ParamType::number, true, "mm", nullptr,
        "per-cycle limit of the increment's translation; beyond it the increment is clipped", 0, 1e4},
-      {"max_total_rotation_deg", sdk::ParamType::number, false, "deg",
+      {"max_total_rotation_deg", sdk::ParamType::number, false, "deg", nullptr,
        "optional: FSOLL may not turn further than this from its pose at activation", 0, 180},
-      {"max_total_translation_mm", sdk::ParamType::number, false, "mm",
+      {"max_total_translation_mm", sdk::ParamType::number, false, "mm", nullptr,
        "optional: FSOLL may not move further than this from its pose at activation", 0, 1e5},
-      {"faults", sdk::ParamType::list, false, "",
+      {"faults", sdk::ParamType::list, false, "", nullptr,
        "injected robot faults [{kind: invalid_state, error or throw, at_s, for_s}] (docs/safety.md)"},
   };
 
@@ -63,8 +63,8 @@ class SimKuka final : public sdk::RobotInterface, public sdk::SimWorld {
       : instance_(ctx.instance_name), channels_(ctx.channels) {
     const sdk::Params& p = ctx.params;
     period_ns_ = ctx.cycle.period_ns > 0 ? ctx.cycle.period_ns : 12'000'000;
-    delay_ = static_cast<int>(p.integer_or("transport_delay_cycles", 2));
-    servo_lag_ms_ = p.number_or("servo_lag_ms", 0.0);
+    delay_ = static_cast<int>(p.integer("transport_delay_cycles"));
+    servo_lag_ms_ = p.number("servo_lag_ms");
     max_step_rot_rad_ = sdk::deg2rad(positive(p, "max_step_rotation_deg"));
     max_step_trans_mm_ = positive(p, "max_step_translation_mm");
     if (p.has("max_total_rotation_deg"))

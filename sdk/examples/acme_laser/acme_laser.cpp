@@ -21,13 +21,13 @@ constexpr double kResponseTimeMs = 1.0;
 class AcmeLaser final : public DistanceSensor {
  public:
   static constexpr ParamSpec kParams[] = {
-      {"source", ParamType::any, true, "", "raw distance: sim | {kind: fixed, distance_mm} | {kind: replay, file, column}"},
-      {"noise_std_mm", ParamType::number, false, "mm", "repeatability, one standard deviation (datasheet: 0.01)", 0.0, 10.0},
+      {"source", ParamType::any, true, "", nullptr, "raw distance: sim | {kind: fixed, distance_mm} | {kind: replay, file, column}"},
+      {"noise_std_mm", ParamType::number, false, "mm", "0.01", "repeatability, one standard deviation (the datasheet's)", 0.0, 10.0},
   };
 
   explicit AcmeLaser(const CreateContext& ctx)
       : source_(make_source(ctx.params.child("source"), ctx)),
-        noise_std_mm_(ctx.params.number_or("noise_std_mm", 0.01)),
+        noise_std_mm_(ctx.params.number("noise_std_mm")),
         state_(ctx.seed | 1u) {}
 
   SensorSpec spec() const noexcept override {

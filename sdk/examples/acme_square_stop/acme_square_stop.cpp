@@ -13,8 +13,8 @@ using namespace mint::sdk;
 class SquareStop final : public Module {
  public:
   static constexpr ParamSpec kParams[] = {
-      {"watch", ParamType::string, true, "", "instance name of the perpendicularity module (reads <watch>.square)"},
-      {"cycles", ParamType::integer, true, "cycles", "square this many cycles in a row, then stop", 1, 1e7},
+      {"watch", ParamType::string, true, "", nullptr, "instance name of the perpendicularity module (reads <watch>.square)"},
+      {"cycles", ParamType::integer, true, "cycles", nullptr, "square this many cycles in a row, then stop", 1, 1e7},
   };
 
   explicit SquareStop(const CreateContext& ctx) : channels_(ctx.channels) {

@@ -11,7 +11,7 @@ using namespace mint::sdk;
 class FixedSensor : public DistanceSensor {
  public:
   static constexpr ParamSpec kParams[] = {
-      {"distance_mm", ParamType::number, true, "mm", "the distance it reports", 0.0, 1000.0},
+      {"distance_mm", ParamType::number, true, "mm", nullptr, "the distance it reports", 0.0, 1000.0},
   };
   explicit FixedSensor(const CreateContext& ctx) : distance_mm_(ctx.params.number("distance_mm")) {}
   SensorSpec spec() const noexcept override { return SensorSpec{0.0, 1000.0, 0.001, 0.0, 0.0, 50.0}; }

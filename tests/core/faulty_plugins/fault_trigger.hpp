@@ -14,17 +14,17 @@
 namespace mint_fault_test {
 
 #define MINT_FAULT_TRIGGER_PARAMS                                                                           \
-  {"mode", mint::sdk::ParamType::string, false, "", "none | throw | error | nan | overrun | stall | degenerate"}, \
-      {"at_call", mint::sdk::ParamType::integer, false, "", "first faulty call (0-based)", 0, 1e9},               \
-      {"for_calls", mint::sdk::ParamType::integer, false, "", "number of faulty calls", 0, 1e9},                  \
-      {"busy_ms", mint::sdk::ParamType::number, false, "ms", "overrun: spin; stall: sleep", 0, 60000}
+  {"mode", mint::sdk::ParamType::string, false, "", "none", "none | throw | error | nan | overrun | stall | degenerate"}, \
+      {"at_call", mint::sdk::ParamType::integer, false, "", "0", "first faulty call (0-based)", 0, 1e9},               \
+      {"for_calls", mint::sdk::ParamType::integer, false, "", "1", "number of faulty calls", 0, 1e9},                  \
+      {"busy_ms", mint::sdk::ParamType::number, false, "ms", "5", "overrun: spin; stall: sleep", 0, 60000}
 
 class FaultTrigger {
  public:
   enum class Mode { none, raise, error, nan, overrun, stall, degenerate };
 
   explicit FaultTrigger(const mint::sdk::Params& p) {
-    const std::string m = p.string_or("mode", "none");
+    const std::string m = p.string("mode");
     if (m == "none") mode_ = Mode::none;
     else if (m == "throw") mode_ = Mode::raise;
     else if (m == "error") mode_ = Mode::error;
@@ -33,9 +33,9 @@ class FaultTrigger {
     else if (m == "stall") mode_ = Mode::stall;
     else if (m == "degenerate") mode_ = Mode::degenerate;
     else p.fail("mode", "unknown mode '" + m + "'");
-    at_ = static_cast<std::uint64_t>(p.integer_or("at_call", 0));
-    for_ = static_cast<std::uint64_t>(p.integer_or("for_calls", 1));
-    busy_ms_ = p.number_or("busy_ms", 5.0);
+    at_ = static_cast<std::uint64_t>(p.integer("at_call"));
+    for_ = static_cast<std::uint64_t>(p.integer("for_calls"));
+    busy_ms_ = p.number("busy_ms");
   }
 
   // The fault of this call, after doing its time-related part (spinning, sleeping). Throws for

@@ -12,10 +12,10 @@ class FaultyEstimator final : public sdk::Estimator {
  public:
   static constexpr sdk::ParamSpec kParams[] = {
       MINT_FAULT_TRIGGER_PARAMS,
-      {"tilt_deg", sdk::ParamType::number, false, "deg", "the reported tilt about x", -10, 10},
+      {"tilt_deg", sdk::ParamType::number, false, "deg", "2", "the reported tilt about x", -10, 10},
   };
   explicit FaultyEstimator(const sdk::CreateContext& ctx)
-      : trigger_(ctx.params), tilt_rad_(sdk::deg2rad(ctx.params.number_or("tilt_deg", 2.0))) {}
+      : trigger_(ctx.params), tilt_rad_(sdk::deg2rad(ctx.params.number("tilt_deg"))) {}
 
  protected:
   sdk::Result on_set_geometry(std::span<const sdk::Beam>, std::string*) override { return sdk::Result::ok; }

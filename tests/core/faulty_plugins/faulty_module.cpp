@@ -11,10 +11,10 @@ class FaultyModule final : public sdk::Module {
  public:
   static constexpr sdk::ParamSpec kParams[] = {
       MINT_FAULT_TRIGGER_PARAMS,
-      {"step_deg", sdk::ParamType::number, false, "deg", "rotation about flange z per tick", 0, 1},
+      {"step_deg", sdk::ParamType::number, false, "deg", "0.01", "rotation about flange z per tick", 0, 1},
   };
   explicit FaultyModule(const sdk::CreateContext& ctx)
-      : trigger_(ctx.params), step_rad_(sdk::deg2rad(ctx.params.number_or("step_deg", 0.01))) {}
+      : trigger_(ctx.params), step_rad_(sdk::deg2rad(ctx.params.number("step_deg"))) {}
 
  protected:
   sdk::DofSet on_claims() const override { return {sdk::Dof::rz}; }

@@ -70,7 +70,8 @@ class PluginLoader {
   const std::filesystem::path& file_of(const sdk::PluginInfo& info) const;
 
   // Validates ctx.params against the plugin's schema (sdk::ConfigError propagates), then calls
-  // the factory. A factory failure throws LoadError
+  // the factory with the params carrying the schema (absent keys read as its defaults; when
+  // ctx.params has no schema attached, the loader keeps the attached copy for the object's life). A factory failure throws LoadError
   //   "<file>: plugin '<name>' failed to create: <its message>".
   // The returned object's deleter holds the library: it stays loaded while the object lives,
   // even after this loader is gone.
@@ -87,6 +88,7 @@ class PluginLoader {
   const Entry* entry_of(const sdk::PluginInfo& info) const;
 
   std::vector<std::filesystem::path> search_path_;
+  std::vector<std::unique_ptr<sdk::Params>> attached_params_;  // see create()
   mutable std::map<std::filesystem::path, Entry> cache_;  // by absolute, normalized path
 };
 

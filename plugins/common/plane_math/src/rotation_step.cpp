@@ -29,7 +29,6 @@ double read_max_step_rad(const sdk::Params& params) {
 }
 
 std::array<double, 2> read_deadband_rad(const sdk::Params& params) {
-  if (!params.has("deadband_deg")) return {0.0, 0.0};
   const auto deg = params.numbers<2>("deadband_deg");
   if (!(deg[0] >= 0.0) || !(deg[1] >= 0.0))
     params.fail("deadband_deg", "both tolerances must be >= 0 degrees");

@@ -8,7 +8,7 @@ namespace mint::sensor_model {
 namespace {
 
 Figures choose_figures(const sdk::Params& p, const DeviceDescription& d, std::string& preset) {
-  preset = p.string_or("preset", "datasheet");
+  preset = p.string("preset");
   Figures f;
   if (preset == "datasheet") {
     f = d.datasheet;

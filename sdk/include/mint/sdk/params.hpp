@@ -10,6 +10,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <initializer_list>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -35,6 +36,25 @@ class ConfigError : public std::runtime_error {
 
 namespace detail { struct ParamsNode; }
 
+// Declared parameters of a plugin (its schema), written as a static table by the plugin.
+enum class ParamType : std::uint8_t { number, integer, boolean, string, number_list, map, list, any };
+
+//   {key, type, required, unit, default_value, help, min, max}
+// `default_value` is the value of an omitted key, written as YAML ("2", "0.5", "true",
+// "ImFree", "[0, 0, 0]"); nullptr: none (the key is required, or its absence means something of
+// its own, e.g. "no limit"). It is checked like a configured value (type, range) and listed by
+// `mint plugins --schema`; help text does not repeat it.
+struct ParamSpec {
+  const char* key;
+  ParamType type;
+  bool required;
+  const char* unit;           // "mm", "deg", "" ...
+  const char* default_value;  // YAML text, or nullptr
+  const char* help;           // one line
+  double min = -1e300;        // for number/integer/number_list
+  double max = 1e300;
+};
+
 class Params {
  public:
   Params();  // an empty map, located nowhere (for plugins created in tests)
@@ -50,7 +70,11 @@ class Params {
   bool has(std::string_view key) const;
   std::vector<std::string> keys() const;  // in file order
 
-  // Required values: throw if missing or of the wrong type.
+  // Required values: throw if missing or of the wrong type. With a schema attached
+  // (with_schema(); the host attaches the plugin's own to CreateContext::params), a key the block
+  // omits reads as its ParamSpec::default_value, so a plugin writes each default once:
+  //   {"servo_lag_ms", ParamType::number, false, "ms", "0", "first-order lag", 0, 1e4}
+  //   servo_lag_ms_ = p.number("servo_lag_ms");   // 0 unless the config says otherwise
   double number(std::string_view key) const;
   std::int64_t integer(std::string_view key) const;
   bool boolean(std::string_view key) const;
@@ -70,8 +94,13 @@ class Params {
   }
   // Required number checked against [min, max].
   double number_in(std::string_view key, double min, double max) const;
+  // A string that must be one of `options`: its index there. Otherwise throws, located at the
+  // value: "expected host or internal, got 'hots'".
+  std::size_t choice(std::string_view key, std::initializer_list<std::string_view> options) const;
 
   // Optional values: the fallback when the key is absent; throw if present with a wrong type.
+  // For keys without a schema default (nested blocks, for instance). Asking for a fallback of a
+  // key whose schema has a default is a mistake in the plugin (two defaults): it throws.
   double number_or(std::string_view key, double fallback) const;
   std::int64_t integer_or(std::string_view key, std::int64_t fallback) const;
   bool boolean_or(std::string_view key, bool fallback) const;
@@ -97,6 +126,20 @@ class Params {
   // Fail with this node's location (key empty) or a child key's location.
   [[noreturn]] void fail(std::string_view key, const std::string& problem) const;
 
+  // This block with a schema attached: absent keys read as the schema's defaults (see number()).
+  // has(), keys(), size() and to_yaml() still describe what the file holds. Children are
+  // blocks of their own, without the schema. The table must outlive the Params (a plugin's
+  // static kParams does).
+  Params with_schema(const ParamSpec* specs, std::size_t count) const;
+  template <std::size_t N>
+  Params with_schema(const ParamSpec (&specs)[N]) const {
+    return with_schema(specs, N);
+  }
+  // The schema entry of `key`, or nullptr (no schema attached, or the key is not in it).
+  const ParamSpec* spec(std::string_view key) const;
+  // The key is absent and the schema gives it a default.
+  bool is_default(std::string_view key) const;
+
   // Keys that exist here but are not in `allowed`: throws ConfigError for the first one.
   void reject_unknown_keys(const std::vector<std::string_view>& allowed) const;
 
@@ -111,23 +154,16 @@ class Params {
   std::shared_ptr<const detail::ParamsNode> node_;
 };
 
-// Declared parameters of a plugin (its schema), written as a static table by the plugin.
-enum class ParamType : std::uint8_t { number, integer, boolean, string, number_list, map, list, any };
-
-struct ParamSpec {
-  const char* key;
-  ParamType type;
-  bool required;
-  const char* unit;     // "mm", "deg", "" ...
-  const char* help;     // one line
-  double min = -1e300;  // for number/integer
-  double max = 1e300;
-};
-
 const char* to_string(ParamType t) noexcept;
 
+// What is wrong with a schema entry's default: "" when it is fine (or there is none), else e.g.
+// "default '200': value 200 out of range [1, 100]". A required key may not have a default.
+std::string default_problem(const ParamSpec& spec);
+
 // Checks a block against a schema: unknown key, missing required key, wrong type, value out of
-// range. Throws ConfigError naming the first problem.
-void validate(const Params& block, const ParamSpec* specs, std::size_t count);
+// range, and every default of the schema (an invalid default is the plugin's mistake; the error
+// says so). Throws ConfigError naming the first problem. Returns the block with the schema
+// attached (with_schema), as hosts hand it to the plugin.
+Params validate(const Params& block, const ParamSpec* specs, std::size_t count);
 
 }  // namespace mint::sdk

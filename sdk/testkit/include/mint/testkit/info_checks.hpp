@@ -37,7 +37,7 @@ inline CheckReport info_checks(const sdk::PluginInfo& info) {
     if (c.ok()) c.note(str(info.name, " ", info.version, ", built against SDK ", info.sdk_version, ", ABI ", info.abi_version));
   }
   {
-    Check c(report, "parameter schema: keys unique and named, each with help, ranges ordered");
+    Check c(report, "parameter schema: keys unique and named, each with help, ranges ordered, defaults valid");
     std::set<std::string> keys;
     if (info.param_count > 0 && !info.params) c.expect(false, str("param_count ", info.param_count, " but no table"));
     for (std::size_t i = 0; info.params && i < info.param_count; ++i) {
@@ -47,6 +47,8 @@ inline CheckReport info_checks(const sdk::PluginInfo& info) {
       c.expect(s.help && *s.help, str("key '", s.key, "' has no help text"));
       c.expect(s.unit != nullptr, str("key '", s.key, "': unit is null (use \"\" for none)"));
       c.expect(s.min <= s.max, str("key '", s.key, "': min ", s.min, " > max ", s.max));
+      const std::string problem = sdk::default_problem(s);
+      c.expect(problem.empty(), str("key '", s.key, "': ", problem));
     }
     if (c.ok()) c.note(str(info.param_count, " parameters declared"));
   }

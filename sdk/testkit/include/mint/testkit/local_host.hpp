@@ -6,7 +6,8 @@
 //   mint::testkit::LocalHost host;
 //   auto s = host.make<mint::sdk::DistanceSensor>(*mint_plugin_info(), "{source: {kind: fixed, distance_mm: 80}}");
 //
-// The parameters are validated against the plugin's schema first, as the mint host does. The
+// The parameters are validated against the plugin's schema first, as the mint host does, and
+// handed over with the schema attached (absent keys read as its defaults). The
 // host cannot create sub-plugins (a module's sensors): create() throws ConfigError.
 #include <mint/sdk/plugin.hpp>
 
@@ -36,9 +37,8 @@ class LocalHost final : public sdk::PluginFactory {
 
   sdk::Owned<sdk::Plugin> create_from(const sdk::PluginInfo& info, const std::string& yaml_params,
                                       const std::string& instance) {
-    params_.push_back(sdk::Params::parse(yaml_params, "<test>"));
     names_.push_back(instance);
-    sdk::validate(params_.back(), info.params, info.param_count);
+    params_.push_back(sdk::validate(sdk::Params::parse(yaml_params, "<test>"), info.params, info.param_count));
     const sdk::CreateContext ctx{names_.back(), params_.back(), *logger, events, services,
                                  channels,      *this,          cycle,   cycle.seed};
     char error[1024] = {0};

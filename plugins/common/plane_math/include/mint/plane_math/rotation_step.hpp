@@ -23,7 +23,8 @@ void apply_deadband_xy(const sdk::Vec3& tested, double deadband_x_rad, double de
 // Reads the required `max_step_deg` (> 0) as radians per cycle.
 double read_max_step_rad(const sdk::Params& params);
 
-// Reads the optional `deadband_deg: [x, y]` (each >= 0; absent = no tolerance zone) as radians.
+// Reads `deadband_deg: [x, y]` (each >= 0; [0, 0] = no tolerance zone) as radians. The key is
+// read without a fallback: its default comes from the compensator's schema (ParamSpec).
 std::array<double, 2> read_deadband_rad(const sdk::Params& params);
 
 // All three components finite.

@@ -33,25 +33,25 @@ struct DeviceDescription {
 
 // The parameters every datasheet sensor takes (the plugin's kParams).
 inline constexpr sdk::ParamSpec kDatasheetSensorParams[] = {
-    {"source", sdk::ParamType::any, true, "",
+    {"source", sdk::ParamType::any, true, "", nullptr,
      "where the reading comes from: sim | {kind: fixed, distance_mm} | "
      "{kind: replay, file, column, index} | {kind: modbus_tcp, host, port, unit_id, register, "
      "register_type, encoding, word_order, raw_range, signal_range_V|_mA|_counts, poll_ms, timeout_ms, "
      "max_age_ms} | {kind: serial, device, baud, stop_bits, protocol, max_age_ms} (docs/sensors.md)"},
-    {"preset", sdk::ParamType::string, false, "",
-     "datasheet (default) | paper (the paper's repeatability after calibration, no linearity error)"},
-    {"range_near_mm", sdk::ParamType::number, false, "mm", "override: near end of the measuring range", 0.0, 1e6},
-    {"range_far_mm", sdk::ParamType::number, false, "mm", "override: far end of the measuring range", 0.0, 1e6},
-    {"resolution_mm", sdk::ParamType::number, false, "mm", "override: the device's output step (0 = continuous)", 0.0, 1e3},
-    {"noise_std_mm", sdk::ParamType::number, false, "mm", "override: repeatability, one standard deviation", 0.0, 1e3},
-    {"linearity_mm", sdk::ParamType::number, false, "mm", "override: amplitude of the linearity error", 0.0, 1e3},
-    {"response_time_ms", sdk::ParamType::number, false, "ms", "override: time constant of the first-order response", 0.0, 1e5},
-    {"output", sdk::ParamType::string, false, "", "voltage (0-10 V) | current (4-20 mA, NE 43) | digital, as the device offers"},
-    {"adc_bits", sdk::ParamType::integer, false, "bit", "resolution of the receiving analog input; 0 = ideal", 0.0, 32.0},
-    {"max_sample_time_us", sdk::ParamType::number, false, "us", "the longest sample() may take (contract check)", 0.1, 1e6},
-    {"faults", sdk::ParamType::list, false, "",
+    {"preset", sdk::ParamType::string, false, "", "datasheet",
+     "datasheet | paper (the paper's repeatability after calibration, no linearity error)"},
+    {"range_near_mm", sdk::ParamType::number, false, "mm", nullptr, "override: near end of the measuring range", 0.0, 1e6},
+    {"range_far_mm", sdk::ParamType::number, false, "mm", nullptr, "override: far end of the measuring range", 0.0, 1e6},
+    {"resolution_mm", sdk::ParamType::number, false, "mm", nullptr, "override: the device's output step (0 = continuous)", 0.0, 1e3},
+    {"noise_std_mm", sdk::ParamType::number, false, "mm", nullptr, "override: repeatability, one standard deviation", 0.0, 1e3},
+    {"linearity_mm", sdk::ParamType::number, false, "mm", nullptr, "override: amplitude of the linearity error", 0.0, 1e3},
+    {"response_time_ms", sdk::ParamType::number, false, "ms", nullptr, "override: time constant of the first-order response", 0.0, 1e5},
+    {"output", sdk::ParamType::string, false, "", nullptr, "voltage (0-10 V) | current (4-20 mA, NE 43) | digital, as the device offers"},
+    {"adc_bits", sdk::ParamType::integer, false, "bit", nullptr, "resolution of the receiving analog input; 0 = ideal", 0.0, 32.0},
+    {"max_sample_time_us", sdk::ParamType::number, false, "us", nullptr, "the longest sample() may take (contract check)", 0.1, 1e6},
+    {"faults", sdk::ParamType::list, false, "", nullptr,
      "injected faults [{kind, at_s, for_s, value_mm or busy_ms}] (docs/safety.md); none when absent"},
-    {"calibration", sdk::ParamType::map, false, "",
+    {"calibration", sdk::ParamType::map, false, "", nullptr,
      "reading correction from `mint calibrate offsets`: {offset_mm, gain}; corrected = offset_mm + gain * reading (docs/calibration.md)"},
 };
 
