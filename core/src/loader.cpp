@@ -330,10 +330,14 @@ sdk::Owned<sdk::Plugin> PluginLoader::create(const sdk::PluginInfo& info, const 
   if (!e) throw LoadError(std::string("plugin '") + text_or_empty(info.name) +
                           "' was not opened by this loader");
   // ConfigError propagates, located. The plugin reads its params with the schema attached.
-  sdk::Params checked = sdk::validate(ctx.params, info.params, info.param_count);
+  // When ctx.params lacks it, the attached copy lives as long as the object (in its deleter).
+  struct Keep {
+    std::shared_ptr<boost::dll::shared_library> library;
+    sdk::Params params;
+  };
+  auto keep = std::make_shared<Keep>(Keep{e->library, sdk::validate(ctx.params, info.params, info.param_count)});
   const bool attached = info.param_count == 0 || ctx.params.spec(info.params[0].key) == &info.params[0];
-  if (!attached) attached_params_.push_back(std::make_unique<sdk::Params>(std::move(checked)));
-  const sdk::CreateContext with_schema{ctx.instance_name, attached ? ctx.params : *attached_params_.back(),
+  const sdk::CreateContext with_schema{ctx.instance_name, attached ? ctx.params : keep->params,
                                        ctx.log,           ctx.events,
                                        ctx.services,      ctx.channels,
                                        ctx.factory,       ctx.cycle,
@@ -350,7 +354,8 @@ sdk::Owned<sdk::Plugin> PluginLoader::create(const sdk::PluginInfo& info, const 
     throw LoadError(prefix + "unknown exception");
   }
   if (!object) throw LoadError(prefix + (error[0] ? std::string(error) : std::string("no message")));
-  return sdk::Owned<sdk::Plugin>(object, sdk::PluginDeleter{e->library, info.destroy});
+  std::shared_ptr<void> hold = attached ? std::shared_ptr<void>(e->library) : std::shared_ptr<void>(keep);
+  return sdk::Owned<sdk::Plugin>(object, sdk::PluginDeleter{std::move(hold), info.destroy});
 }
 
 }  // namespace mint::core

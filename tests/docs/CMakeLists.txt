@@ -2,3 +2,7 @@
 add_test(NAME docs.configuration_matches_plugin_schemas
          COMMAND ${CMAKE_COMMAND} -DMINT=$<TARGET_FILE:mint> -DDOC=${PROJECT_SOURCE_DIR}/docs/configuration.md
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_schema_doc.cmake)
+
+# Defaults come from ParamSpec::default_value, listed in their own column, not in help texts.
+add_test(NAME docs.schema_lists_defaults
+         COMMAND ${CMAKE_COMMAND} -DMINT=$<TARGET_FILE:mint> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_schema_defaults.cmake)

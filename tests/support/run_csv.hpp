@@ -3,10 +3,10 @@
 // NaN). Header-only, for tests that check a recorded run column by column.
 #include <gtest/gtest.h>
 
+#include <mint/sdk/csv.hpp>
+
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -27,17 +27,15 @@ struct RunCsv {
 };
 
 inline RunCsv read_run_csv(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  EXPECT_TRUE(in.good()) << "cannot open " << file;
   RunCsv t;
-  std::string line, cell;
-  std::getline(in, line);
-  for (std::stringstream ss(line); std::getline(ss, cell, ',');) t.header.push_back(cell);
-  while (std::getline(in, line)) {
-    std::vector<double> row;
-    for (std::stringstream ss(line); std::getline(ss, cell, ',');) row.push_back(cell.empty() ? NAN : std::stod(cell));
-    row.resize(t.header.size(), NAN);
-    t.rows.push_back(std::move(row));
+  try {
+    const sdk::CsvColumns c = sdk::read_csv_columns(file);  // the SDK's reader
+    t.header = c.names;
+    t.rows.assign(c.rows(), std::vector<double>(c.names.size(), NAN));
+    for (std::size_t j = 0; j < c.columns.size(); ++j)
+      for (std::size_t i = 0; i < c.rows(); ++i) t.rows[i][j] = c.columns[j][i];
+  } catch (const sdk::CsvError& e) {
+    ADD_FAILURE() << e.what();
   }
   return t;
 }

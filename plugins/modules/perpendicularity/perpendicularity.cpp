@@ -460,7 +460,7 @@ class Perpendicularity final : public sdk::Module {
   InflightPolicy inflight_ = InflightPolicy::all;
   bool pivot_about_spot_ = true;
   std::array<double, 2> square_tol_rad_{};
-  std::int64_t square_cycles_ = 10;
+  std::int64_t square_cycles_ = 0;  // set from kParams (its default lives there)
 
   // Cycle state, all fixed size.
   std::array<sdk::DistanceSample, sdk::kMaxSensors> raw_{}, filtered_{};

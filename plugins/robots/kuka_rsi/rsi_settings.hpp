@@ -38,8 +38,8 @@ inline constexpr sdk::ParamSpec kRsiParams[] = {
     {"world", sdk::ParamType::map, false, "", nullptr,
      "a simulated target plane for sensors with source: sim, as sim_kuka's world: { plane, pattern, "
      "actuation_noise_deg, stop_at_pattern_end }; RIst is the true flange pose, the IPOC the time"},
-    {"ipoc_unit_ms", sdk::ParamType::number, false, "ms", nullptr,
-     "time one IPOC count stands for, for the world's clock (default 1: RSI 3.x; RSI 2.x: the cycle period)",
+    {"ipoc_unit_ms", sdk::ParamType::number, false, "ms", "1",
+     "time one IPOC count stands for, for the world's clock (1: RSI 3.x; RSI 2.x: the cycle period)",
      0.001, 1000.0},
 };
 
@@ -51,11 +51,13 @@ struct RsiSettings {
   std::int64_t receive_timeout_ns = 0;         // 0: the core's timeout
   double max_step_rotation_rad = 0.0;
   double max_step_translation_mm = 0.0;
-  std::int64_t late_limit = 100;
-  int transport_delay_cycles = 2;
-  int decimals = 6;
+  // late_limit, transport_delay_cycles, decimals, ipoc_unit_ns: read_settings() always sets them
+  // (kRsiParams holds their defaults).
+  std::int64_t late_limit = 0;
+  int transport_delay_cycles = 0;
+  int decimals = 0;
   std::int64_t end_after_silence_ns = 0;  // 0: keep waiting
-  std::int64_t ipoc_unit_ns = 1'000'000;
+  std::int64_t ipoc_unit_ns = 0;
 };
 
 // Throws sdk::ConfigError located at the offending key.

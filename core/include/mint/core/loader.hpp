@@ -71,7 +71,7 @@ class PluginLoader {
 
   // Validates ctx.params against the plugin's schema (sdk::ConfigError propagates), then calls
   // the factory with the params carrying the schema (absent keys read as its defaults; when
-  // ctx.params has no schema attached, the loader keeps the attached copy for the object's life). A factory failure throws LoadError
+  // ctx.params has no schema attached, the object's deleter keeps the attached copy). A factory failure throws LoadError
   //   "<file>: plugin '<name>' failed to create: <its message>".
   // The returned object's deleter holds the library: it stays loaded while the object lives,
   // even after this loader is gone.
@@ -88,7 +88,6 @@ class PluginLoader {
   const Entry* entry_of(const sdk::PluginInfo& info) const;
 
   std::vector<std::filesystem::path> search_path_;
-  std::vector<std::unique_ptr<sdk::Params>> attached_params_;  // see create()
   mutable std::map<std::filesystem::path, Entry> cache_;  // by absolute, normalized path
 };
 
