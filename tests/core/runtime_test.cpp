@@ -1,14 +1,13 @@
 // The whole runtime with the in-tree plugins: closed-loop behaviour, determinism, no
 // allocation in the cycle, other periods and clocks.
-#include <mint/core/runtime.hpp>
 #include <mint/alloc_counter.hpp>
+#include <mint/core/runtime.hpp>
+#include <mint/sdk/csv.hpp>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 using namespace mint;
 
@@ -43,23 +42,9 @@ struct Table {
   }
 };
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) out.push_back(cell);
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
-
-Table read_csv(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  Table t;
-  std::string line;
-  std::getline(in, line);
-  t.header = split(line);
-  while (std::getline(in, line)) t.rows.push_back(split(line));
-  return t;
+Table read_csv(const std::filesystem::path& file) {  // the SDK's reader, cells as text
+  mint::sdk::CsvTable t = mint::sdk::read_csv(file);
+  return Table{std::move(t.header), std::move(t.rows)};
 }
 
 core::RunResult run(const std::string& config, std::vector<core::Override> overrides, const std::string& name,

@@ -11,6 +11,7 @@
 #include "modbus_test_server.hpp"
 
 #include <mint/core/runtime.hpp>
+#include <mint/sdk/csv.hpp>
 #include <mint/sdk/sim_world.hpp>
 
 #include <gtest/gtest.h>
@@ -20,7 +21,6 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
-#include <sstream>
 #include <thread>
 
 using namespace mint;
@@ -122,22 +122,9 @@ struct Table {
   }
 };
 
-Table read_csv(const std::filesystem::path& file) {
-  auto split = [](const std::string& line) {
-    std::vector<std::string> out;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) out.push_back(cell);
-    if (!line.empty() && line.back() == ',') out.emplace_back();
-    return out;
-  };
-  std::ifstream in(file);
-  Table t;
-  std::string line;
-  std::getline(in, line);
-  t.header = split(line);
-  while (std::getline(in, line)) t.rows.push_back(split(line));
-  return t;
+Table read_csv(const std::filesystem::path& file) {  // the SDK's reader, cells as text
+  mint::sdk::CsvTable t = mint::sdk::read_csv(file);
+  return Table{std::move(t.header), std::move(t.rows)};
 }
 
 double max_abs(const Table& t, const std::string& column, double from_s, double to_s) {
