@@ -87,7 +87,7 @@ class DrillingFeed final : public sdk::Module {
     ch_speed_ = ctx.channels.add(prefix + ".speed_mm_s");
     ch_square_run_ = ctx.channels.add(prefix + ".square_run");
     ctx.log.info("{}: feed {} mm at {} mm/s (ramp {} mm/s^2) after {} square cycles of {}, dwell {} s, on square lost: {}",
-                 prefix, depth_mm_, feed_.speed_mm_s, feed_.accel_mm_s2, square_cycles_, square_name, dwell_s_, lost);
+                 prefix, depth_mm_, feed_.speed_mm_s, feed_.accel_mm_s2, square_cycles_, square_name, dwell_s_, p.string("on_square_lost"));
   }
 
   void report(sdk::ReportSink& sink) const override {

@@ -178,7 +178,7 @@ class Perpendicularity final : public sdk::Module {
     }
     ctx.log.info("{}: {} sensors, estimator + {} shadow(s), {} filter, pivot about {}, in-flight policy {}, "
                  "measurement delay {} cycles",
-                 name_, sensors_.size(), shadows_.size(), filter_ ? "a" : "no", pivot, inflight,
+                 name_, sensors_.size(), shadows_.size(), filter_ ? "a" : "no", p.string("pivot"), p.string("inflight"),
                  measurement_delay_cycles_);
   }
 
