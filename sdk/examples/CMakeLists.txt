@@ -15,7 +15,7 @@ mint_add_plugin(acme_square_stop KIND module SOURCES acme_square_stop/acme_squar
 # A command of the acme package, `mint acme-stats RUN_DIR` (the program tools/acme/mint-acme-stats,
 # which `mint` finds through MINT_PLUGIN_PATH; set MINT_TOOL_INSTALL_DIR to install it).
 mint_add_extension(acme-stats PACKAGE acme SUMMARY "ticks the acme_square_stop module held and acted, from RUN_DIR/run.csv"
-                   SOURCES acme_stats/acme_stats.cpp)
+                   SOURCES acme_stats/acme_stats.cpp LIBRARIES mint::sdk)
 
 # The contract tests (GoogleTest), when GoogleTest is there.
 option(ACME_BUILD_TESTS "Build the contract tests" ON)

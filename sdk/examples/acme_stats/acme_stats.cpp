@@ -2,22 +2,14 @@
 // RUN_DIR/run.csv and prints how many ticks the acme_square_stop module held (waited) and how
 // many it acted (asked for the stop). An example of a package bringing its own command: it needs
 // no change to mint, only a program named mint-<command> that `mint` finds (mint_add_extension).
+#include <mint/sdk/csv.hpp>
+
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 #include <string>
-#include <vector>
 
 namespace {
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream in(line);
-  for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
-  return cells;
-}
 
 int usage() {
   std::cerr << "usage: mint acme-stats RUN_DIR [--module NAME]   (default module: stop)\n";
@@ -40,37 +32,27 @@ int main(int argc, char** argv) {
   }
   if (dir.empty()) return usage();
   const std::string file = dir + "/run.csv";
-  std::ifstream in(file);
-  std::string line;
-  if (!in || !std::getline(in, line)) {
-    std::cerr << "mint acme-stats: error: " << file << ": cannot read it (a run directory of `mint run`)\n";
-    return 1;
-  }
-  const auto header = split(line);
-  long acted_col = -1, run_col = -1;
-  for (std::size_t c = 0; c < header.size(); ++c) {
-    if (header[c] == module + ".acted") acted_col = static_cast<long>(c);
-    if (header[c] == module + ".square_run") run_col = static_cast<long>(c);
-  }
-  if (acted_col < 0 || run_col < 0) {
-    std::cerr << "mint acme-stats: error: " << file << ":1: no columns " << module << ".acted and " << module
-              << ".square_run (is '" << module << "' an acme_square_stop module? --module NAME)\n";
-    return 1;
-  }
-  long ticks = 0, held = 0, acted = 0, longest = 0;
-  for (long row = 2; std::getline(in, line); ++row) {
-    const auto cells = split(line);
-    if (cells.size() != header.size()) {
-      std::cerr << "mint acme-stats: error: " << file << ":" << row << ": " << cells.size() << " cells, the header has "
-                << header.size() << "\n";
+  try {
+    // The SDK's CSV reader: numeric columns, errors located as file:line:column.
+    const mint::sdk::CsvColumns run = mint::sdk::read_csv_columns(file);
+    const auto* acted = run.find(module + ".acted");
+    const auto* square_run = run.find(module + ".square_run");
+    if (!acted || !square_run) {
+      std::cerr << "mint acme-stats: error: " << file << ":1: no columns " << module << ".acted and " << module
+                << ".square_run (is '" << module << "' an acme_square_stop module? --module NAME)\n";
       return 1;
     }
-    ++ticks;
-    if (std::stod(cells[static_cast<std::size_t>(acted_col)]) == 1.0) ++acted;
-    else ++held;
-    longest = std::max(longest, static_cast<long>(std::stod(cells[static_cast<std::size_t>(run_col)])));
+    long held = 0, n_acted = 0, longest = 0;
+    for (std::size_t i = 0; i < run.rows(); ++i) {
+      if ((*acted)[i] == 1.0) ++n_acted;
+      else ++held;
+      longest = std::max(longest, static_cast<long>((*square_run)[i]));
+    }
+    std::printf("%s: %zu ticks: held %ld, acted %ld; longest square run %ld cycles\n", module.c_str(), run.rows(),
+                held, n_acted, longest);
+  } catch (const mint::sdk::CsvError& e) {
+    std::cerr << "mint acme-stats: error: " << e.what() << " (a run directory of `mint run`?)\n";
+    return 1;
   }
-  std::printf("%s: %ld ticks: held %ld, acted %ld; longest square run %ld cycles\n", module.c_str(), ticks, held, acted,
-              longest);
   return 0;
 }
