@@ -6,3 +6,7 @@ add_test(NAME docs.configuration_matches_plugin_schemas
 # No file cites a document outside the repository (docs/conventions.md holds the equations).
 add_test(NAME docs.repository_is_self_contained
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_self_contained.cmake)
+
+# Defaults come from ParamSpec::default_value, listed in their own column, not in help texts.
+add_test(NAME docs.schema_lists_defaults
+         COMMAND ${CMAKE_COMMAND} -DMINT=$<TARGET_FILE:mint> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_schema_defaults.cmake)

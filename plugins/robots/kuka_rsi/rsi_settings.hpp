@@ -11,35 +11,35 @@
 namespace mint::kuka_rsi {
 
 inline constexpr sdk::ParamSpec kRsiParams[] = {
-    {"listen", sdk::ParamType::string, true, "",
+    {"listen", sdk::ParamType::string, true, "", nullptr,
      "local UDP address the controller sends to: \"a.b.c.d:port\" or \"[v6]:port\" (IP_NUMBER/PORT of the ethernet XML)"},
-    {"sen_type", sdk::ParamType::string, false, "",
-     "Type of the <Sen> reply, must equal SENTYPE in the controller's ethernet XML (default ImFree)"},
-    {"controller", sdk::ParamType::string, false, "",
-     "\"auto\" (answer the first sender of a valid packet) or the controller's IP address (default auto)"},
-    {"receive_timeout_ms", sdk::ParamType::number, false, "ms",
+    {"sen_type", sdk::ParamType::string, false, "", "ImFree",
+     "Type of the <Sen> reply, must equal SENTYPE in the controller's ethernet XML"},
+    {"controller", sdk::ParamType::string, false, "", "auto",
+     "\"auto\" (answer the first sender of a valid packet) or the controller's IP address"},
+    {"receive_timeout_ms", sdk::ParamType::number, false, "ms", nullptr,
      "longest wait in receive() for the controller's packet; the core's timeout when shorter (default: the core's)",
      0.1, 60'000.0},
-    {"max_step_rotation_deg", sdk::ParamType::number, true, "deg",
+    {"max_step_rotation_deg", sdk::ParamType::number, true, "deg", nullptr,
      "per-cycle limit of the rotation angle of a correction (scaled down beyond)", 0.0, 5.0},
-    {"max_step_translation_mm", sdk::ParamType::number, true, "mm",
+    {"max_step_translation_mm", sdk::ParamType::number, true, "mm", nullptr,
      "per-cycle limit of the translation of a correction (scaled down beyond)", 0.0, 50.0},
-    {"late_limit", sdk::ParamType::integer, false, "",
-     "the controller's Timeout: late replies (<Delay D>) at which RSI stops; mint stops sending motion there (default 100)",
+    {"late_limit", sdk::ParamType::integer, false, "", "100",
+     "the controller's Timeout: late replies (<Delay D>) at which RSI stops; mint stops sending motion there",
      1.0, 1e9},
-    {"transport_delay_cycles", sdk::ParamType::integer, false, "cycles",
-     "cycles between a correction and its effect in FIST, announced to modules (default 2: 24 ms at 12 ms, the paper's KR210)",
+    {"transport_delay_cycles", sdk::ParamType::integer, false, "cycles", "2",
+     "cycles between a correction and its effect in FIST, announced to modules (2: 24 ms at 12 ms, the paper's KR210)",
      0.0, 100.0},
-    {"decimals", sdk::ParamType::integer, false, "",
-     "decimals written in RKorr (default 6: 1e-6 mm / deg)", 1.0, 9.0},
-    {"end_after_silence_ms", sdk::ParamType::number, false, "ms",
+    {"decimals", sdk::ParamType::integer, false, "", "6",
+     "decimals written in RKorr (6: 1e-6 mm / deg)", 1.0, 9.0},
+    {"end_after_silence_ms", sdk::ParamType::number, false, "ms", nullptr,
      "once packets came, this long without one means the controller ended RSI: the run stops (default: keep waiting)",
      1.0, 600'000.0},
-    {"world", sdk::ParamType::map, false, "",
+    {"world", sdk::ParamType::map, false, "", nullptr,
      "a simulated target plane for sensors with source: sim, as sim_kuka's world: { plane, pattern, "
      "actuation_noise_deg, stop_at_pattern_end }; RIst is the true flange pose, the IPOC the time"},
-    {"ipoc_unit_ms", sdk::ParamType::number, false, "ms",
-     "time one IPOC count stands for, for the world's clock (default 1: RSI 3.x; RSI 2.x: the cycle period)",
+    {"ipoc_unit_ms", sdk::ParamType::number, false, "ms", "1",
+     "time one IPOC count stands for, for the world's clock (1: RSI 3.x; RSI 2.x: the cycle period)",
      0.001, 1000.0},
 };
 
@@ -51,11 +51,13 @@ struct RsiSettings {
   std::int64_t receive_timeout_ns = 0;         // 0: the core's timeout
   double max_step_rotation_rad = 0.0;
   double max_step_translation_mm = 0.0;
-  std::int64_t late_limit = 100;
-  int transport_delay_cycles = 2;
-  int decimals = 6;
+  // late_limit, transport_delay_cycles, decimals, ipoc_unit_ns: read_settings() always sets them
+  // (kRsiParams holds their defaults).
+  std::int64_t late_limit = 0;
+  int transport_delay_cycles = 0;
+  int decimals = 0;
   std::int64_t end_after_silence_ns = 0;  // 0: keep waiting
-  std::int64_t ipoc_unit_ns = 1'000'000;
+  std::int64_t ipoc_unit_ns = 0;
 };
 
 // Throws sdk::ConfigError located at the offending key.

@@ -70,7 +70,8 @@ class PluginLoader {
   const std::filesystem::path& file_of(const sdk::PluginInfo& info) const;
 
   // Validates ctx.params against the plugin's schema (sdk::ConfigError propagates), then calls
-  // the factory. A factory failure throws LoadError
+  // the factory with the params carrying the schema (absent keys read as its defaults; when
+  // ctx.params has no schema attached, the object's deleter keeps the attached copy). A factory failure throws LoadError
   //   "<file>: plugin '<name>' failed to create: <its message>".
   // The returned object's deleter holds the library: it stays loaded while the object lives,
   // even after this loader is gone.
