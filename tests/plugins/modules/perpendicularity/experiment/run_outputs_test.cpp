@@ -188,5 +188,5 @@ TEST(ExperimentOutputs, MissingRunCsvIsAnErrorMissingColumnsAreNotes) {
   std::ofstream(sparse / "run.csv") << "time_s,a\n0,zz\n";
   std::ostringstream log3, err3;
   EXPECT_EQ(write_experiment_outputs(sparse, ExperimentColumns{}, Tolerances{}, PlotOptions{}, log3, err3), 1);
-  EXPECT_NE(err3.str().find("run.csv:2:3: expected a number, got 'zz'"), std::string::npos) << err3.str();
+  EXPECT_NE(err3.str().find("run.csv:2:3: column 'a': expected a number, got 'zz'"), std::string::npos) << err3.str();
 }
