@@ -5,6 +5,7 @@
 #include <mint/plane_math/rotation_step.hpp>
 #include <mint/sdk/compensator.hpp>
 #include <mint/sdk/geometry.hpp>
+#include <mint/sdk/history.hpp>
 
 #include <algorithm>
 #include <array>
@@ -89,21 +90,21 @@ class Deadbeat final : public sdk::Compensator {
   }
 
   void on_reset() override {
-    history_.fill(sdk::Vec3::Zero());
-    next_ = 0;
+    history_.clear();
     last_.setZero();
   }
 
  private:
-  // Sum of the last `n` increments this compensator returned: those not yet in the measured pose.
+  // Sum of the last `n` increments this compensator returned (newest first; none before the
+  // first): those not yet in the measured pose.
   sdk::Vec3 in_flight(int n) const {
     sdk::Vec3 sum = sdk::Vec3::Zero();
-    for (int i = 1; i <= n; ++i) sum += history_[(next_ + kMaxDelayCycles - i) % kMaxDelayCycles];
+    const std::size_t k = std::min(static_cast<std::size_t>(n), history_.size());
+    for (std::size_t i = 0; i < k; ++i) sum += history_.ago(i);
     return sum;
   }
   void remember(const sdk::Vec3& u) {
-    history_[next_] = u;
-    next_ = (next_ + 1) % kMaxDelayCycles;
+    history_.push(u);
     last_ = u;
   }
 
@@ -112,8 +113,7 @@ class Deadbeat final : public sdk::Compensator {
   double max_accel_rad_per_s2_;
   bool internal_prediction_;
   std::array<double, 2> deadband_rad_;
-  std::array<sdk::Vec3, kMaxDelayCycles> history_{};
-  int next_ = 0;
+  sdk::History<sdk::Vec3, kMaxDelayCycles> history_{sdk::Vec3::Zero()};
   sdk::Vec3 last_ = sdk::Vec3::Zero();
 };
 

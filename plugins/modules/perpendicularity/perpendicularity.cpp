@@ -10,6 +10,7 @@
 #include <mint/sdk/estimator.hpp>
 #include <mint/sdk/filter.hpp>
 #include <mint/sdk/geometry.hpp>
+#include <mint/sdk/history.hpp>
 #include <mint/sdk/module.hpp>
 #include <mint/sdk/sensor.hpp>
 #include <mint/sdk/sim_world.hpp>
@@ -210,8 +211,8 @@ class Perpendicularity final : public sdk::Module {
       if (const auto r = s->activate(); sdk::failed(r)) return r;
     if (filter_) filter_->reset();
     compensator_->reset();
-    history_count_ = 0;
-    fist_count_ = 0;
+    history_.clear();
+    fist_history_.clear();
     for (auto& d : detectors_) d.reset();
     latch_.reset();
     square_run_ = 0;
@@ -407,19 +408,11 @@ class Perpendicularity final : public sdk::Module {
     }
   }
 
-  void push_history(const sdk::Pose& sent) noexcept {
-    for (std::size_t i = history_.size() - 1; i > 0; --i) history_[i] = history_[i - 1];
-    history_[0] = sent;
-    history_count_ = std::min(history_count_ + 1, history_.size());
-  }
-
-  void push_fist(const sdk::Pose& fist) noexcept {
-    for (std::size_t i = fist_history_.size() - 1; i > 0; --i) fist_history_[i] = fist_history_[i - 1];
-    fist_history_[0] = fist;
-    fist_count_ = std::min(fist_count_ + 1, fist_history_.size());
-  }
+  void push_history(const sdk::Pose& sent) noexcept { history_.push(sent); }
+  void push_fist(const sdk::Pose& fist) noexcept { fist_history_.push(fist); }
   const sdk::Pose& fist_at_measurement() const noexcept {
-    return fist_history_[std::min(measurement_delay_cycles_, fist_count_ > 0 ? fist_count_ - 1 : 0)];
+    if (fist_history_.empty()) return kIdentity;
+    return fist_history_.ago(std::min(measurement_delay_cycles_, fist_history_.size() - 1));
   }
 
   // The increments not yet in FSOLL, oldest first, per the in-flight policy. With a transport
@@ -429,9 +422,7 @@ class Perpendicularity final : public sdk::Module {
     std::size_t k = delay_cycles > 1 ? static_cast<std::size_t>(delay_cycles - 1) : 0;
     if (inflight_ == InflightPolicy::last) k = std::min<std::size_t>(k, 1);
     if (inflight_ == InflightPolicy::none) k = 0;
-    k = std::min({k, history_count_, history_.size()});
-    for (std::size_t i = 0; i < k; ++i) oldest_first_[i] = history_[k - 1 - i];
-    return {oldest_first_.data(), k};
+    return history_.last(std::min(k, history_.size()));
   }
 
   void write_truth() noexcept {
@@ -466,11 +457,9 @@ class Perpendicularity final : public sdk::Module {
   std::array<sdk::DistanceSample, sdk::kMaxSensors> raw_{}, filtered_{};
   std::array<double, sdk::kMaxSensors> distances_{}, raw_distances_{};
   static constexpr std::size_t kHistory = 16;
-  std::array<sdk::Pose, kHistory> history_{};
-  std::array<sdk::Pose, kHistory> oldest_first_{};
-  std::size_t history_count_ = 0;
-  std::array<sdk::Pose, kHistory> fist_history_{};
-  std::size_t fist_count_ = 0;
+  static inline const sdk::Pose kIdentity = sdk::Pose::Identity();
+  // What the core sent (newest last) and FIST, per cycle.
+  sdk::History<sdk::Pose, kHistory> history_{kIdentity}, fist_history_{kIdentity};
   std::size_t measurement_delay_cycles_ = 0;
   std::int64_t square_run_ = 0;
   std::array<SensorFaultDetector, sdk::kMaxSensors> detectors_{};

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 namespace mint::rsi_sim {
 
@@ -10,7 +11,8 @@ CorrectionIntegrator::CorrectionIntegrator(int delay_cycles, int setpoint_delay_
   if (delay_cycles < 1) throw std::invalid_argument("delay_cycles must be at least 1");
   if (setpoint_delay_cycles < 1) throw std::invalid_argument("setpoint_delay_cycles must be at least 1");
   if (!(servo_alpha > 0.0 && servo_alpha <= 1.0)) throw std::invalid_argument("servo_alpha must be in (0, 1]");
-  history_.assign(static_cast<std::size_t>(std::max(delay_cycles, setpoint_delay_cycles)) + 1, sdk::Pose::Identity());
+  if (static_cast<std::size_t>(std::max(delay_cycles, setpoint_delay_cycles)) >= sdk::kMaxInFlightCycles)
+    throw std::invalid_argument("delays of at most " + std::to_string(sdk::kMaxInFlightCycles - 1) + " cycles are kept");
 }
 
 void CorrectionIntegrator::commit_cycle(const sdk::Pose& increment) noexcept {
@@ -20,7 +22,7 @@ void CorrectionIntegrator::commit_cycle(const sdk::Pose& increment) noexcept {
     const Eigen::Quaterniond q(total_.linear());
     total_.linear() = q.normalized().toRotationMatrix();
   }
-  history_[committed_ % history_.size()] = total_;
+  history_.push(total_);
   ++committed_;
   if (servo_alpha_ < 1.0) {
     // The servo: RIst moves a fixed fraction of the way to the delayed setpoint each cycle.
@@ -37,7 +39,7 @@ sdk::Pose CorrectionIntegrator::after_delay(int delay_cycles) const noexcept {
   if (committed_ < d) return sdk::Pose::Identity();
   const std::uint64_t index = committed_ - d;  // total after `index` commits, i.e. commit index-1
   if (index == 0) return sdk::Pose::Identity();
-  return history_[(index - 1) % history_.size()];
+  return history_.ago(d);  // the newest is the total after committed_ commits
 }
 
 }  // namespace mint::rsi_sim

@@ -3,16 +3,17 @@
 // increment, C <- C * delta. The setpoint (RSol) shows it `setpoint_delay_cycles` packets later
 // (1: the next packet); the actual pose (RIst) `delay_cycles` packets later, which is the
 // transport delay the paper measured (2 x 12 ms), optionally followed by a first-order servo lag.
+#include <mint/sdk/history.hpp>
 #include <mint/sdk/types.hpp>
 
 #include <cstdint>
-#include <vector>
 
 namespace mint::rsi_sim {
 
 class CorrectionIntegrator {
  public:
   // servo_alpha in (0, 1]: the fraction of the remaining way RIst moves each cycle (1: no lag).
+  // Both delays in 1 .. sdk::kMaxInFlightCycles - 1.
   explicit CorrectionIntegrator(int delay_cycles, int setpoint_delay_cycles = 1, double servo_alpha = 1.0);
 
   // Closes a cycle with the increment accepted for its packet (identity when none).
@@ -32,7 +33,7 @@ class CorrectionIntegrator {
   int delay_;
   int setpoint_delay_;
   double servo_alpha_;
-  std::vector<sdk::Pose> history_;  // totals after the last max(delays)+1 commits (ring)
+  sdk::History<sdk::Pose, sdk::kMaxInFlightCycles> history_;  // the totals after each commit
   sdk::Pose lagged_ = sdk::Pose::Identity();
   sdk::Pose total_ = sdk::Pose::Identity();
   std::uint64_t committed_ = 0;
