@@ -1,7 +1,6 @@
 // kuka_rsi: the KUKA RSI robot interface over UDP. The controller sends a <Rob> packet every
 // 4 or 12 ms; receive() waits for it and turns it into the RobotState, send() answers the same
 // sender with the cycle's correction as RKorr and the same IPOC.
-#include "correction_limiter.hpp"
 #include "link_statistics.hpp"
 #include "peer_filter.hpp"
 #include "rsi_settings.hpp"
@@ -11,6 +10,7 @@
 #include <mint/rsi/udp_socket.hpp>
 #include <mint/sdk/geometry.hpp>
 #include <mint/sdk/robot.hpp>
+#include <mint/sdk/step_limit.hpp>
 
 #include <spdlog/spdlog.h>
 
@@ -160,11 +160,11 @@ class KukaRsi final : public sdk::RobotInterface {
     if (c.stop_requested) stop_latched_.store(true);
     const bool moving = active_.load() && !stop_latched_.load() && !late_limit_reached_;
     if (moving) {
-      sdk::Pose step;
-      switch (limit_increment(c.delta, {settings_.max_step_translation_mm, settings_.max_step_rotation_rad}, step)) {
-        case LimitOutcome::within: break;
-        case LimitOutcome::scaled: ++stats_.scaled; break;
-        case LimitOutcome::refused:
+      sdk::Pose step = c.delta;
+      switch (sdk::limit_step(step, {settings_.max_step_rotation_rad, settings_.max_step_translation_mm})) {
+        case sdk::StepOutcome::within: break;
+        case sdk::StepOutcome::scaled: ++stats_.scaled; break;
+        case sdk::StepOutcome::refused:
           ++stats_.refused;
           result = sdk::Result::invalid_input;
           post(sdk::EventLevel::error, "correction refused (not finite or not a rotation): zero sent");

@@ -6,14 +6,17 @@
 //      (FSOLL <- FSOLL * delta, delta in the flange frame), unless it would break a total limit;
 //   2. FIST follows FSOLL (first-order lag servo_lag_ms, or at once);
 //   3. the target plane takes its pose at t (pattern, a pure function of t).
-// send() clips the increment to the per-cycle limits and queues it. Never paces the cycle.
+// send() clips the increment to the per-cycle limits (the one clipping rule, mint/sdk/step_limit.hpp)
+// and queues it. Never paces the cycle.
 #include "plane_motion.hpp"
 #include "sim_geometry.hpp"
 #include "world_block.hpp"
 
 #include <mint/sdk/geometry.hpp>
+#include <mint/sdk/history.hpp>
 #include <mint/sdk/robot.hpp>
 #include <mint/sdk/sim_world.hpp>
+#include <mint/sdk/step_limit.hpp>
 
 #include <atomic>
 #include <cmath>
@@ -82,7 +85,7 @@ class SimKuka final : public sdk::RobotInterface, public sdk::SimWorld {
     plane_motion_ = std::move(block.motion);
     plane_ = plane_motion_->pose_at(0);
 
-    pending_.assign(static_cast<std::size_t>(delay_), Pending{});
+    pending_.push(Pending{});  // takes what is sent before the first receive()
 
     world_channels_.emplace(ctx.channels, ctx.instance_name);
     auto add = [&](const char* signal) {
@@ -136,12 +139,12 @@ class SimKuka final : public sdk::RobotInterface, public sdk::SimWorld {
     ++received_;
     now_ns_ = static_cast<TimeNs>(tick_) * period_ns_;
 
-    // 1. the increment whose transport delay expires now
-    Pending& due = pending_[tick_ % pending_.size()];
-    if (due.valid) {
-      apply_to_fsoll(due.delta);
-      due = Pending{};
+    // 1. the increment whose transport delay expires now (sent delay_ receives ago)
+    if (pending_.size() >= static_cast<std::size_t>(delay_)) {
+      const Pending& due = pending_.ago(static_cast<std::size_t>(delay_) - 1);
+      if (due.valid) apply_to_fsoll(due.delta);
     }
+    pending_.push(Pending{});  // what is sent in this cycle
     // 2. the servo
     if (servo_lag_ms_ > 0.0 && tick_ > 0) {
       const double alpha = 1.0 - std::exp(-static_cast<double>(period_ns_) * 1e-6 / servo_lag_ms_);
@@ -209,21 +212,19 @@ class SimKuka final : public sdk::RobotInterface, public sdk::SimWorld {
     }
     if (!active_) return Result::not_configured;
     Pose delta = c.delta;
-    if (!delta.matrix().allFinite() || !is_rigid(delta)) {
+    if (!sdk::is_rigid(delta)) {
       ++invalid_commands_;  // never a command from garbage
       return Result::invalid_input;
     }
     const double requested = sdk::rotation_angle_rad(delta.linear());
     if (requested > max_requested_rot_rad_) max_requested_rot_rad_ = requested;
-    const bool clipped = sim::clip_increment(delta, max_step_rot_rad_, max_step_trans_mm_);
+    const bool clipped =
+        sdk::limit_step(delta, {max_step_rot_rad_, max_step_trans_mm_}) == sdk::StepOutcome::scaled;
     if (clipped) ++clipped_steps_;
-    Pending& slot = pending_[tick_ % pending_.size()];
-    if (slot.valid) {
-      slot.delta = slot.delta * delta;  // several sends in one cycle compose
-    } else {
-      slot.delta = delta;
-      slot.valid = true;
-    }
+    Pending slot = pending_.newest();
+    slot.delta = slot.valid ? Pose(slot.delta * delta) : delta;  // several sends in one cycle compose
+    slot.valid = true;
+    pending_.replace_newest(slot);
     channels_.set(ch_.step_rotation, sdk::rad2deg(sdk::rotation_angle_rad(delta.linear())));
     channels_.set(ch_.step_clipped, clipped ? 1.0 : 0.0);
     channels_.set(ch_.clipped_steps, static_cast<double>(clipped_steps_));
@@ -240,12 +241,6 @@ class SimKuka final : public sdk::RobotInterface, public sdk::SimWorld {
     Pose delta = Pose::Identity();
     bool valid = false;
   };
-
-  static bool is_rigid(const Pose& p) noexcept {
-    const sdk::Mat3 r = p.linear();
-    return (r.transpose() * r - sdk::Mat3::Identity()).cwiseAbs().maxCoeff() < 1e-6 &&
-           r.determinant() > 0.0;
-  }
 
   void apply_to_fsoll(const Pose& delta) noexcept {
     const Pose next = sdk::rigid(fsoll_ * delta);  // keep the accumulated setpoint rigid
@@ -292,7 +287,8 @@ class SimKuka final : public sdk::RobotInterface, public sdk::SimWorld {
   Pose activation_fsoll_ = Pose::Identity();
   Pose plane_ = Pose::Identity();
   std::optional<sim::PlaneMotion> plane_motion_;
-  std::vector<Pending> pending_;  // ring of transport_delay_cycles slots, by tick
+  sdk::History<Pending, sdk::kMaxInFlightCycles> pending_;  // per cycle, what was sent in it
+  static_assert(sdk::kMaxInFlightCycles >= 100, "transport_delay_cycles goes up to 100");
 
   std::uint64_t tick_ = 0;
   std::uint64_t received_ = 0;

@@ -13,10 +13,10 @@ class CorrectionLimiter {
  public:
   explicit CorrectionLimiter(const LimitsConfig& limits) : limits_(limits) {}
 
-  // Scales an over-large increment down (rotation and translation by the same factor, which
-  // keeps a pivot about a point: for small steps the pivot's translation is linear in the
-  // rotation), and refuses (sets to identity) an increment that is not finite or that would take
-  // the accumulated correction outside the total limits. Increments that move back toward the
+  // Scales an over-large increment down and refuses (sets to identity) one that is not finite or
+  // not rigid, by the one clipping rule (mint/sdk/step_limit.hpp, docs/architecture.md: rotation
+  // and translation by the same factor, which keeps a pivot about a point to first order), and
+  // refuses an increment that would take the accumulated correction outside the total limits. Increments that move back toward the
   // start are always allowed.
   // Then the rate limit: the change from the previous sent increment (rotation vector and
   // translation, each against its own limit) is scaled down so the increment moves toward the
