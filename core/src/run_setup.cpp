@@ -1,0 +1,102 @@
+#include "run_setup.hpp"
+
+#include <mint/core/realtime.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+
+namespace mint::core {
+
+CoreChannels add_core_channels(sdk::Channels& channels, const std::vector<std::string>& module_names) {
+  CoreChannels c;
+  c.cycle_us = channels.add("core.cycle_us");
+  c.limited = channels.add("core.limited");
+  c.robot_valid = channels.add("core.robot_valid");
+  c.fault = channels.add("core.fault");
+  c.fault_module = channels.add("core.fault_module");
+  c.cmd = {channels.add("core.cmd_x_mm"),   channels.add("core.cmd_y_mm"),  channels.add("core.cmd_z_mm"),
+           channels.add("core.cmd_rx_deg"), channels.add("core.cmd_ry_deg"), channels.add("core.cmd_rz_deg")};
+  for (const auto& n : module_names) c.masked.push_back(channels.add("core.masked." + n));
+  channels.freeze();
+  return c;
+}
+
+std::vector<std::string> prepare_output(const std::filesystem::path& out_dir, const sdk::Channels& channels,
+                                        RunResult& result) {
+  std::filesystem::create_directories(out_dir);
+  result.csv = out_dir / "run.csv";
+  result.summary = out_dir / "summary.json";
+  std::vector<std::string> columns{"time_s"};
+  columns.insert(columns.end(), channels.names().begin(), channels.names().end());
+  return columns;
+}
+
+Housekeeping::Housekeeping(EventQueue& events, spdlog::logger& log) : events_(events), log_(log) {
+  thread_ = std::thread([this] {
+    while (run_.load(std::memory_order_acquire)) {
+      events_.drain(log_);
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    events_.drain(log_);
+  });
+}
+
+void Housekeeping::stop() {
+  run_ = false;
+  if (thread_.joinable()) thread_.join();
+}
+
+Watchdog::TripFn watchdog_trip(const CycleParts& parts, RunResult& result) {
+  return [&parts, &result](const char* stage, std::int64_t late_ns) {
+    const RunConfig& cfg = parts.cfg;
+    result.watchdog_detect_ms = static_cast<double>(late_ns + cfg.cycle.watchdog_ns) * 1e-6;
+    parts.log.error("watchdog: {} has not returned {:.1f} ms after its deadline ({} ms); sending Stop to {}", stage,
+                    static_cast<double>(late_ns) * 1e-6, static_cast<double>(cfg.cycle.watchdog_ns) * 1e-6,
+                    cfg.robot.instance);
+    const sdk::Result r = parts.robot.stop();
+    if (sdk::failed(r)) parts.log.error("watchdog: {}.stop() returned {}", cfg.robot.instance, sdk::to_string(r));
+  };
+}
+
+Watchdog::NoReturnFn watchdog_no_return(spdlog::logger& log) {
+  return [&log](const char* stage) {
+    log.critical("watchdog: {} still has not returned 1 s after Stop; ending the process (run.csv holds "
+                 "every row flushed so far, summary.json is not written)",
+                 stage);
+    log.flush();
+    std::fflush(nullptr);
+    std::_Exit(1);
+  };
+}
+
+std::int64_t watchdog_poll_ns(const RunConfig& cfg) {
+  return std::max<std::int64_t>(cfg.cycle.watchdog_ns / 6, 250'000);
+}
+
+void activate_plugins(const CycleParts& parts) {
+  auto fail = [](const std::string& who, sdk::Result r) {
+    throw std::runtime_error(who + ": activate() returned " + std::string(sdk::to_string(r)));
+  };
+  if (const auto r = parts.robot.activate(); sdk::failed(r)) fail(parts.cfg.robot.instance, r);
+  for (std::size_t i = 0; i < parts.modules.size(); ++i)
+    if (const auto r = parts.modules[i]->activate(); sdk::failed(r)) fail(parts.module_names[i], r);
+}
+
+void apply_cycle_realtime(const CycleParts& parts) {
+  const auto& rt = parts.cfg.cycle.realtime;
+  if (parts.cfg.cycle.clock == sdk::ClockKind::offline) return;
+  for (const auto& w : apply_realtime({rt.priority, rt.cpu, rt.lock_memory})) parts.log.warn("realtime: {}", w);
+}
+
+void shut_down_plugins(const CycleParts& parts, bool robot_stopped) {
+  if (!robot_stopped) {
+    parts.robot.send(sdk::Correction::zero());
+    parts.robot.stop();
+  }
+  for (auto it = parts.modules.rbegin(); it != parts.modules.rend(); ++it) (*it)->deactivate();
+  parts.robot.deactivate();
+}
+
+}  // namespace mint::core

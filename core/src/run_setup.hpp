@@ -1,0 +1,57 @@
+#pragma once
+// Setting a run up and taking it down, around the cycle (cycle.hpp): the core's channels, the
+// output files, the housekeeping thread, the watchdog's actions, activation and shutdown.
+#include "cycle.hpp"
+
+#include <atomic>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace mint::core {
+
+// Adds the core's channels (core.cycle_us, core.limited, ..., core.masked.<module>) and freezes
+// the table: from here on nothing is added.
+CoreChannels add_core_channels(sdk::Channels& channels, const std::vector<std::string>& module_names);
+
+// Creates the output folder, names run.csv and summary.json in `result`; returns run.csv's
+// columns: time_s, then every channel.
+std::vector<std::string> prepare_output(const std::filesystem::path& out_dir, const sdk::Channels& channels,
+                                        RunResult& result);
+
+// Turns cycle events into log lines every 20 ms, off the real-time path; drains once more and
+// joins on stop() (or destruction).
+class Housekeeping {
+ public:
+  Housekeeping(EventQueue& events, spdlog::logger& log);
+  ~Housekeeping() { stop(); }
+  Housekeeping(const Housekeeping&) = delete;
+  Housekeeping& operator=(const Housekeeping&) = delete;
+  void stop();
+
+ private:
+  EventQueue& events_;
+  spdlog::logger& log_;
+  std::atomic<bool> run_{true};
+  std::thread thread_;
+};
+
+// The watchdog's two actions. The trip runs on the watchdog's thread: the robot interface's
+// stop() is documented as safe to call from there while the cycle thread is stuck elsewhere.
+Watchdog::TripFn watchdog_trip(const CycleParts& parts, RunResult& result);
+// Still stuck a second after Stop: the process ends (run.csv holds every row flushed so far).
+Watchdog::NoReturnFn watchdog_no_return(spdlog::logger& log);
+std::int64_t watchdog_poll_ns(const RunConfig& cfg);
+
+// Activates the robot, then the modules in order; throws std::runtime_error naming the first
+// plugin that refuses.
+void activate_plugins(const CycleParts& parts);
+// Real-time priority, CPU and memory lock on a real clock (warnings logged).
+void apply_cycle_realtime(const CycleParts& parts);
+
+// After the loop: a zero correction and Stop (unless the watchdog has stopped the robot
+// already), the modules deactivated in reverse order, then the robot.
+void shut_down_plugins(const CycleParts& parts, bool robot_stopped);
+
+}  // namespace mint::core

@@ -1,0 +1,109 @@
+#include "run_summary.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+
+namespace mint::core {
+
+namespace {
+
+// Collects a plugin's end-of-run figures into a JSON object.
+class JsonReport final : public sdk::ReportSink {
+ public:
+  explicit JsonReport(nlohmann::json& j) : j_(j) {}
+  void number(std::string_view key, double value) override {
+    j_[std::string(key)] = std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+  }
+  void text(std::string_view key, std::string_view value) override { j_[std::string(key)] = std::string(value); }
+
+ private:
+  nlohmann::json& j_;
+};
+
+nlohmann::json timing_json(const LatencyStats::Summary& s) {
+  return {{"count", s.count}, {"p50_us", s.p50}, {"p99_us", s.p99}, {"p999_us", s.p999}, {"max_us", s.max},
+          {"mean_us", s.mean}};
+}
+
+void collect(const Cycle& cycle, const Recorder& recorder, const EventQueue& events, RunResult& res) {
+  res.overruns += cycle.scheduler().overruns();
+  res.missed_cycles = cycle.scheduler().missed_cycles();
+  res.rows_written = recorder.rows_written();
+  res.rows_dropped = recorder.rows_dropped();
+  res.events_dropped = events.dropped();
+  const auto jit = cycle.stats().jitter.summary();
+  res.jitter_p50_us = jit.p50;
+  res.jitter_p99_us = jit.p99;
+  res.jitter_max_us = jit.max;
+  res.module_faults = cycle.faults();
+  res.arbitration = cycle.arbitration();
+}
+
+nlohmann::json counters_json(const RunConfig& cfg, const RunResult& res) {
+  nlohmann::json j;
+  j["config"] = cfg.file;
+  j["clock"] = to_string(cfg.cycle.clock);
+  j["period_ms"] = static_cast<double>(cfg.cycle.period_ns) * 1e-6;
+  j["seed"] = cfg.cycle.seed;
+  j["cycles"] = res.cycles;
+  j["sim_time_s"] = res.sim_time_s;
+  j["wall_time_s"] = res.wall_time_s;
+  j["stop_reason"] = res.stop_reason;
+  j["overruns"] = res.overruns;
+  j["missed_cycles"] = res.missed_cycles;
+  j["limited_steps"] = res.limited_steps;
+  j["robot_errors"] = res.robot_errors;
+  j["robot_timeouts"] = res.robot_timeouts;
+  j["module_errors"] = res.module_errors;
+  j["module_overruns"] = res.module_overruns;
+  j["fault_ticks"] = res.fault_ticks;
+  j["watchdog_tripped"] = res.watchdog_tripped;
+  for (const auto& f : res.module_faults)
+    j["module_faults"][f.name] = {{"on_fault", to_string(f.policy)}, {"threw", f.threw}, {"errors", f.errors},
+                                  {"overruns", f.overruns}, {"deactivated", f.deactivated}};
+  for (const auto& a : res.arbitration)
+    j["arbitration"][a.name] = {{"claims", a.claims}, {"masked_ticks", a.masked_ticks},
+                                {"max_removed_mm", a.max_removed_mm}, {"max_removed_deg", a.max_removed_deg}};
+  j["rows_written"] = res.rows_written;
+  j["rows_dropped"] = res.rows_dropped;
+  j["events_dropped"] = res.events_dropped;
+  return j;
+}
+
+void add_stages(const CycleParts& parts, const CycleStats& st, nlohmann::json& j, RunResult& res) {
+  auto add_stage = [&](const std::string& name, const LatencyStats& s) {
+    const auto sum = s.summary();
+    j["stages_us"][name] = timing_json(sum);
+    res.stages.push_back({name, sum.p50, sum.p99, sum.max});
+  };
+  add_stage("cycle", st.cycle);
+  add_stage(parts.cfg.robot.instance + ".receive", st.receive);
+  for (std::size_t i = 0; i < parts.modules.size(); ++i) add_stage(parts.module_names[i] + ".update", st.modules[i]);
+  add_stage(parts.cfg.robot.instance + ".send", st.send);
+}
+
+void add_reports(const CycleParts& parts, nlohmann::json& j) {
+  {
+    JsonReport r(j["plugins"][parts.cfg.robot.instance]);
+    parts.robot.report(r);
+  }
+  for (std::size_t i = 0; i < parts.modules.size(); ++i) {
+    JsonReport r(j["plugins"][parts.module_names[i]]);
+    parts.modules[i]->report(r);
+  }
+}
+
+}  // namespace
+
+void write_summary(const CycleParts& parts, const Cycle& cycle, const Recorder& recorder, RunResult& res) {
+  collect(cycle, recorder, parts.events, res);
+  nlohmann::json j = counters_json(parts.cfg, res);
+  j["jitter_us"] = timing_json(cycle.stats().jitter.summary());
+  add_stages(parts, cycle.stats(), j, res);
+  add_reports(parts, j);
+  std::ofstream(res.summary) << j.dump(2) << "\n";
+}
+
+}  // namespace mint::core
