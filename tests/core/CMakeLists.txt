@@ -87,7 +87,7 @@ endif()
 # recorder's cost per row, and the whole runtime (no-op module, perpendicularity update, the
 # experiment's run).
 if(MINT_BUILD_BENCHMARKS)
-  add_executable(mint_core_bench core_bench.cpp arbitration_bench.cpp)
+  add_executable(mint_core_bench core_bench.cpp arbitration_bench.cpp step_limit_bench.cpp)
   target_link_libraries(mint_core_bench PRIVATE mint_core benchmark::benchmark benchmark::benchmark_main mint_warnings)
 
   add_executable(mint_recorder_bench recorder_bench.cpp)

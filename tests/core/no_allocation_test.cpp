@@ -1,10 +1,13 @@
 // Proofs that the cycle-side calls do not allocate, with the counting operator new of
 // core/alloc_counter (mint_alloc_counter). First: the counter itself counts.
 #include <mint/core/event_queue.hpp>
+#include <mint/core/limits.hpp>
 #include <mint/core/recorder.hpp>
 #include <mint/core/scheduler.hpp>
 #include <mint/core/spsc_ring.hpp>
 #include <mint/core/stats.hpp>
+#include <mint/sdk/history.hpp>
+#include <mint/sdk/step_limit.hpp>
 
 #include <mint/alloc_counter.hpp>
 
@@ -128,4 +131,34 @@ TEST(NoAllocation, SchedulerWait) {
   AllocCounter::stop();
   EXPECT_EQ(AllocCounter::count(), 0u);
   EXPECT_GT(s.missed_cycles(), 0u);
+}
+
+TEST(NoAllocation, CorrectionLimiterStepLimitAndHistory) {
+  using mint::sdk::Pose;
+  mint::core::LimitsConfig limits;
+  limits.max_step_rotation_rad = 0.002;
+  limits.max_step_translation_mm = 0.5;
+  limits.max_step_change_rotation_rad = 0.001;
+  limits.max_step_change_translation_mm = 0.2;
+  limits.max_total_rotation_rad = 0.1;
+  limits.max_total_translation_mm = 10.0;
+  mint::core::CorrectionLimiter limiter(limits);
+  mint::sdk::History<Pose, 16> history(Pose::Identity());
+  Pose request = Pose::Identity();
+  request.linear() = Eigen::AngleAxisd(0.005, mint::sdk::Vec3(1, 1, 0).normalized()).toRotationMatrix();
+  request.translation() = mint::sdk::Vec3(0.3, -0.4, 0.2);
+  Pose composed = Pose::Identity();
+  AllocCounter::start();
+  for (int i = 0; i < 1000; ++i) {
+    Pose inc = request;
+    limiter.apply(inc);
+    limiter.commit(inc);
+    Pose step = request;
+    mint::sdk::limit_step(step, {0.001, 0.1});
+    history.push(step);
+    for (const Pose& p : history.last(history.size() / 2)) composed = composed * p;
+  }
+  AllocCounter::stop();
+  EXPECT_EQ(AllocCounter::count(), 0u);
+  EXPECT_TRUE(composed.matrix().allFinite());
 }
