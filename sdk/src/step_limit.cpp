@@ -13,6 +13,10 @@ bool is_rigid(const Pose& p) noexcept {
 }
 
 double step_scale(double angle_rad, double length_mm, const StepLimit& limit) noexcept {
+  const double within = 1.0 + limit.tolerance;
+  const bool rotation_over = angle_rad > limit.max_rotation_rad * within;
+  const bool translation_over = length_mm > limit.max_translation_mm * within;
+  if (!rotation_over && !translation_over) return 1.0;
   double f = 1.0;
   if (angle_rad > limit.max_rotation_rad) f = std::min(f, limit.max_rotation_rad / angle_rad);
   if (length_mm > limit.max_translation_mm) f = std::min(f, limit.max_translation_mm / length_mm);

@@ -161,7 +161,8 @@ class KukaRsi final : public sdk::RobotInterface {
     const bool moving = active_.load() && !stop_latched_.load() && !late_limit_reached_;
     if (moving) {
       sdk::Pose step = c.delta;
-      switch (sdk::limit_step(step, {settings_.max_step_rotation_rad, settings_.max_step_translation_mm})) {
+      switch (sdk::limit_step(step, {settings_.max_step_rotation_rad, settings_.max_step_translation_mm,
+                                      sdk::kDownstreamTolerance})) {
         case sdk::StepOutcome::within: break;
         case sdk::StepOutcome::scaled: ++stats_.scaled; break;
         case sdk::StepOutcome::refused:

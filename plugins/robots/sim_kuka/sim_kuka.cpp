@@ -218,8 +218,8 @@ class SimKuka final : public sdk::RobotInterface, public sdk::SimWorld {
     }
     const double requested = sdk::rotation_angle_rad(delta.linear());
     if (requested > max_requested_rot_rad_) max_requested_rot_rad_ = requested;
-    const bool clipped =
-        sdk::limit_step(delta, {max_step_rot_rad_, max_step_trans_mm_}) == sdk::StepOutcome::scaled;
+    const sdk::StepLimit limit{max_step_rot_rad_, max_step_trans_mm_, sdk::kDownstreamTolerance};
+    const bool clipped = sdk::limit_step(delta, limit) == sdk::StepOutcome::scaled;
     if (clipped) ++clipped_steps_;
     Pending slot = pending_.newest();
     slot.delta = slot.valid ? Pose(slot.delta * delta) : delta;  // several sends in one cycle compose

@@ -9,7 +9,8 @@
 //   t in mm) is
 //   - refused (replaced by the identity) unless it is finite and R is a rotation: every entry
 //     of R^T R - I within 1e-6 and |det R - 1| <= 1e-6 (is_rigid);
-//   - within its limit when theta <= max_rotation_rad and |t| <= max_translation_mm;
+//   - within its limit when theta <= max_rotation_rad and |t| <= max_translation_mm (both
+//     times 1 + tolerance: 0 in the core, 1e-9 in a robot behind it, see StepLimit);
 //   - otherwise scaled as a whole by f = min(max_rotation_rad / theta, max_translation_mm / |t|):
 //     R' = Rot(u, f theta), t' = f t. The same factor for both keeps the direction of motion, and
 //     a rotation about a point p (t = (I - R) p) stays a rotation about p to first order: p moves
@@ -32,7 +33,14 @@ namespace mint::sdk {
 struct StepLimit {
   double max_rotation_rad = 0.0;
   double max_translation_mm = 0.0;
+  // Relative: within when theta <= max_rotation_rad (1 + tolerance), and the same for |t|. The
+  // core clips first, exactly (0). A robot behind it uses kDownstreamTolerance: what the core
+  // clipped onto the same limit lands on it only to round-off, and is not clipped (nor counted)
+  // a second time.
+  double tolerance = 0.0;
 };
+
+inline constexpr double kDownstreamTolerance = 1e-9;
 
 enum class StepOutcome : std::uint8_t { within, scaled, refused };
 
