@@ -86,6 +86,22 @@ TEST(LimitStep, WithinLimitsIsLeftBitForBit) {
   EXPECT_EQ(sdk::limit_step(zero, {0.0, 0.0}), StepOutcome::within) << "a hold is always within";
 }
 
+TEST(LimitStep, ADownstreamLimiterToleratesRoundOffOnly) {
+  // 1e-12 over the limit: the core (tolerance 0) clips it; a robot behind it does not.
+  const double max = sdk::deg2rad(0.5);
+  Pose over = Pose::Identity();
+  over.linear() = Eigen::AngleAxisd(max * (1.0 + 1e-12), Vec3::UnitY()).toRotationMatrix();
+  Pose core = over, robot = over;
+  EXPECT_EQ(sdk::limit_step(core, {max, 8.0}), StepOutcome::scaled);
+  EXPECT_EQ(sdk::limit_step(robot, {max, 8.0, sdk::kDownstreamTolerance}), StepOutcome::within);
+  EXPECT_TRUE(robot.isApprox(over, 0.0));
+  // Beyond round-off both clip, onto the limit itself (not onto limit * (1 + tolerance)).
+  Pose far = Pose::Identity();
+  far.linear() = Eigen::AngleAxisd(max * 1.01, Vec3::UnitY()).toRotationMatrix();
+  EXPECT_EQ(sdk::limit_step(far, {max, 8.0, sdk::kDownstreamTolerance}), StepOutcome::scaled);
+  EXPECT_NEAR(Eigen::AngleAxisd(far.linear()).angle(), max, 1e-15);
+}
+
 TEST(LimitStep, RefusesWhatIsNotFiniteOrNotRigid) {
   const sdk::StepLimit l{1.0, 100.0};
   auto refused = [&](Pose p) {
