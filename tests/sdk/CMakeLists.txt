@@ -1,6 +1,7 @@
 # Tests of sdk/: the located parameters, the CSV reader, the step limiter and the in-flight
 # history, sdk::make_source (the signal sources), and the SDK as a plugin author gets it
-# (installed, with the examples and every new-plugin skeleton built out of tree). The transports (sdk/src/transport) are in transport/.
+# (installed, with the examples and every new-plugin skeleton built out of tree). The
+# transports (sdk/src/transport) are in transport/.
 mint_add_test(mint_sdk_tests SOURCES params_test.cpp csv_test.cpp step_limit_test.cpp history_test.cpp LIBRARIES mint::sdk)
 
 mint_add_test(mint_sdk_sources_tests SOURCES sources_test.cpp LIBRARIES mint_test_support mint_alloc_counter)
