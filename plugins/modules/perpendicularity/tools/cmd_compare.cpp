@@ -41,13 +41,15 @@ std::string safe_name(std::string s) {
   return s;
 }
 
-int run_compare(const CompareArgs& a) {
+// The variants: one a configuration, or one a value of --sweep key=v1,v2,... Names are unique
+// (a repeated one gets _<index>). Empty, with the message printed, when the arguments are wrong.
+std::vector<Variant> variants_of(const CompareArgs& a) {
   std::vector<Variant> variants;
   if (!a.sweep.empty()) {
     const auto eq = a.sweep.find('=');
     if (a.configs.size() != 1 || eq == std::string::npos) {
       fmt::print(std::cerr, "mint: error: --sweep key=v1,v2,... takes exactly one configuration\n");
-      return kExitConfigError;
+      return {};
     }
     const std::string key = a.sweep.substr(0, eq);
     std::string values = a.sweep.substr(eq + 1);
@@ -68,55 +70,53 @@ int run_compare(const CompareArgs& a) {
   }
   if (variants.size() < 2) {
     fmt::print(std::cerr, "mint: error: compare needs at least two variants (configs, or --sweep with two values)\n");
-    return kExitConfigError;
+    return {};
   }
   for (std::size_t i = 0; i < variants.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
       if (variants[i].name == variants[j].name) variants[i].name += "_" + std::to_string(i);
+  return variants;
+}
 
-  // One `mint experiment` process per variant, `jobs` at a time: a crash or a bad config in one
-  // variant does not take the others down, and both cores are used.
-  std::filesystem::create_directories(a.out);
-  // mint-experiment is this package's sibling program (the same folder as this one).
-  std::error_code ec;
-  const std::filesystem::path self_path = std::filesystem::read_symlink("/proc/self/exe", ec);
-  std::string experiment_program = (self_path.parent_path() / "mint-experiment").string();
-  if (ec || !std::filesystem::exists(experiment_program)) {
-    fmt::print(std::cerr, "mint: error: cannot find mint-experiment beside {}\n", self_path.string());
-    return kExitFailure;
+// Starts `mint-experiment` for one variant, its stdout and stderr into OUT/<name>.log.
+pid_t start_variant(const std::string& program, const Variant& v, const CompareArgs& a) {
+  std::vector<std::string> args{program, v.config, "--out", (std::filesystem::path(a.out) / v.name).string(),
+                                "--quiet", "--no-progress"};
+  for (const auto& s : v.sets) {
+    args.push_back("--set");
+    args.push_back(s);
   }
-  char* self = experiment_program.data();
+  if (!a.duration.empty()) {
+    args.push_back("--duration");
+    args.push_back(a.duration);
+  }
+  const std::string log_file = (std::filesystem::path(a.out) / (v.name + ".log")).string();
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::vector<char*> argv;
+    for (auto& s : args) argv.push_back(s.data());
+    argv.push_back(nullptr);
+    if (FILE* f = std::freopen(log_file.c_str(), "w", stdout)) (void)f;
+    dup2(fileno(stdout), fileno(stderr));
+    execv(program.c_str(), argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+// Runs every variant, `jobs` at a time; returns each one's exit status (128: killed), or an empty
+// vector when a process could not be started.
+std::vector<int> run_variants(const std::string& program, const std::vector<Variant>& variants, const CompareArgs& a) {
   std::vector<std::pair<pid_t, std::size_t>> running;
   std::vector<int> status(variants.size(), -1);
   std::size_t next = 0;
-  const auto wall_start = std::chrono::steady_clock::now();
   while (next < variants.size() || !running.empty()) {
     while (next < variants.size() && static_cast<int>(running.size()) < std::max(1, a.jobs)) {
       const Variant& v = variants[next];
-      std::vector<std::string> args{self, v.config, "--out", (std::filesystem::path(a.out) / v.name).string(),
-                                    "--quiet", "--no-progress"};
-      for (const auto& s : v.sets) {
-        args.push_back("--set");
-        args.push_back(s);
-      }
-      if (!a.duration.empty()) {
-        args.push_back("--duration");
-        args.push_back(a.duration);
-      }
-      const std::string log_file = (std::filesystem::path(a.out) / (v.name + ".log")).string();
-      const pid_t pid = fork();
-      if (pid == 0) {
-        std::vector<char*> argv;
-        for (auto& s : args) argv.push_back(s.data());
-        argv.push_back(nullptr);
-        if (FILE* f = std::freopen(log_file.c_str(), "w", stdout)) (void)f;
-        dup2(fileno(stdout), fileno(stderr));
-        execv(self, argv.data());
-        _exit(127);
-      }
+      const pid_t pid = start_variant(program, v, a);
       if (pid < 0) {
         fmt::print(std::cerr, "mint: error: fork failed\n");
-        return kExitFailure;
+        return {};
       }
       fmt::print("started {} ({}{})\n", v.name, v.config, v.sets.empty() ? "" : ", --set " + v.sets.back());
       running.emplace_back(pid, next++);
@@ -133,6 +133,26 @@ int run_compare(const CompareArgs& a) {
       }
     }
   }
+  return status;
+}
+
+int run_compare(const CompareArgs& a) {
+  const std::vector<Variant> variants = variants_of(a);
+  if (variants.empty()) return kExitConfigError;
+  // One `mint experiment` process per variant, `jobs` at a time: a crash or a bad config in one
+  // variant does not take the others down, and both cores are used. mint-experiment is this
+  // package's sibling program (the same folder as this one).
+  std::filesystem::create_directories(a.out);
+  std::error_code ec;
+  const std::filesystem::path self_path = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const std::string experiment_program = (self_path.parent_path() / "mint-experiment").string();
+  if (ec || !std::filesystem::exists(experiment_program)) {
+    fmt::print(std::cerr, "mint: error: cannot find mint-experiment beside {}\n", self_path.string());
+    return kExitFailure;
+  }
+  const auto wall_start = std::chrono::steady_clock::now();
+  const std::vector<int> status = run_variants(experiment_program, variants, a);
+  if (status.empty()) return kExitFailure;
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   std::vector<std::pair<std::string, std::filesystem::path>> runs;
   for (std::size_t i = 0; i < variants.size(); ++i)
