@@ -228,120 +228,154 @@ class Perpendicularity final : public sdk::Module {
 
   sdk::Result on_update(const sdk::CycleContext& ctx, sdk::ModuleOutput& out) override {
     ++cycles_;
-    const std::size_t n = sensors_.size();
     // The history of what the core really sent and of FIST: newest at index 0.
     if (ctx.tick > 0) push_history(ctx.last_sent);
     if (ctx.robot && ctx.robot->valid) push_fist(ctx.robot->fist);
+    Tick t;
+    sample_sensors(ctx, t);
+    filter_distances(t);
+    estimate_planes(t);
+    out.correction = sdk::Correction::zero();
+    out.state = sdk::ModuleState::holding;
+    // A fault (this cycle's, or one not yet followed by recover_cycles clean cycles) holds.
+    const FaultCode was = latch_.active();
+    latch_.update(t.fault);
+    const bool robot_ok = ctx.robot && ctx.robot->valid;
+    t.usable = t.est_ok && robot_ok && latch_.active() == FaultCode::none;
+    if (t.usable) correct(ctx, t, out);
+    else hold(ctx, t);
+    supervise_faults(ctx, t, was, out);
+    publish(t, out);
+    if (world_) write_truth();
+    return sdk::Result::ok;
+  }
 
-    // Sample, and classify every reading before anything uses it: a faulty one is marked so,
-    // whatever its status said, and the filter and estimators never see it as valid.
-    bool raw_valid = true;
-    FaultCode tick_fault = FaultCode::none;
-    std::size_t tick_fault_sensor = 0;
-    for (std::size_t i = 0; i < n; ++i) {
+ private:
+  // What one cycle found, passed from step to step of on_update (no allocation). The steps are
+  // not noexcept: a plugin that throws inside one is contained by the module's NVI wrapper.
+  struct Tick {
+    FaultCode fault = FaultCode::none;
+    std::size_t fault_sensor = 0;  // 1-based, 0 = none
+    bool raw_valid = true;         // every raw reading valid
+    bool valid = true;             // every filtered reading valid and finite
+    sdk::PlaneEstimate est;
+    bool est_ok = false;
+    bool usable = false;  // a correction can be computed this cycle
+    sdk::Vec3 increment = sdk::Vec3::Zero();
+    sdk::Vec3 err = sdk::Vec3::Constant(sdk::kNaN);
+  };
+
+  // Sample, and classify every reading before anything uses it: a faulty one is marked so,
+  // whatever its status said, and the filter and estimators never see it as valid.
+  void sample_sensors(const sdk::CycleContext& ctx, Tick& t) {
+    for (std::size_t i = 0; i < sensors_.size(); ++i) {
       const sdk::Result sr = sensors_[i]->sample(ctx.now_ns, raw_[i]);
       const FaultCode f = detectors_[i].check(raw_[i], sr, ctx.now_ns);
       if (f != FaultCode::none) {
         raw_[i].status = sdk::Validity::fault;
-        if (tick_fault == FaultCode::none) {
-          tick_fault = f;
-          tick_fault_sensor = i + 1;
+        if (t.fault == FaultCode::none) {
+          t.fault = f;
+          t.fault_sensor = i + 1;
         }
       }
-      raw_valid = raw_valid && raw_[i].valid();
+      t.raw_valid = t.raw_valid && raw_[i].valid();
     }
+  }
+
+  void filter_distances(Tick& t) {
+    const std::size_t n = sensors_.size();
     const std::span<const sdk::DistanceSample> raw(raw_.data(), n);
     const std::span<sdk::DistanceSample> filtered(filtered_.data(), n);
     if (filter_) {
       if (sdk::failed(filter_->update(raw, filtered))) {
         for (auto& f : filtered) f.status = sdk::Validity::fault;
-        if (tick_fault == FaultCode::none) tick_fault = FaultCode::filter;
+        if (t.fault == FaultCode::none) t.fault = FaultCode::filter;
       }
     } else {
       std::copy(raw.begin(), raw.end(), filtered.begin());
     }
-    bool valid = true;
     for (std::size_t i = 0; i < n; ++i) {
-      valid = valid && filtered[i].valid() && std::isfinite(filtered[i].distance_mm);
+      t.valid = t.valid && filtered[i].valid() && std::isfinite(filtered[i].distance_mm);
       distances_[i] = filtered[i].distance_mm;
       raw_distances_[i] = raw_[i].distance_mm;
       channels_.set(ch_filtered_[i], filtered[i].distance_mm);
     }
-    const std::span<const double> dist(distances_.data(), n);
+  }
 
-    // Raw-distance estimate (Fig. 9's black line), primary, shadows.
+  // Raw-distance estimate (Fig. 9's black line), primary, shadows.
+  void estimate_planes(Tick& t) {
+    const std::size_t n = sensors_.size();
+    const std::span<const double> dist(distances_.data(), n);
     sdk::PlaneEstimate raw_est;
-    const bool raw_ok = raw_valid && estimate(*estimator_, {raw_distances_.data(), n}, raw_est);
+    const bool raw_ok = t.raw_valid && estimate(*estimator_, {raw_distances_.data(), n}, raw_est);
     raw_ch_.write(channels_, raw_est, raw_ok);
-    sdk::PlaneEstimate est;
-    const bool est_ok = valid && estimate(*estimator_, dist, est);
-    if (valid && !est_ok) {
+    t.est_ok = t.valid && estimate(*estimator_, dist, t.est);
+    if (t.valid && !t.est_ok) {
       ++estimator_failures_;
-      if (tick_fault == FaultCode::none) tick_fault = FaultCode::estimator;
+      if (t.fault == FaultCode::none) t.fault = FaultCode::estimator;
     }
     // Every raw reading was clean but the filter gave something unusable: the filter's fault.
-    if (!valid && tick_fault == FaultCode::none) tick_fault = FaultCode::filter;
-    est_ch_.write(channels_, est, est_ok);
+    if (!t.valid && t.fault == FaultCode::none) t.fault = FaultCode::filter;
+    est_ch_.write(channels_, t.est, t.est_ok);
     for (std::size_t k = 0; k < shadows_.size(); ++k) {
       sdk::PlaneEstimate se;
-      const bool ok = valid && estimate(*shadows_[k], dist, se);
+      const bool ok = t.valid && estimate(*shadows_[k], dist, se);
       shadow_ch_[k].write(channels_, se, ok);
     }
+  }
 
-    out.correction = sdk::Correction::zero();
-    out.state = sdk::ModuleState::holding;
-    sdk::Vec3 increment = sdk::Vec3::Zero();
-    // A fault (this cycle's, or one not yet followed by recover_cycles clean cycles) holds.
-    const FaultCode was = latch_.active();
-    latch_.update(tick_fault);
-    const bool robot_ok = ctx.robot && ctx.robot->valid;
-    const bool usable = est_ok && robot_ok && latch_.active() == FaultCode::none;
-    sdk::Vec3 err = sdk::Vec3::Constant(sdk::kNaN);
-    if (usable) {
-      const sdk::RobotState& rs = *ctx.robot;
-      const sdk::Pose predicted = predicted_flange(rs.fsoll, in_flight(ctx.limits.transport_delay_cycles));
-      const TiltError te =
-          tilt_error(fist_at_measurement(), predicted, layout_.flange_T_module, est.origin_mm, est.normal);
-      sdk::CompensatorInput in;
-      in.error_rad = te.from_predicted_rad;
-      in.measured_error_rad = te.from_measured_rad;
-      in.period_s = ctx.period_s;
-      in.max_step_rad = ctx.limits.max_step_rotation_rad;
-      in.delay_cycles = ctx.limits.transport_delay_cycles;
-      in.measurement_valid = true;
-      err = te.from_measured_rad;
-      if (sdk::succeeded(compensator_->compensate(in, increment)) && increment.allFinite()) {
-        const sdk::Vec3 pivot = pivot_about_spot_ ? te.spot_base_mm : predicted.translation();
-        out.correction.delta = pivot_increment(predicted, layout_.flange_T_module, increment, pivot);
-        out.pivot = pivot_frame(predicted, layout_.flange_T_module, pivot);
-        out.state = increment.isZero(0.0) ? sdk::ModuleState::holding : sdk::ModuleState::working;
-      } else {
-        increment.setZero();
-        tick_fault = FaultCode::compensator;
-        latch_.raise(tick_fault);
-      }
-      for (int k = 0; k < 3; ++k) channels_.set(ch_spot_[k], te.spot_base_mm[k]);
+  // The correction law (docs/conventions.md): the error from the predicted pose, the
+  // compensator's step, the increment about the pivot.
+  void correct(const sdk::CycleContext& ctx, Tick& t, sdk::ModuleOutput& out) {
+    const sdk::RobotState& rs = *ctx.robot;
+    const sdk::Pose predicted = predicted_flange(rs.fsoll, in_flight(ctx.limits.transport_delay_cycles));
+    const TiltError te =
+        tilt_error(fist_at_measurement(), predicted, layout_.flange_T_module, t.est.origin_mm, t.est.normal);
+    sdk::CompensatorInput in;
+    in.error_rad = te.from_predicted_rad;
+    in.measured_error_rad = te.from_measured_rad;
+    in.period_s = ctx.period_s;
+    in.max_step_rad = ctx.limits.max_step_rotation_rad;
+    in.delay_cycles = ctx.limits.transport_delay_cycles;
+    in.measurement_valid = true;
+    t.err = te.from_measured_rad;
+    if (sdk::succeeded(compensator_->compensate(in, t.increment)) && t.increment.allFinite()) {
+      const sdk::Vec3 pivot = pivot_about_spot_ ? te.spot_base_mm : predicted.translation();
+      out.correction.delta = pivot_increment(predicted, layout_.flange_T_module, t.increment, pivot);
+      out.pivot = pivot_frame(predicted, layout_.flange_T_module, pivot);
+      out.state = t.increment.isZero(0.0) ? sdk::ModuleState::holding : sdk::ModuleState::working;
     } else {
-      ++invalid_cycles_;
-      sdk::CompensatorInput in;
-      in.measurement_valid = false;
-      in.period_s = ctx.period_s;
-      sdk::Vec3 ignored;
-      // Lets a stateful compensator know it is holding; one that fails even then is faulty.
-      if (sdk::failed(compensator_->compensate(in, ignored))) {
-        tick_fault = FaultCode::compensator;
-        latch_.raise(tick_fault);
-      }
-      for (int k = 0; k < 3; ++k) channels_.set(ch_spot_[k], sdk::kNaN);
+      t.increment.setZero();
+      t.fault = FaultCode::compensator;
+      latch_.raise(t.fault);
     }
+    for (int k = 0; k < 3; ++k) channels_.set(ch_spot_[k], te.spot_base_mm[k]);
+  }
 
+  // No usable measurement: nothing commanded; a stateful compensator learns that it holds, and
+  // one that fails even then is faulty.
+  void hold(const sdk::CycleContext& ctx, Tick& t) {
+    ++invalid_cycles_;
+    sdk::CompensatorInput in;
+    in.measurement_valid = false;
+    in.period_s = ctx.period_s;
+    sdk::Vec3 ignored;
+    if (sdk::failed(compensator_->compensate(in, ignored))) {
+      t.fault = FaultCode::compensator;
+      latch_.raise(t.fault);
+    }
+    for (int k = 0; k < 3; ++k) channels_.set(ch_spot_[k], sdk::kNaN);
+  }
+
+  // A latched fault commands nothing; its onset and its end are logged (through the event queue).
+  void supervise_faults(const sdk::CycleContext& ctx, Tick& t, FaultCode was, sdk::ModuleOutput& out) {
     const FaultCode fault = latch_.active();
     if (fault != FaultCode::none) {
       out.correction = sdk::Correction::zero();
       out.state = sdk::ModuleState::fault;
-      increment.setZero();
+      t.increment.setZero();
       ++fault_cycles_;
-      if (tick_fault != FaultCode::none) fault_sensor_ = tick_fault_sensor;
+      if (t.fault != FaultCode::none) fault_sensor_ = t.fault_sensor;
     } else {
       fault_sensor_ = 0;
     }
@@ -349,33 +383,32 @@ class Perpendicularity final : public sdk::Module {
       ++fault_onsets_;
       events_.post({ctx.now_ns, sdk::EventLevel::warn, name_.c_str(),
                     "fault {} (sensor {}, 0 = none): zero correction until it clears",
-                    static_cast<double>(fault), static_cast<double>(tick_fault_sensor)});
+                    static_cast<double>(fault), static_cast<double>(t.fault_sensor)});
     } else if (was != FaultCode::none && fault == FaultCode::none) {
       events_.post({ctx.now_ns, sdk::EventLevel::info, name_.c_str(), "fault {} cleared after {} clean cycles",
                     static_cast<double>(was), static_cast<double>(recover_cycles_)});
     }
+  }
 
-    // Square: the measured tilt within tolerance for square_cycles cycles in a row.
-    const bool within = usable && std::abs(est.theta_rx_rad) <= square_tol_rad_[0] &&
-                        std::abs(est.theta_ry_rad) <= square_tol_rad_[1];
+  // Square: the measured tilt within tolerance for square_cycles cycles in a row; then the
+  // module's channels of this cycle.
+  void publish(const Tick& t, const sdk::ModuleOutput& out) {
+    const bool within = t.usable && std::abs(t.est.theta_rx_rad) <= square_tol_rad_[0] &&
+                        std::abs(t.est.theta_ry_rad) <= square_tol_rad_[1];
     square_run_ = within ? square_run_ + 1 : 0;
     const bool square = square_run_ >= square_cycles_;
     if (square) ++square_total_;
-
-    channels_.set(ch_valid_, usable ? 1.0 : 0.0);
+    channels_.set(ch_valid_, t.usable ? 1.0 : 0.0);
     channels_.set(ch_square_, square ? 1.0 : 0.0);
     channels_.set(ch_state_, static_cast<double>(out.state));
-    channels_.set(ch_fault_, static_cast<double>(fault));
+    channels_.set(ch_fault_, static_cast<double>(latch_.active()));
     channels_.set(ch_fault_sensor_, static_cast<double>(fault_sensor_));
-    channels_.set(ch_err_rx_, sdk::rad2deg(err.x()));
-    channels_.set(ch_err_ry_, sdk::rad2deg(err.y()));
-    channels_.set(ch_inc_rx_, sdk::rad2deg(increment.x()));
-    channels_.set(ch_inc_ry_, sdk::rad2deg(increment.y()));
-    if (world_) write_truth();
-    return sdk::Result::ok;
+    channels_.set(ch_err_rx_, sdk::rad2deg(t.err.x()));
+    channels_.set(ch_err_ry_, sdk::rad2deg(t.err.y()));
+    channels_.set(ch_inc_rx_, sdk::rad2deg(t.increment.x()));
+    channels_.set(ch_inc_ry_, sdk::rad2deg(t.increment.y()));
   }
 
- private:
   static bool estimate(sdk::Estimator& e, std::span<const double> d, sdk::PlaneEstimate& out) {
     // A "valid" estimate with a non-finite normal or angle is not one.
     return sdk::succeeded(e.estimate(d, out)) && out.valid && out.normal.allFinite() &&
