@@ -23,14 +23,11 @@ robot:
     max_step_rotation_deg: 0.5
     max_step_translation_mm: 8.0
     start_flange: { xyz_mm: [1200, 0, 0], abc_deg: [0, 0, 0] }
-    world:
-      plane: { xyz_mm: [1200, 0, 630], abc_deg: [0, 1.5, -1.0] }   # no pattern: the plate holds still
-      actuation_noise_deg: 0.0
 modules:
   - name: perp                            # first: drilling_feed reads perp.square of this tick
     plugin: perpendicularity
     params:
-      mount: { xyz_mm: [0, 0, 550], abc_deg: [0, 0, 0] }
+      mount: &perp_frame { xyz_mm: [0, 0, 550], abc_deg: [0, 0, 0] }
       sensors:
         - { name: S1, plugin: wenglor_cp08, pose: { xyz_mm: [0, 0, 0] },  params: { source: sim } }
         - { name: S2, plugin: wenglor_cp08, pose: { xyz_mm: [20, 0, 0] }, params: { source: sim } }
@@ -53,3 +50,12 @@ modules:
       retract_speed_mm_s: 8.0
       on_square_lost: retract
       stop_when_done: true
+# The simulated world (plugins/worlds/sim_plane): created before the robot, the sensors and the
+# modules; advanced every cycle from the robot's reported flange pose. It writes the truth (the
+# true tilt) in the module frame: report_frames reuses the module's mount (the YAML alias).
+world:
+  plugin: sim_plane
+  params:
+    plane: { xyz_mm: [1200, 0, 630], abc_deg: [0, 1.5, -1.0] }   # no pattern: the plate holds still
+    actuation_noise_deg: 0.0
+    report_frames: { perp: *perp_frame }   # the truth in the module frame S (its mount)

@@ -1,7 +1,7 @@
 # The paper's experiment (prototype_sim.yaml) through real UDP: mint is the RSI server (kuka_rsi),
-# `mint rsi-sim` plays the KR210's controller on this machine, and kuka_rsi hosts the simulated
-# target plane (the same world: block as sim_kuka), whose true flange pose is the controller's
-# RIst and whose time follows the packets' IPOC. One command runs both and checks the result:
+# `mint rsi-sim` plays the KR210's controller on this machine, and the world plugin sim_plane (the
+# same as in prototype_sim.yaml) is the simulated target plane, whose true flange pose is the
+# controller's RIst and whose time follows the packets' IPOC. One command runs both and checks the result:
 #   scripts/rsi_loopback.sh                 # the whole Fig. 8 pattern: 605 s at 12 ms
 #   scripts/rsi_loopback.sh --quick         # the first 3 holds (15 s)
 # or by hand, in two terminals (mint first: it waits up to 60 s for the first packet):
@@ -9,8 +9,8 @@
 #   mint rsi-sim --period-ms 12 --start-pose 1200 0 0 0 0 0 --delay-cycles 2 --setpoint-delay-cycles 2 \
 #                --servo-lag-ms 12 --max-step-rotation-deg 0.5 --max-step-translation-mm 8 \
 #                --max-total-rotation-deg 25 --max-total-translation-mm 120   # wider than mint's limits
-# At the pattern's end kuka_rsi answers with <Stop>1</Stop>: the simulator ends ("stop_reason":
-# "stop") and mint ends ("robot stopped"). The simulator's options mirror sim_kuka's model of
+# At the pattern's end the world ends the run and kuka_rsi answers with <Stop>1</Stop>: the
+# simulator ends ("stop_reason": "stop") and mint ends ("world ended (world)"). The simulator's options mirror sim_kuka's model of
 # prototype_sim.yaml: an increment shows in RSol and RIst two packets later (24 ms), RIst follows
 # with a 12 ms first-order lag, the same per-cycle and total limits.
 mint: 1
@@ -35,17 +35,11 @@ robot:
     late_limit: 100
     transport_delay_cycles: 2             # what mint-rsi-sim is told (--delay-cycles 2 --setpoint-delay-cycles 2)
     end_after_silence_ms: 1000            # the simulator gone for 1 s: end the run
-    ipoc_unit_ms: 1                       # RSI 3.x: the IPOC counts milliseconds
-    world:                                # as in prototype_sim.yaml; the flange starts at mint-rsi-sim's --start-pose
-      plane: { xyz_mm: [1200, 0, 700], abc_deg: [0, 0, 0] }
-      pattern: patterns/paper_fig8.yaml
-      actuation_noise_deg: 0.05
-      stop_at_pattern_end: true
 modules:
   - name: perp
     plugin: perpendicularity
     params:
-      mount: { xyz_mm: [0, 0, 550], abc_deg: [0, 0, 0] }
+      mount: &perp_frame { xyz_mm: [0, 0, 550], abc_deg: [0, 0, 0] }
       sensors:
         - { name: S1, plugin: leuze_odsl8, pose: { xyz_mm: [0, 0, 0] },   params: { source: sim, preset: paper } }
         - { name: S2, plugin: banner_q50,  pose: { xyz_mm: [100, 0, 0] }, params: { source: sim, preset: paper } }
@@ -56,3 +50,16 @@ modules:
       compensator: { plugin: unity_saturation, params: { max_step_deg: 0.5, deadband_deg: [0.5, 1.5] } }
       inflight: all
       square_tolerance_deg: [0.5, 1.5]
+# The simulated plane, as in prototype_sim.yaml (the same world plugin; kuka_rsi has no simulation
+# code): the true flange pose is the controller's RIst, the time follows the packets' IPOC. The
+# flange starts at mint-rsi-sim's --start-pose.
+world:
+  plugin: sim_plane
+  params:
+    plane: { xyz_mm: [1200, 0, 700], abc_deg: [0, 0, 0] }
+    pattern: patterns/paper_fig8.yaml
+    actuation_noise_deg: 0.05
+    stop_at_pattern_end: true             # the controller is sent Stop at the pattern's end
+    time: ipoc                            # the world's clock is the controller's
+    ipoc_unit_ms: 1                       # RSI 3.x: the IPOC counts milliseconds
+    report_frames: { perp: *perp_frame }  # the truth in the module frame S (its mount)

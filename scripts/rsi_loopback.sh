@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The paper's experiment over real UDP on this machine: mint (configs/rsi_loopback.yaml, kuka_rsi
-# with the simulated plane) against mint-rsi-sim (the controller), then the experiment's
+# and the world plugin sim_plane) against mint-rsi-sim (the controller), then the experiment's
 # metrics, figures and report for the run directory, then a check of both sides' RSI counts.
 #
 #   scripts/rsi_loopback.sh                      # the whole Fig. 8 pattern: 605 s at 12 ms
@@ -96,10 +96,12 @@ out, mint_rc, sim_rc = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
 c = json.load(open(f"{out}/controller.json"))
 s = json.load(open(f"{out}/summary.json"))
 r = s["plugins"]["robot"]
+w = s["plugins"].get("world", {})
 print(f"controller: {c['cycles']} cycles, {c['on_time']} on time, {c['late']} late, "
       f"{c['mismatched_ipoc']} mismatched IPOC, {c['duplicate_replies']} duplicate replies, "
       f"{c['nonzero_corrections']} non-zero corrections, stop: {c['stop_reason']}")
-print(f"mint: {s['cycles']} cycles, stop: {s['stop_reason']} ({r.get('stop_reason')}); reply latency "
+print(f"mint: {s['cycles']} cycles, stop: {s['stop_reason']} (robot: {r.get('stop_reason')}, world time "
+      f"{w.get('time_s', float('nan')):.1f} s, pattern ended: {w.get('pattern_ended')}); reply latency "
       f"p50 {r['reply_latency_p50_us']:.1f} us, p99 {r['reply_latency_p99_us']:.1f} us, "
       f"p99.9 {r['reply_latency_p999_us']:.1f} us, max {r['reply_latency_max_us']:.1f} us; "
       f"late replies (controller's Delay) {r['late_replies']:.0f}, IPOC gaps {r['ipoc_gaps']:.0f}")

@@ -31,6 +31,7 @@ set(mint_test_dirs
   plugins/sensors
   plugins/robots/sim_kuka
   plugins/robots/kuka_rsi
+  plugins/worlds/sim_plane
   plugins/modules/perpendicularity
   plugins/modules/perpendicularity/experiment
   plugins/modules/perpendicularity/calibration

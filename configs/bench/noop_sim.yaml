@@ -20,9 +20,13 @@ robot:
     max_step_rotation_deg: 0.5
     max_step_translation_mm: 8.0
     start_flange: { xyz_mm: [1200, 0, 0], abc_deg: [0, 0, 0] }
-    world:
-      plane: { xyz_mm: [1200, 0, 700], abc_deg: [0, 0, 0] }
-      actuation_noise_deg: 0
-      stop_at_pattern_end: false
 modules:
   - { name: noop, plugin: noop }
+# The simulated world (plugins/worlds/sim_plane): created before the robot; advanced every cycle
+# from the robot's reported flange pose.
+world:
+  plugin: sim_plane
+  params:
+    plane: { xyz_mm: [1200, 0, 700], abc_deg: [0, 0, 0] }
+    actuation_noise_deg: 0
+    stop_at_pattern_end: false

@@ -12,12 +12,11 @@ robot:
     max_step_rotation_deg: 0.5
     max_step_translation_mm: 8.0
     start_flange: { xyz_mm: [1200, 0, 0], abc_deg: [0, 0, 0] }
-    world: { plane: { xyz_mm: [1200, 0, 700], abc_deg: [0, 0, 3] }, actuation_noise_deg: 0, stop_at_pattern_end: false }
 modules:
   - name: perp
     plugin: perpendicularity
     params:
-      mount: { xyz_mm: [0, 0, 550], abc_deg: [0, 0, 0] }
+      mount: &perp_frame { xyz_mm: [0, 0, 550], abc_deg: [0, 0, 0] }
       sensors:
         - { name: S1, plugin: leuze_odsl8, pose: { xyz_mm: [0, 0, 0] },   params: { source: sim, preset: paper } }
         - { name: S2, plugin: banner_q50,  pose: { xyz_mm: [100, 0, 0] }, params: { source: sim, preset: paper, faults: [ { kind: stuck, at_s: 1.0, for_s: 1.0 } ] } }
@@ -27,3 +26,7 @@ modules:
       compensator: { plugin: unity_saturation, params: { max_step_deg: 0.5, deadband_deg: [0, 0] } }
       square_tolerance_deg: [0.5, 1.5]
       fault_detection: { stuck_cycles: 50, max_rate_mm_s: 800, recover_cycles: 5 }
+# The simulated world (plugins/worlds/sim_plane): created before the robot, the sensors and the
+# modules; advanced every cycle from the robot's reported flange pose. It writes the truth (the
+# true tilt) in the module frame: report_frames reuses the module's mount (the YAML alias).
+world: { plugin: sim_plane, params: { plane: { xyz_mm: [1200, 0, 700], abc_deg: [0, 0, 3] }, actuation_noise_deg: 0, stop_at_pattern_end: false, report_frames: { perp: *perp_frame } } }

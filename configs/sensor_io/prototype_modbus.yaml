@@ -21,15 +21,11 @@ robot:
     max_step_rotation_deg: 0.5
     max_step_translation_mm: 8.0
     start_flange: { xyz_mm: [1200, 0, 0], abc_deg: [0, 0, 0] }
-    world:                                # only sim_kuka's own bookkeeping: the sensors read Modbus
-      plane: { xyz_mm: [1200, 0, 700], abc_deg: [0, 0, 0] }
-      actuation_noise_deg: 0
-      stop_at_pattern_end: false
 modules:
   - name: perp
     plugin: perpendicularity
     params:
-      mount: { xyz_mm: [0, 0, 550], abc_deg: [0, 0, 0] }
+      mount: &perp_frame { xyz_mm: [0, 0, 550], abc_deg: [0, 0, 0] }
       sensors:
         - name: S1
           plugin: leuze_odsl8
@@ -60,3 +56,13 @@ modules:
       compensator: { plugin: unity_saturation, params: { max_step_deg: 0.5, deadband_deg: [0.5, 1.5] } }
       inflight: all
       square_tolerance_deg: [0.5, 1.5]
+# The simulated world (plugins/worlds/sim_plane): created before the robot, the sensors and the
+# modules; advanced every cycle from the robot's reported flange pose. It writes the truth (the
+# true tilt) in the module frame: report_frames reuses the module's mount (the YAML alias).
+world:                                   # only sim_kuka's own bookkeeping: the sensors read Modbus
+  plugin: sim_plane
+  params:
+    plane: { xyz_mm: [1200, 0, 700], abc_deg: [0, 0, 0] }
+    actuation_noise_deg: 0
+    stop_at_pattern_end: false
+    report_frames: { perp: *perp_frame }   # the truth in the module frame S (its mount)

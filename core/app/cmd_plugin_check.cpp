@@ -7,6 +7,7 @@
 #include <mint/core/loader.hpp>
 #include <mint/alloc_counter.hpp>
 #include <mint/core/plugin_host.hpp>
+#include <mint/core/runtime.hpp>
 #include <mint/sdk/geometry.hpp>
 #include <mint/testkit/compensator_checks.hpp>
 #include <mint/testkit/estimator_checks.hpp>
@@ -15,6 +16,7 @@
 #include <mint/testkit/module_checks.hpp>
 #include <mint/testkit/robot_checks.hpp>
 #include <mint/testkit/sensor_checks.hpp>
+#include <mint/testkit/world_checks.hpp>
 
 #include <fmt/core.h>
 #include <spdlog/spdlog.h>
@@ -196,16 +198,23 @@ CheckReport kind_checks(const PluginCheckArgs& a, const sdk::PluginInfo& info, c
       report = testkit::module_checks(mut, opt);
       break;
     }
+    case sdk::PluginKind::world: {
+      auto w = create_check.template operator()<sdk::World>(a.params);
+      testkit::WorldContractOptions opt;
+      opt.allocations = allocation_probe();
+      if (w) for (auto& x : testkit::world_checks(*w, host.services(), opt)) report.push_back(x);
+      break;
+    }
   }
   return report;
 }
 
-// The context a module is checked in: with --config, the robot and the modules listed before
-// the module under test, created (not activated) so that their channels and services exist;
+// The context a module is checked in: with --config, the world, the robot and the modules listed
+// before the module under test, created (not activated) so that their channels and services exist;
 // then --channel NAME=VALUE creates or sets channels. Throws ConfigError / LoadError.
 struct ModuleContext {
   std::optional<core::RunConfig> cfg;
-  std::vector<sdk::Owned<sdk::Plugin>> plugins;  // the robot first: destroyed last
+  std::vector<sdk::Owned<sdk::Plugin>> plugins;  // the world and the robot first: destroyed last
   GivenEntry given;
 
   void create(const PluginCheckArgs& a, const sdk::PluginInfo& info, core::PluginHost& host) {
@@ -221,6 +230,7 @@ struct ModuleContext {
                                                   : "no module entry is named '" + a.instance + "'");
       if (cfg->modules[at].plugin != info.name)
         cfg->modules[at].entry.fail("plugin", "this entry uses '" + cfg->modules[at].plugin + "', not '" + info.name + "'");
+      if (auto w = core::create_world(host, *cfg)) plugins.push_back(std::move(w));
       plugins.push_back(host.create(sdk::PluginKind::robot, cfg->robot.plugin, cfg->robot.instance, cfg->robot.params));
       for (std::size_t i = 0; i < at; ++i) {
         const auto& m = cfg->modules[i];
@@ -295,7 +305,8 @@ FoundPlugin find_plugin(PluginCheckArgs& a, const std::vector<fs::path>& extra, 
   std::vector<sdk::PluginKind> kinds;
   if (!a.kind.empty()) {
     for (auto k : {sdk::PluginKind::sensor, sdk::PluginKind::filter, sdk::PluginKind::estimator,
-                   sdk::PluginKind::compensator, sdk::PluginKind::robot, sdk::PluginKind::module})
+                   sdk::PluginKind::compensator, sdk::PluginKind::robot, sdk::PluginKind::module,
+                   sdk::PluginKind::world})
       if (a.kind == sdk::to_string(k)) kinds.push_back(k);
     found.bad_kind = kinds.empty();
   } else {

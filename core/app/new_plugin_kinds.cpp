@@ -340,6 +340,78 @@ TEST(@CLASS@, MeetsTheRobotContract) {
 }
 )mint";
 
+constexpr const char* kWorldSource = R"mint(// @NAME@: <which simulated surroundings>. The skeleton is a fixed plane at a given distance along
+// BASE z, facing away from the robot: it offers it to `source: sim` sensors as the service
+// "sim_world" and follows the flange pose the robot reports.
+#include <mint/sdk/plugin.hpp>
+#include <mint/sdk/sim_world.hpp>
+#include <mint/sdk/world.hpp>
+
+#include <cmath>
+
+namespace @NAME@ {
+
+using namespace mint::sdk;
+
+class @CLASS@ final : public World, public SimWorld {
+ public:
+  // Every parameter is declared here: the host refuses any other key before creating the plugin.
+  static constexpr ParamSpec kParams[] = {
+      {"plane_z_mm", ParamType::number, false, "mm", "the plane's height along BASE z (default 700)", -1e5, 1e5},
+  };
+
+  explicit @CLASS@(const CreateContext& ctx) {
+    plane_.translation().z() = ctx.params.number_or("plane_z_mm", 700.0);
+    ctx.services.add(SimWorld::kServiceName, static_cast<SimWorld*>(this));  // for `source: sim`
+  }
+
+  // SimWorld: the true distance along a beam given in the flange frame; NaN when it misses.
+  double cast_beam_mm(const Beam& b) const noexcept override {
+    const Vec3 o = flange_ * b.origin_mm, d = flange_.linear() * b.direction.normalized();
+    const double c = d.z();
+    if (std::abs(c) < 1e-9) return kNaN;
+    const double s = (plane_.translation().z() - o.z()) / c;
+    return s >= 0.0 ? s : kNaN;
+  }
+  Pose true_flange_in_base() const noexcept override { return flange_; }
+  Pose plane_in_base() const noexcept override { return plane_; }
+  TimeNs sim_time_ns() const noexcept override { return now_ns_; }
+
+ protected:
+  // The cycle, right after the robot's receive(): no allocation, no lock, no exception.
+  Result on_advance(const RobotState& robot) override {
+    if (robot.fist.matrix().allFinite()) flange_ = robot.fist;
+    if (robot.stamp_ns > now_ns_) now_ns_ = robot.stamp_ns;
+    return Result::ok;  // Result::stopped ends the run
+  }
+
+ private:
+  Pose plane_ = Pose::Identity();
+  Pose flange_ = Pose::Identity();
+  TimeNs now_ns_ = 0;
+};
+
+}  // namespace @NAME@
+
+MINT_PLUGIN(@NAME@::@CLASS@, "@NAME@", "0.1.0", "<one line: which simulated world>")
+)mint";
+
+constexpr const char* kWorldTest = R"mint(// The SDK's world contract against @NAME@ (compiled into this test: no loader needed).
+#include <mint/testkit/local_host.hpp>
+#include <mint/testkit/world_contract.hpp>
+
+#include <gtest/gtest.h>
+
+extern "C" const mint::sdk::PluginInfo* mint_plugin_info();
+
+TEST(@CLASS@, MeetsTheWorldContract) {
+  mint::testkit::LocalHost host;
+  auto w = host.make<mint::sdk::World>(*mint_plugin_info(), "{plane_z_mm: 700}", "world");
+  ASSERT_TRUE(w);
+  mint::testkit::check_world_contract(*w, host.services);
+}
+)mint";
+
 // One README for the four kinds: what the skeleton is, how to build and check it.
 #define MINT_KIND_README(KIND, PARAMS, CHECK_ARGS, USE)                                                 \
   "# @NAME@ — <what it does>\n\nA mint " KIND " plugin (`mint new-plugin " KIND " @NAME@`). The "      \
@@ -375,6 +447,11 @@ constexpr PluginTemplate kRobot{
                      " --params '{max_step_rotation_deg: 0.5, max_step_translation_mm: 8}'",
                      "`robot: { plugin: @NAME@, params: { max_step_rotation_deg: 0.5, max_step_translation_mm: 8 } }`.")};
 
+constexpr PluginTemplate kWorld{
+    kWorldSource, kWorldTest,
+    MINT_KIND_README("world", "| `plane_z_mm` | number | mm | no (700) | the plane's height along BASE z |\n", "",
+                     "`world: { plugin: @NAME@, params: { plane_z_mm: 700 } }` (created before the robot).")};
+
 #undef MINT_KIND_README
 
 }  // namespace
@@ -384,6 +461,7 @@ const PluginTemplate* kind_template(std::string_view kind) {
   if (kind == "estimator") return &kEstimator;
   if (kind == "compensator") return &kCompensator;
   if (kind == "robot") return &kRobot;
+  if (kind == "world") return &kWorld;
   return nullptr;
 }
 

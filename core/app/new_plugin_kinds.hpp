@@ -1,5 +1,5 @@
 #pragma once
-// The skeletons `mint new-plugin` writes for the filter, estimator, compensator and robot kinds
+// The skeletons `mint new-plugin` writes for the filter, estimator, compensator, robot and world kinds
 // (sensor and module are in cmd_new_plugin.cpp). Each passes its kind's contract test as written.
 #include <string_view>
 

@@ -128,7 +128,7 @@ RunConfig build(const Params& root, const std::string& file) {
   cfg.file = file;
   cfg.root = root;
   if (!root.is_map()) root.fail("", "expected a map at the top level");
-  root.reject_unknown_keys({"mint", "description", "cycle", "limits", "robot", "modules", "record",
+  root.reject_unknown_keys({"mint", "description", "cycle", "limits", "world", "robot", "modules", "record",
                             "plugin_path"});
   const auto version = root.integer("mint");
   if (version != kConfigSchemaVersion)
@@ -181,6 +181,14 @@ RunConfig build(const Params& root, const std::string& file) {
   cfg.robot = read_entry(root.child("robot"), "robot");
 
   std::set<std::string> instances{cfg.robot.instance, "core"};
+  // world: optional; created before the robot, the sensors and the modules (docs/simulation.md).
+  if (root.has("world")) {
+    const Params w = root.child("world");
+    cfg.world = read_entry(w, "world");
+    if (!instances.insert(cfg.world->instance).second)
+      w.fail(w.has("name") ? "name" : "plugin", "instance name '" + cfg.world->instance +
+                                                    "' is the robot's or the core's; give the world another `name:`");
+  }
   if (root.has("modules")) {
     const auto mods = root.list("modules");
     for (std::size_t i = 0; i < mods.size(); ++i) {

@@ -19,7 +19,8 @@ namespace {
 
 constexpr sdk::PluginKind kAllKinds[] = {sdk::PluginKind::sensor,      sdk::PluginKind::filter,
                                          sdk::PluginKind::estimator,   sdk::PluginKind::compensator,
-                                         sdk::PluginKind::robot,       sdk::PluginKind::module};
+                                         sdk::PluginKind::robot,       sdk::PluginKind::module,
+                                         sdk::PluginKind::world};
 
 bool known_kind(sdk::PluginKind k) {
   return std::find(std::begin(kAllKinds), std::end(kAllKinds), k) != std::end(kAllKinds);

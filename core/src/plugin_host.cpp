@@ -18,6 +18,12 @@ PluginHost::PluginHost(PluginLoader& loader, sdk::CycleInfo cycle, std::shared_p
 
 sdk::Owned<sdk::Plugin> PluginHost::create(sdk::PluginKind kind, std::string_view plugin_name,
                                            std::string_view instance_name, const sdk::Params& params) {
+  return create(kind, plugin_name, instance_name, params, instance_name);
+}
+
+sdk::Owned<sdk::Plugin> PluginHost::create(sdk::PluginKind kind, std::string_view plugin_name,
+                                           std::string_view instance_name, const sdk::Params& params,
+                                           std::string_view seed_stream) {
   const sdk::PluginInfo* info = nullptr;
   try {
     info = &loader_.find(kind, plugin_name);
@@ -28,7 +34,7 @@ sdk::Owned<sdk::Plugin> PluginHost::create(sdk::PluginKind kind, std::string_vie
   kept_names_.emplace_back(instance_name);
   const sdk::CreateContext ctx{kept_names_.back(), kept_params_.back(), *log_,    events_,
                                services_,          channels_,           *this,    cycle_,
-                               instance_seed(cycle_.seed, kept_names_.back())};
+                               instance_seed(cycle_.seed, seed_stream)};
   auto obj = loader_.create(*info, ctx);
   created_.push_back(std::string(instance_name) + ": " + sdk::to_string(kind) + " '" + info->name + "' v" +
                      info->version);

@@ -13,6 +13,7 @@
 #include <mint/sdk/geometry.hpp>
 #include <mint/sdk/module.hpp>
 #include <mint/sdk/robot.hpp>
+#include <mint/sdk/world.hpp>
 
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
@@ -33,6 +34,12 @@ std::uint64_t instance_seed(std::uint64_t run_seed, std::string_view instance) n
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
   return z ^ (z >> 31);
+}
+
+sdk::Owned<sdk::World> create_world(PluginHost& host, const RunConfig& cfg) {
+  if (!cfg.world) return sdk::Owned<sdk::World>(nullptr, sdk::PluginDeleter{});
+  const PluginEntry& w = *cfg.world;
+  return sdk::owned_cast<sdk::World>(host.create(sdk::World::kKind, w.plugin, w.instance, w.params, cfg.robot.instance));
 }
 
 namespace {
@@ -64,8 +71,9 @@ struct Runtime::Impl {
   EventQueue& events;
   sdk::Channels& channels;
 
-  // Declaration order matters: modules (and the sensors they own) go before the robot, whose
-  // services they use.
+  // Declaration order matters: modules (and the sensors they own) go before the robot, and both
+  // before the world, whose services they use.
+  sdk::Owned<sdk::World> world{nullptr, sdk::PluginDeleter{}};
   sdk::Owned<sdk::RobotInterface> robot{nullptr, sdk::PluginDeleter{}};
   std::vector<sdk::Owned<sdk::Module>> modules;
   std::vector<std::string> module_names;
@@ -85,6 +93,7 @@ struct Runtime::Impl {
         log(default_logger()),
         events(host.events()),
         channels(host.channels()) {
+    world = create_world(host, cfg);
     robot = create<sdk::RobotInterface>(cfg.robot);
     for (const auto& m : cfg.modules) {
       modules.push_back(create<sdk::Module>(m));
@@ -107,6 +116,7 @@ Runtime::~Runtime() = default;
 
 const RunConfig& Runtime::config() const { return impl_->cfg; }
 const sdk::Channels& Runtime::channels() const { return impl_->channels; }
+sdk::World* Runtime::world() { return impl_->world.get(); }
 sdk::RobotInterface& Runtime::robot() { return *impl_->robot; }
 std::size_t Runtime::module_count() const { return impl_->modules.size(); }
 
@@ -236,6 +246,8 @@ RunResult Runtime::run(const RunOptions& opt) {
     housekeeping.join();
     throw std::runtime_error(who + ": activate() returned " + std::string(sdk::to_string(r)));
   };
+  if (m.world)
+    if (const auto r = m.world->activate(); sdk::failed(r)) fail_activation(cfg.world->instance, r);
   if (const auto r = m.robot->activate(); sdk::failed(r)) fail_activation(cfg.robot.instance, r);
   for (std::size_t i = 0; i < m.modules.size(); ++i)
     if (const auto r = m.modules[i]->activate(); sdk::failed(r)) fail_activation(m.module_names[i], r);
@@ -262,6 +274,7 @@ RunResult Runtime::run(const RunOptions& opt) {
   if (cfg.cycle.clock == sdk::ClockKind::realtime) scheduler.start();
   watchdog.start();
   std::uint64_t tick = 0;
+  bool world_ended = false;
   res.stop_reason = "completed";
   for (; tick < max_cycles; ++tick) {
     if (opt.tick_hook) opt.tick_hook(tick, opt.tick_hook_user);
@@ -288,6 +301,19 @@ RunResult Runtime::run(const RunOptions& opt) {
       // run's length so a controller that never comes cannot hold the run forever.
       ++res.robot_timeouts;
       continue;
+    }
+    // The world follows the robot's reported state (also an invalid one: docs/simulation.md).
+    if (m.world) {
+      const sdk::Result wr = m.world->advance(state);
+      if (wr == sdk::Result::stopped) {
+        res.stop_reason = "world ended (" + cfg.world->instance + ")";
+        world_ended = true;
+        break;
+      }
+      if (sdk::failed(wr)) {
+        ++res.world_errors;
+        m.events.post({t1, sdk::EventLevel::warn, "core", "world advance failed (result {})", static_cast<double>(wr), 0});
+      }
     }
     if (sdk::failed(rr)) {
       ++res.robot_errors;
@@ -459,11 +485,15 @@ RunResult Runtime::run(const RunOptions& opt) {
   // Shutdown: a zero correction, stop, deactivate; then flush everything. After a watchdog trip
   // the robot has been stopped already: nothing more is sent.
   if (!res.watchdog_tripped) {
-    m.robot->send(sdk::Correction::zero());
+    // A world that ended the run: Stop with this cycle's answer (RSI: zero and <Stop>1</Stop>).
+    sdk::Correction last = sdk::Correction::zero();
+    last.stop_requested = world_ended;
+    m.robot->send(last);
     m.robot->stop();
   }
   for (auto it = m.modules.rbegin(); it != m.modules.rend(); ++it) (*it)->deactivate();
   m.robot->deactivate();
+  if (m.world) m.world->deactivate();
   recorder.close();
   housekeeping_run = false;
   housekeeping.join();
@@ -492,6 +522,7 @@ RunResult Runtime::run(const RunOptions& opt) {
   j["limited_steps"] = res.limited_steps;
   j["robot_errors"] = res.robot_errors;
   j["robot_timeouts"] = res.robot_timeouts;
+  j["world_errors"] = res.world_errors;
   j["module_errors"] = res.module_errors;
   j["module_overruns"] = res.module_overruns;
   j["fault_ticks"] = res.fault_ticks;
@@ -517,6 +548,10 @@ RunResult Runtime::run(const RunOptions& opt) {
   add_stage(cfg.robot.instance + ".receive", st_receive);
   for (std::size_t i = 0; i < m.modules.size(); ++i) add_stage(m.module_names[i] + ".update", st_modules[i]);
   add_stage(cfg.robot.instance + ".send", st_send);
+  if (m.world) {
+    JsonReport r(j["plugins"][cfg.world->instance]);
+    m.world->report(r);
+  }
   {
     JsonReport r(j["plugins"][cfg.robot.instance]);
     m.robot->report(r);

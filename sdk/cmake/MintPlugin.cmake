@@ -1,4 +1,4 @@
-# mint_add_plugin(<name> KIND <sensor|filter|estimator|compensator|robot|module>
+# mint_add_plugin(<name> KIND <sensor|filter|estimator|compensator|robot|module|world>
 #                 SOURCES <files...> [LIBRARIES <targets...>])
 # Builds a mint plugin: a shared module named mint_<kind>_<name>.so, the file name the loader
 # looks for. Works in the mint source tree and out of tree after find_package(mint).
@@ -6,7 +6,7 @@
 # set MINT_PLUGIN_OUTPUT_DIR to choose another, and MINT_PLUGIN_INSTALL_DIR to get an install rule.
 function(mint_add_plugin name)
   cmake_parse_arguments(ARG "" "KIND" "SOURCES;LIBRARIES" ${ARGN})
-  set(kinds sensor filter estimator compensator robot module)
+  set(kinds sensor filter estimator compensator robot module world)
   if(NOT ARG_KIND IN_LIST kinds)
     message(FATAL_ERROR "mint_add_plugin(${name}): KIND must be one of ${kinds}, got '${ARG_KIND}'")
   endif()

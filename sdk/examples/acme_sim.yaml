@@ -21,14 +21,11 @@ robot:
     max_step_rotation_deg: 0.5
     max_step_translation_mm: 8.0
     start_flange: { xyz_mm: [1200, 0, 0], abc_deg: [0, 0, 0] }
-    world:
-      plane: { xyz_mm: [1200, 0, 700], abc_deg: [0, 2, -1] }
-      actuation_noise_deg: 0.0
 modules:
   - name: perp
     plugin: perpendicularity
     params:
-      mount: { xyz_mm: [0, 0, 550], abc_deg: [0, 0, 0] }
+      mount: &perp_frame { xyz_mm: [0, 0, 550], abc_deg: [0, 0, 0] }
       sensors:
         - { name: S1, plugin: acme_laser, pose: { xyz_mm: [0, 0, 0] },   params: { source: sim } }
         - { name: S2, plugin: acme_laser, pose: { xyz_mm: [100, 0, 0] }, params: { source: sim } }
@@ -40,3 +37,12 @@ modules:
   - name: stop
     plugin: acme_square_stop
     params: { watch: perp, cycles: 50 }
+# The simulated world (plugins/worlds/sim_plane): created before the robot, the sensors and the
+# modules; advanced every cycle from the robot's reported flange pose. It writes the truth (the
+# true tilt) in the module frame: report_frames reuses the module's mount (the YAML alias).
+world:
+  plugin: sim_plane
+  params:
+    plane: { xyz_mm: [1200, 0, 700], abc_deg: [0, 2, -1] }
+    actuation_noise_deg: 0.0
+    report_frames: { perp: *perp_frame }   # the truth in the module frame S (its mount)

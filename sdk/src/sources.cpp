@@ -202,10 +202,9 @@ std::unique_ptr<DistanceSource> make_replay(const Params& source, const CreateCo
 std::unique_ptr<DistanceSource> make_sim(const Params& source, const CreateContext& ctx) {
   const SimWorld* world = ctx.services.find<SimWorld>();
   if (!world)
-    source.fail("", "source: sim needs a simulated robot (sim_kuka): no service '" +
-                        std::string(SimWorld::kServiceName) +
-                        "' is registered; use robot: { plugin: sim_kuka } or another source "
-                        "(fixed, replay)");
+    source.fail("", "source: sim needs a simulated world: no service '" + std::string(SimWorld::kServiceName) +
+                        "' is registered; add a world: { plugin: sim_plane, params: {...} } block or use "
+                        "another source (fixed, replay)");
   return std::make_unique<SimSource>(*world);
 }
 

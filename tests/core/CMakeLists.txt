@@ -40,16 +40,20 @@ set_target_properties(mint_fault_test_chaos PROPERTIES PREFIX "" OUTPUT_NAME "mi
 
 # --- The whole runtime with in-tree plugins.
 mint_add_test(mint_runtime_tests SOURCES runtime_test.cpp LIBRARIES mint_core mint_alloc_counter mint_test_support)
-add_dependencies(mint_runtime_tests mint_robot_sim_kuka mint_module_perpendicularity mint_sensor_leuze_odsl8
+add_dependencies(mint_runtime_tests mint_robot_sim_kuka mint_world_sim_plane mint_module_perpendicularity mint_sensor_leuze_odsl8
                  mint_sensor_banner_q50 mint_sensor_wenglor_cp08 mint_filter_kalman mint_estimator_vectorial
                  mint_estimator_tangent mint_estimator_plane_fit mint_compensator_unity_saturation
                  mint_compensator_deadbeat)
+
+# The world (sim_plane) in the runtime: created first, advanced after receive, its errors.
+mint_add_test(mint_runtime_world_tests SOURCES world_test.cpp LIBRARIES mint_core mint_sim_world mint_test_support)
+add_dependencies(mint_runtime_world_tests mint_robot_sim_kuka mint_world_sim_plane mint_module_noop)
 
 # Arbitration between modules: masking, the perpendicularity pivot frame, claims in a config and a run.
 mint_add_test(mint_arbitration_tests SOURCES arbitration_test.cpp
               LIBRARIES mint_core mint_perpendicularity_core mint_alloc_counter mint_test_support)
 target_compile_definitions(mint_arbitration_tests PRIVATE MINT_FAULT_PLUGIN_DIR="${MINT_FAULT_PLUGIN_DIR}")
-add_dependencies(mint_arbitration_tests mint_fault_test_module mint_robot_sim_kuka mint_module_perpendicularity
+add_dependencies(mint_arbitration_tests mint_fault_test_module mint_robot_sim_kuka mint_world_sim_plane mint_module_perpendicularity
                  mint_module_drilling_feed mint_module_noop mint_sensor_wenglor_cp08 mint_sensor_leuze_odsl8
                  mint_sensor_banner_q50 mint_filter_kalman mint_estimator_vectorial mint_compensator_deadbeat
                  mint_compensator_unity_saturation)
@@ -59,14 +63,14 @@ add_dependencies(mint_arbitration_tests mint_fault_test_module mint_robot_sim_ku
 mint_add_test(mint_watchdog_tests SOURCES watchdog_test.cpp LIBRARIES mint_core)
 mint_add_test(mint_fault_matrix_tests SOURCES fault_matrix_test.cpp LIBRARIES mint_core mint_test_support)
 target_compile_definitions(mint_fault_matrix_tests PRIVATE MINT_FAULT_PLUGIN_DIR="${MINT_FAULT_PLUGIN_DIR}")
-add_dependencies(mint_fault_matrix_tests ${fault_plugin_targets} mint_robot_sim_kuka mint_module_perpendicularity
+add_dependencies(mint_fault_matrix_tests ${fault_plugin_targets} mint_robot_sim_kuka mint_world_sim_plane mint_module_perpendicularity
                  mint_sensor_leuze_odsl8 mint_sensor_banner_q50 mint_filter_kalman mint_estimator_vectorial
                  mint_compensator_unity_saturation)
 
 # The limits property through the runtime: a module that asks for anything (chaos).
 mint_add_test(mint_limits_property_tests SOURCES limits_property_test.cpp LIBRARIES mint_core mint_test_support)
 target_compile_definitions(mint_limits_property_tests PRIVATE MINT_FAULT_PLUGIN_DIR="${MINT_FAULT_PLUGIN_DIR}")
-add_dependencies(mint_limits_property_tests mint_fault_test_chaos mint_robot_sim_kuka)
+add_dependencies(mint_limits_property_tests mint_fault_test_chaos mint_robot_sim_kuka mint_world_sim_plane)
 
 # The soak program (docs/safety.md): not a ctest.
 add_executable(mint_fault_soak soak_main.cpp)
@@ -97,7 +101,7 @@ if(MINT_BUILD_BENCHMARKS)
   target_link_libraries(mint_runtime_bench PRIVATE mint_core benchmark::benchmark mint_warnings)
   target_compile_definitions(mint_runtime_bench PRIVATE MINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                         MINT_BUILD_PLUGIN_DIR="${MINT_PLUGIN_OUTPUT_DIR}")
-  add_dependencies(mint_runtime_bench mint_module_noop mint_robot_sim_kuka mint_module_perpendicularity
+  add_dependencies(mint_runtime_bench mint_module_noop mint_robot_sim_kuka mint_world_sim_plane mint_module_perpendicularity
                    mint_sensor_leuze_odsl8 mint_sensor_banner_q50 mint_filter_kalman mint_estimator_vectorial
                    mint_estimator_tangent mint_estimator_plane_fit mint_compensator_unity_saturation)
 endif()

@@ -57,7 +57,7 @@ TEST(Config, GoodFileIsRead) {
 
 TEST(Config, UnknownTopLevelKey) {
   EXPECT_EQ(error_of(std::string(kGood) + "recrod: { dir: x }\n"),
-            "cfg.yaml:13:1: recrod: unknown key (allowed here: mint, description, cycle, limits, robot, modules, "
+            "cfg.yaml:13:1: recrod: unknown key (allowed here: mint, description, cycle, limits, world, robot, modules, "
             "record, plugin_path)");
 }
 
@@ -121,4 +121,28 @@ TEST(Config, OverrideSyntax) {
   EXPECT_EQ(mint::core::parse_override("a.b=3").path, "a.b");
   EXPECT_EQ(mint::core::parse_override("a.b=x=y").value, "x=y");
   EXPECT_THROW(mint::core::parse_override("novalue"), ConfigError);
+}
+
+TEST(Config, WorldBlockIsOptionalAndLocated) {
+  EXPECT_FALSE(parse_config(kGood, "cfg.yaml").world.has_value());
+  const auto c = parse_config(std::string(kGood) + "world: { plugin: sim_plane, params: { plane: {} } }\n", "cfg.yaml");
+  ASSERT_TRUE(c.world.has_value());
+  EXPECT_EQ(c.world->instance, "world");
+  EXPECT_EQ(c.world->plugin, "sim_plane");
+  EXPECT_TRUE(c.world->params.has("plane"));
+  EXPECT_EQ(error_of(std::string(kGood) + "world: { params: {} }\n"),
+            "cfg.yaml:13:8: world.plugin: missing required key");
+  const std::string unknown = error_of(std::string(kGood) + "world: { plugin: sim_plane, pramas: {} }\n");
+  EXPECT_EQ(unknown.rfind("cfg.yaml:13:", 0), 0u) << unknown;
+  EXPECT_NE(unknown.find("world.pramas: unknown key"), std::string::npos) << unknown;
+  const std::string robot = error_of(std::string(kGood) + "world: { name: robot, plugin: sim_plane }\n");
+  EXPECT_EQ(robot.rfind("cfg.yaml:13:", 0), 0u) << robot;
+  EXPECT_NE(robot.find("world.name: instance name 'robot'"), std::string::npos) << robot;
+  // A module may not take the world's name either.
+  const std::string perp = error_of(std::string(kGood) + "world: { name: perp, plugin: sim_plane }\n");
+  EXPECT_NE(perp.find("modules[0].name: instance name 'perp' is used twice"), std::string::npos) << perp;
+  // --set reaches the world's parameters like any other block.
+  const auto o = parse_config(std::string(kGood) + "world: { plugin: sim_plane, params: { plane: {} } }\n", "cfg.yaml",
+                              {{"world.params.stop_at_pattern_end", "false"}});
+  EXPECT_FALSE(o.world->params.boolean("stop_at_pattern_end"));
 }

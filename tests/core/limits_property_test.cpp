@@ -39,7 +39,6 @@ std::string config() {
        "    max_step_rotation_deg: 10\n"  // the robot's own limits out of the way: the core's are tested
        "    max_step_translation_mm: 100\n"
        "    start_flange: { xyz_mm: [1200, 0, 0], abc_deg: [0, 0, 0] }\n"
-       "    world: { plane: { xyz_mm: [1200, 0, 700], abc_deg: [0, 0, 0] } }\n"
        "modules:\n"
        "  - { name: chaos, plugin: chaos, on_fault: hold }\n";
   return y.str();

@@ -163,7 +163,7 @@ BENCHMARK(BM_PrototypeExperimentRun)->Iterations(1)->UseManualTime()->MeasurePro
 // One module update per iteration, the robot's receive/send untimed around it.
 void BM_PerpendicularityUpdate(benchmark::State& state) {
   const core::RunConfig cfg = core::load_config(kConfigs + "prototype_sim.yaml",
-                                                {{"robot.params.world.stop_at_pattern_end", "false"}});
+                                                {{"world.params.stop_at_pattern_end", "false"}});
   sdk::CycleInfo ci;
   ci.period_ns = cfg.cycle.period_ns;
   ci.clock = cfg.cycle.clock;

@@ -83,29 +83,29 @@ double max_abs(const Table& t, const std::string& column, double from_s, double 
 }  // namespace
 
 TEST(Runtime, PrototypeReturnsInsideTheToleranceWithinOneSecondOfAOneDegreeStep) {
-  const auto r = run(kConfigs + "prototype_sim.yaml", {{"robot.params.world.pattern", kData + "step_c1.yaml"}},
+  const auto r = run(kConfigs + "prototype_sim.yaml", {{"world.params.pattern", kData + "step_c1.yaml"}},
                      "prototype_step");
-  EXPECT_EQ(r.stop_reason, "robot stopped (robot)");
+  EXPECT_EQ(r.stop_reason, "world ended (world)");
   EXPECT_EQ(r.rows_dropped, 0u);
   EXPECT_EQ(r.module_errors, 0u);
   const Table t = read_csv(r.csv);
   ASSERT_EQ(t.rows.size(), r.cycles);
   // Before the step the module is square; the step tilts the plane by 1 deg about x.
-  EXPECT_LT(max_abs(t, "perp.true_rx_deg", 1.0, 1.99), 0.5);
-  EXPECT_GT(max_abs(t, "perp.true_rx_deg", 2.0, 2.05), 0.9);
+  EXPECT_LT(max_abs(t, "world.perp.true_rx_deg", 1.0, 1.99), 0.5);
+  EXPECT_GT(max_abs(t, "world.perp.true_rx_deg", 2.0, 2.05), 0.9);
   // Inside the paper's band (0.5 deg about x, 1.5 about y) by 1 s after the step, and stays.
-  EXPECT_LT(max_abs(t, "perp.true_rx_deg", 3.0, 6.0), 0.5);
-  EXPECT_LT(max_abs(t, "perp.true_ry_deg", 3.0, 6.0), 1.5);
+  EXPECT_LT(max_abs(t, "world.perp.true_rx_deg", 3.0, 6.0), 0.5);
+  EXPECT_LT(max_abs(t, "world.perp.true_ry_deg", 3.0, 6.0), 1.5);
 }
 
 TEST(Runtime, DfpStaticErrorStaysBelowFiveHundredthsOfADegree) {
-  const auto r = run(kConfigs + "dfp_sim.yaml", {{"robot.params.world.pattern", kData + "step_bc.yaml"}}, "dfp_step");
+  const auto r = run(kConfigs + "dfp_sim.yaml", {{"world.params.pattern", kData + "step_bc.yaml"}}, "dfp_step");
   EXPECT_EQ(r.rows_dropped, 0u);
   const Table t = read_csv(r.csv);
   // last second of each hold
-  const double rx_hold1 = max_abs(t, "perp.true_rx_deg", 1.0, 1.99);
-  const double rx_hold2 = max_abs(t, "perp.true_rx_deg", 5.0, 6.0);
-  const double ry_hold2 = max_abs(t, "perp.true_ry_deg", 5.0, 6.0);
+  const double rx_hold1 = max_abs(t, "world.perp.true_rx_deg", 1.0, 1.99);
+  const double rx_hold2 = max_abs(t, "world.perp.true_rx_deg", 5.0, 6.0);
+  const double ry_hold2 = max_abs(t, "world.perp.true_ry_deg", 5.0, 6.0);
   EXPECT_LT(rx_hold1, 0.05);
   EXPECT_LT(rx_hold2, 0.05);
   EXPECT_LT(ry_hold2, 0.05);
@@ -115,8 +115,8 @@ TEST(Runtime, DfpStaticErrorStaysBelowFiveHundredthsOfADegree) {
 TEST(Runtime, TheDrillingPointStaysPutWhileTheModuleTurns) {
   // With the plane fixed and the module started tilted, the module turns about the spot A.
   const auto r = run(kConfigs + "dfp_sim.yaml",
-                     {{"robot.params.world", "{ plane: { xyz_mm: [1200, 0, 630], abc_deg: [0, 2, 1] }, "
-                                             "actuation_noise_deg: 0, stop_at_pattern_end: false }"},
+                     {{"world.params", "{ plane: { xyz_mm: [1200, 0, 630], abc_deg: [0, 2, 1] }, "
+                                             "actuation_noise_deg: 0, stop_at_pattern_end: false, report_frames: { perp: { xyz_mm: [0, 0, 550] } } }"},
                       {"modules[0].params.sensors[0].params.noise_std_mm", "0"},
                       {"modules[0].params.sensors[1].params.noise_std_mm", "0"},
                       {"modules[0].params.sensors[2].params.noise_std_mm", "0"}},
@@ -126,8 +126,8 @@ TEST(Runtime, TheDrillingPointStaysPutWhileTheModuleTurns) {
                        return o;
                      }());
   const Table t = read_csv(r.csv);
-  EXPECT_GT(max_abs(t, "perp.true_ry_deg", 0, 0.05), 1.9);
-  EXPECT_LT(max_abs(t, "perp.true_ry_deg", 1.5, 2.0), 0.05);
+  EXPECT_GT(max_abs(t, "world.perp.true_ry_deg", 0, 0.05), 1.9);
+  EXPECT_LT(max_abs(t, "world.perp.true_ry_deg", 1.5, 2.0), 0.05);
   // the spot's position in BASE over the whole run: a point on a fixed plane, it may only move
   // by the sensor's resolution-level noise of the estimate
   double min_x = 1e9, max_x = -1e9, min_y = 1e9, max_y = -1e9;
@@ -141,12 +141,12 @@ TEST(Runtime, TheDrillingPointStaysPutWhileTheModuleTurns) {
   // ... while the flange itself swung by millimetres
   double fx_min = 1e9, fx_max = -1e9;
   for (std::size_t i = 0; i < t.rows.size(); ++i)
-    fx_min = std::min(fx_min, t.num(i, "robot.flange_x_mm")), fx_max = std::max(fx_max, t.num(i, "robot.flange_x_mm"));
+    fx_min = std::min(fx_min, t.num(i, "world.flange_x_mm")), fx_max = std::max(fx_max, t.num(i, "world.flange_x_mm"));
   EXPECT_GT(fx_max - fx_min, 5.0);
 }
 
 TEST(Runtime, OfflineRunsAreBitIdenticalForOneSeed) {
-  const std::vector<core::Override> o{{"robot.params.world.pattern", kData + "step_bc.yaml"}};
+  const std::vector<core::Override> o{{"world.params.pattern", kData + "step_bc.yaml"}};
   const auto a = run(kConfigs + "prototype_sim.yaml", o, "det_a");
   const auto b = run(kConfigs + "prototype_sim.yaml", o, "det_b");
   auto o2 = o;
@@ -192,11 +192,11 @@ TEST(Runtime, FourMillisecondCycleWorks) {
   core::RunOptions opt;
   opt.stop_after.duration_s = 3.0;
   const auto r = run(kConfigs + "prototype_sim.yaml",
-                     {{"cycle.period_ms", "4"}, {"robot.params.world.pattern", kData + "step_c1.yaml"}}, "four_ms", opt);
+                     {{"cycle.period_ms", "4"}, {"world.params.pattern", kData + "step_c1.yaml"}}, "four_ms", opt);
   EXPECT_EQ(r.cycles, 750u);
   const Table t = read_csv(r.csv);
   EXPECT_NEAR(t.num(1, "time_s") - t.num(0, "time_s"), 0.004, 1e-12);
-  EXPECT_LT(max_abs(t, "perp.true_rx_deg", 2.9, 3.0), 0.5);
+  EXPECT_LT(max_abs(t, "world.perp.true_rx_deg", 2.9, 3.0), 0.5);
 }
 
 TEST(Runtime, RealtimeClockRunsTheRequestedCycles) {

@@ -2,7 +2,7 @@
 # Runs a command and prints its resident set size (VmRSS, kB) every INTERVAL seconds, then the
 # peak (VmHWM). For the memory-flatness figure of docs/performance.md:
 #   tests/core/sample_rss.sh 0.5 build/bin/mint run configs/prototype_sim.yaml \
-#     --set robot.params.world.stop_at_pattern_end=false --duration 6000s --out /tmp/long --quiet
+#     --set world.params.stop_at_pattern_end=false --duration 6000s --out /tmp/long --quiet
 set -euo pipefail
 interval=${1:?usage: sample_rss.sh INTERVAL_S COMMAND...}
 shift

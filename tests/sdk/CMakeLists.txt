@@ -5,7 +5,7 @@ mint_add_test(mint_sdk_tests SOURCES params_test.cpp LIBRARIES mint::sdk)
 
 mint_add_test(mint_sdk_sources_tests SOURCES sources_test.cpp LIBRARIES mint_test_support mint_alloc_counter)
 target_include_directories(mint_sdk_sources_tests PRIVATE ${PROJECT_SOURCE_DIR}/sdk/testkit/include)
-add_dependencies(mint_sdk_sources_tests mint_robot_sim_kuka mint_sensor_banner_q50 mint_sensor_leuze_odsl8
+add_dependencies(mint_sdk_sources_tests mint_robot_sim_kuka mint_world_sim_plane mint_sensor_banner_q50 mint_sensor_leuze_odsl8
                  mint_sensor_wenglor_cp08)
 
 # Install this build into a prefix inside the build tree, configure and build sdk/examples against

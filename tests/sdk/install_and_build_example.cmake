@@ -31,7 +31,8 @@ foreach(component mint plugins tools sdk)
 endforeach()
 foreach(f bin/mint include/mint/sdk/plugin.hpp include/mint/testkit/sensor_checks.hpp
           lib/cmake/mint/mintConfig.cmake lib/cmake/mint/MintPlugin.cmake lib/mint/plugins/mint_robot_sim_kuka.so
-          lib/mint/tools/perpendicularity/mint-experiment lib/mint/tools/perpendicularity/mint-experiment.summary)
+          lib/mint/tools/perpendicularity/mint-experiment lib/mint/tools/perpendicularity/mint-experiment.summary
+          lib/mint/plugins/mint_world_sim_plane.so include/mint/sdk/world.hpp include/mint/testkit/world_checks.hpp)
   if(NOT EXISTS "${prefix}/${f}")
     message(FATAL_ERROR "not installed: ${f}")
   endif()

@@ -77,8 +77,8 @@ TEST(Sources, KindsAndShapesAreChecked) {
             std::string::npos);
   EXPECT_NE(error_of("{ kind: fixed }").find("distance_mm: missing required key"), std::string::npos);
   EXPECT_NE(error_of("{ kind: fixed, distance_mm: 1, file: x }").find("file: unknown key"), std::string::npos);
-  EXPECT_NE(error_of("sim").find("source: sim needs a simulated robot (sim_kuka)"), std::string::npos);
-  EXPECT_NE(error_of("{ kind: sim }").find("source: sim needs a simulated robot (sim_kuka)"), std::string::npos);
+  EXPECT_NE(error_of("sim").find("source: sim needs a simulated world"), std::string::npos);
+  EXPECT_NE(error_of("{ kind: sim }").find("source: sim needs a simulated world"), std::string::npos);
 }
 
 TEST_F(ReplayFile, ByTimeHoldsTheRowInForce) {

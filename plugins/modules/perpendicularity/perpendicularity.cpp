@@ -5,14 +5,12 @@
 #include "fault_detector.hpp"
 #include "layout.hpp"
 
-#include <mint/plane_math/tilt.hpp>
 #include <mint/sdk/compensator.hpp>
 #include <mint/sdk/estimator.hpp>
 #include <mint/sdk/filter.hpp>
 #include <mint/sdk/geometry.hpp>
 #include <mint/sdk/module.hpp>
 #include <mint/sdk/sensor.hpp>
-#include <mint/sdk/sim_world.hpp>
 
 #include <spdlog/spdlog.h>
 
@@ -143,8 +141,6 @@ class Perpendicularity final : public sdk::Module {
     square_tol_rad_ = {sdk::deg2rad(tol[0]), sdk::deg2rad(tol[1])};
     square_cycles_ = p.integer_or("square_cycles", 10);
 
-    world_ = ctx.services.find<sdk::SimWorld>();
-
     // Eq. 7 wants FIST "at the time of the measurement": a sensor with a response time reports
     // the surface as it was about that long ago, so the distances are paired with the flange
     // pose of then. Without this the loop acts on stale geometry and overshoots.
@@ -176,11 +172,6 @@ class Perpendicularity final : public sdk::Module {
     for (int k = 0; k < 3; ++k) ch_spot_[k] = ch.add(prefix + ".spot_" + "xyz"[k] + "_mm");
     for (std::size_t i = 0; i < sensors_.size(); ++i)
       ch_filtered_.push_back(ch.add(prefix + "." + layout_.sensors[i].name + ".filtered_mm"));
-    if (world_) {
-      ch_true_rx_ = ch.add(prefix + ".true_rx_deg");
-      ch_true_ry_ = ch.add(prefix + ".true_ry_deg");
-      for (int k = 0; k < 3; ++k) ch_module_abc_[k] = ch.add(prefix + ".module_" + "abc"[k] + "_deg");
-    }
     ctx.log.info("{}: {} sensors, estimator + {} shadow(s), {} filter, pivot about {}, in-flight policy {}, "
                  "measurement delay {} cycles",
                  name_, sensors_.size(), shadows_.size(), filter_ ? "a" : "no", pivot, inflight,
@@ -375,7 +366,6 @@ class Perpendicularity final : public sdk::Module {
     channels_.set(ch_err_ry_, sdk::rad2deg(err.y()));
     channels_.set(ch_inc_rx_, sdk::rad2deg(increment.x()));
     channels_.set(ch_inc_ry_, sdk::rad2deg(increment.y()));
-    if (world_) write_truth();
     return sdk::Result::ok;
   }
 
@@ -439,18 +429,6 @@ class Perpendicularity final : public sdk::Module {
     return {oldest_first_.data(), k};
   }
 
-  void write_truth() noexcept {
-    const sdk::Pose module = world_->true_flange_in_base() * layout_.flange_T_module;
-    const sdk::Vec3 n = module.linear().transpose() * world_->plane_in_base().linear().col(2);
-    const auto tilt = plane_math::tilt_from_normal(n.normalized());
-    channels_.set(ch_true_rx_, sdk::rad2deg(tilt.rx_rad));
-    channels_.set(ch_true_ry_, sdk::rad2deg(tilt.ry_rad));
-    const sdk::KukaPose k = sdk::kuka_from_pose(module);
-    channels_.set(ch_module_abc_[0], k.a_deg);
-    channels_.set(ch_module_abc_[1], k.b_deg);
-    channels_.set(ch_module_abc_[2], k.c_deg);
-  }
-
   std::string name_;
   sdk::Channels& channels_;
   sdk::EventSink& events_;
@@ -461,7 +439,6 @@ class Perpendicularity final : public sdk::Module {
   std::vector<sdk::Owned<sdk::Estimator>> shadows_;
   std::vector<std::string> shadow_names_;
   sdk::Owned<sdk::Compensator> compensator_{nullptr, sdk::PluginDeleter{}};
-  const sdk::SimWorld* world_ = nullptr;
   InflightPolicy inflight_ = InflightPolicy::all;
   bool pivot_about_spot_ = true;
   std::array<double, 2> square_tol_rad_{};
@@ -489,8 +466,7 @@ class Perpendicularity final : public sdk::Module {
   std::vector<EstimateChannels> shadow_ch_;
   ChannelId ch_fault_{}, ch_fault_sensor_{};
   ChannelId ch_valid_{}, ch_square_{}, ch_state_{}, ch_err_rx_{}, ch_err_ry_{}, ch_inc_rx_{}, ch_inc_ry_{};
-  std::array<ChannelId, 3> ch_spot_{}, ch_module_abc_{};
-  ChannelId ch_true_rx_ = sdk::kNoChannel, ch_true_ry_ = sdk::kNoChannel;
+  std::array<ChannelId, 3> ch_spot_{};
   std::vector<ChannelId> ch_filtered_;
 };
 

@@ -1,7 +1,6 @@
-# The world: block reuses sim_kuka's pattern reader and plane motion (mint_sim_world).
 mint_add_plugin(kuka_rsi KIND robot
-  SOURCES kuka_rsi.cpp rsi_settings.cpp rsi_world.cpp
-  LIBRARIES mint_rsi_codec mint_rsi_udp mint_sim_world)
+  SOURCES kuka_rsi.cpp rsi_settings.cpp
+  LIBRARIES mint_rsi_codec mint_rsi_udp)
 
 # The controller simulator, `mint rsi-sim` (and mint_rsi_sim, its logic, for in-process tests).
 add_subdirectory(rsi_sim)

@@ -5,7 +5,6 @@
 #include "link_statistics.hpp"
 #include "peer_filter.hpp"
 #include "rsi_settings.hpp"
-#include "rsi_world.hpp"
 
 #include <mint/rsi/codec.hpp>
 #include <mint/rsi/udp_socket.hpp>
@@ -53,11 +52,6 @@ class KukaRsi final : public sdk::RobotInterface {
     ch_late_ = channels_.add(prefix + ".late_replies");
     ch_rejected_ = channels_.add(prefix + ".rejected_packets");
     ch_latency_ = channels_.add(prefix + ".reply_latency_us");
-    if (ctx.params.has("world")) {
-      // Sensors created after the robot (source: sim) find the world here.
-      world_.emplace(ctx.params.child("world"), settings_.ipoc_unit_ns, ctx.seed, ctx.channels, ctx.instance_name);
-      ctx.services.add(sdk::SimWorld::kServiceName, static_cast<sdk::SimWorld*>(&*world_));
-    }
     ctx.log.info("{}: listening on {} for the RSI controller ({}), Sen Type \"{}\"", prefix,
                  socket_.local_endpoint().to_string(),
                  settings_.controller ? settings_.controller->to_string() : std::string("auto"),
@@ -75,15 +69,9 @@ class KukaRsi final : public sdk::RobotInterface {
     sink.text("listen", socket_.local_endpoint().to_string());
     sink.text("controller", peer_.known() ? peer_.peer().to_string() : std::string("none"));
     sink.text("stop_reason", late_limit_reached_    ? "late_limit"
-                             : pattern_end_reached_ ? "pattern_end"
                              : controller_silent_   ? "controller_silent"
                              : stop_latched_.load() ? "stop"
                                                     : "none");
-    if (world_) {
-      sink.number("world_time_s", static_cast<double>(world_->sim_time_ns()) * 1e-9);
-      sink.number("pattern_duration_s", world_->pattern_duration_s());
-      sink.text("pattern_ended", world_->pattern_ended() ? "yes" : "no");
-    }
   }
 
  protected:
@@ -140,7 +128,6 @@ class KukaRsi final : public sdk::RobotInterface {
       }
     }
     fill_state(out);
-    if (world_) advance_world(out);
     if (late_limit_reached_ || stop_latched_.load()) {
       // RSI is ending the motion: answer now with zero and Stop, then report it.
       reply_zero_and_stop();
@@ -257,24 +244,6 @@ class KukaRsi final : public sdk::RobotInterface {
     if (transmit(reply, tx_)) {
       stats_.reply_latency.record(steady_ns() - pending_received_ns_);
       pending_ = false;
-    }
-  }
-
-  // The world's time follows the IPOC; at the pattern's end the motion stops (Stop to the controller).
-  void advance_world(const sdk::RobotState& state) noexcept {
-    world_->on_packet(state.ipoc, state.fist, state.fsoll);
-    if (!ipoc_unit_checked_ && stats_.ipoc_step != 0) {
-      ipoc_unit_checked_ = true;
-      const auto step_ns = static_cast<std::int64_t>(stats_.ipoc_step) * settings_.ipoc_unit_ns;
-      if (step_ns != period_ns_)
-        post(sdk::EventLevel::warn, "IPOC step {} x ipoc_unit_ms is not the cycle period ({} ms): the world runs at another speed",
-             static_cast<double>(stats_.ipoc_step), static_cast<double>(period_ns_) / 1e6);
-    }
-    if (world_->stops_at_pattern_end() && world_->pattern_ended() && !pattern_end_reached_) {
-      pattern_end_reached_ = true;
-      stop_latched_.store(true);
-      post(sdk::EventLevel::info, "end of the target-plane pattern at {} s: Stop sent to the controller",
-           static_cast<double>(world_->sim_time_ns()) * 1e-9);
     }
   }
 
@@ -401,9 +370,7 @@ class KukaRsi final : public sdk::RobotInterface {
   bool have_ipoc_ = false;
   std::uint64_t newest_ipoc_ = 0;
   bool late_limit_reached_ = false;
-  bool pattern_end_reached_ = false;
   bool controller_silent_ = false;
-  bool ipoc_unit_checked_ = false;
   bool socket_failed_ = false;
   std::atomic<bool> active_{false};
   std::atomic<bool> stop_latched_{false};
@@ -411,7 +378,6 @@ class KukaRsi final : public sdk::RobotInterface {
   std::atomic<std::uint64_t> last_ipoc_{0};      // newest IPOC taken
   std::atomic<std::uint64_t> answered_ipoc_{0};  // IPOC of the last reply sent by the cycle
   LinkStatistics stats_;
-  std::optional<RsiWorld> world_;  // only with a world: block
 };
 
 }  // namespace mint::kuka_rsi

@@ -38,10 +38,6 @@ RsiSettings read_settings(const sdk::Params& p) {
   if (s.decimals < 1 || s.decimals > 9) p.fail("decimals", "expected 1 to 9");
   if (p.has("end_after_silence_ms"))
     s.end_after_silence_ns = static_cast<std::int64_t>(p.number_in("end_after_silence_ms", 1.0, 600'000.0) * 1e6);
-  if (p.has("ipoc_unit_ms")) {
-    if (!p.has("world")) p.fail("ipoc_unit_ms", "only the world's clock uses it: add a world: block or remove it");
-    s.ipoc_unit_ns = static_cast<std::int64_t>(p.number_in("ipoc_unit_ms", 0.001, 1000.0) * 1e6);
-  }
   return s;
 }
 

@@ -35,12 +35,6 @@ inline constexpr sdk::ParamSpec kRsiParams[] = {
     {"end_after_silence_ms", sdk::ParamType::number, false, "ms",
      "once packets came, this long without one means the controller ended RSI: the run stops (default: keep waiting)",
      1.0, 600'000.0},
-    {"world", sdk::ParamType::map, false, "",
-     "a simulated target plane for sensors with source: sim, as sim_kuka's world: { plane, pattern, "
-     "actuation_noise_deg, stop_at_pattern_end }; RIst is the true flange pose, the IPOC the time"},
-    {"ipoc_unit_ms", sdk::ParamType::number, false, "ms",
-     "time one IPOC count stands for, for the world's clock (default 1: RSI 3.x; RSI 2.x: the cycle period)",
-     0.001, 1000.0},
 };
 
 struct RsiSettings {
@@ -55,7 +49,6 @@ struct RsiSettings {
   int transport_delay_cycles = 2;
   int decimals = 6;
   std::int64_t end_after_silence_ns = 0;  // 0: keep waiting
-  std::int64_t ipoc_unit_ns = 1'000'000;
 };
 
 // Throws sdk::ConfigError located at the offending key.

@@ -1,19 +1,17 @@
-// sim_kuka: a simulated KUKA robot with RSI-style incremental flange corrections, and the
-// simulated world it offers to sensors as the service "sim_world".
+// sim_kuka: a simulated KUKA robot with RSI-style incremental flange corrections. It simulates
+// only the robot; the target plane is a world plugin's (plugins/worlds/sim_plane), which the core
+// advances from the state reported here.
 //
-// receive() number k (k = 0, 1, ...) reports the world at t = k * cycle period:
+// receive() number k (k = 0, 1, ...) reports the robot at t = k * cycle period (stamp_ns = t,
+// ipoc = k):
 //   1. the increment sent after receive() k - transport_delay_cycles is applied to FSOLL
 //      (FSOLL <- FSOLL * delta, delta in the flange frame), unless it would break a total limit;
-//   2. FIST follows FSOLL (first-order lag servo_lag_ms, or at once);
-//   3. the target plane takes its pose at t (pattern, a pure function of t).
+//   2. FIST follows FSOLL (first-order lag servo_lag_ms, or at once).
 // send() clips the increment to the per-cycle limits and queues it. Never paces the cycle.
-#include "plane_motion.hpp"
 #include "sim_geometry.hpp"
-#include "world_block.hpp"
 
 #include <mint/sdk/geometry.hpp>
 #include <mint/sdk/robot.hpp>
-#include <mint/sdk/sim_world.hpp>
 
 #include <atomic>
 #include <cmath>
@@ -36,13 +34,19 @@ double positive(const sdk::Params& p, std::string_view key) {
   return v;
 }
 
-class SimKuka final : public sdk::RobotInterface, public sdk::SimWorld {
+// `{ xyz_mm: [..], abc_deg: [..] }` as a pose (KUKA ABC).
+Pose read_pose(const sdk::Params& p) {
+  p.reject_unknown_keys({"xyz_mm", "abc_deg"});
+  const auto xyz = p.numbers<3>("xyz_mm");
+  const auto abc = p.numbers<3>("abc_deg");
+  return sdk::pose_from_kuka({xyz[0], xyz[1], xyz[2], abc[0], abc[1], abc[2]});
+}
+
+class SimKuka final : public sdk::RobotInterface {
  public:
   static constexpr sdk::ParamSpec kParams[] = {
       {"start_flange", sdk::ParamType::map, true, "",
        "B_H_F at the start: { xyz_mm: [x, y, z], abc_deg: [a, b, c] }"},
-      {"world", sdk::ParamType::map, true, "",
-       "{ plane: { xyz_mm, abc_deg }, pattern: <file>, actuation_noise_deg, stop_at_pattern_end }"},
       {"transport_delay_cycles", sdk::ParamType::integer, false, "cycles",
        "cycles from send() to the increment's effect in FSOLL (default 2)", 1, 100},
       {"servo_lag_ms", sdk::ParamType::number, false, "ms",
@@ -73,27 +77,18 @@ class SimKuka final : public sdk::RobotInterface, public sdk::SimWorld {
       max_total_trans_mm_ = positive(p, "max_total_translation_mm");
     if (p.has("faults")) read_faults(p.child("faults"));
 
-    start_flange_ = sim::read_pose(p.child("start_flange"));
+    start_flange_ = read_pose(p.child("start_flange"));
     fsoll_ = fist_ = activation_fsoll_ = start_flange_;
 
-    const sdk::Params world = p.child("world");
-    sim::WorldBlock block = sim::read_world_block(world, ctx.seed);
-    stop_at_pattern_end_ = block.stop_at_pattern_end;
-    plane_motion_ = std::move(block.motion);
-    plane_ = plane_motion_->pose_at(0);
 
     pending_.assign(static_cast<std::size_t>(delay_), Pending{});
 
-    world_channels_.emplace(ctx.channels, ctx.instance_name);
     auto add = [&](const char* signal) {
       return ctx.channels.add(std::string(ctx.instance_name) + "." + signal);
     };
     ch_.step_rotation = add("step_rotation_deg");
     ch_.step_clipped = add("step_clipped");
     ch_.clipped_steps = add("clipped_steps");
-
-    // Sensors created after the robot find the world here.
-    ctx.services.add(sdk::SimWorld::kServiceName, static_cast<sdk::SimWorld*>(this));
   }
 
   // --- RobotInterface
@@ -108,16 +103,7 @@ class SimKuka final : public sdk::RobotInterface, public sdk::SimWorld {
     sink.number("invalid_commands", static_cast<double>(invalid_commands_));
     sink.number("max_step_rotation_deg_requested", sdk::rad2deg(max_requested_rot_rad_));
     sink.number("transport_delay_cycles", delay_);
-    sink.text("pattern_ended", pattern_ended_ ? "yes" : "no");
   }
-
-  // --- SimWorld
-  double cast_beam_mm(const sdk::Beam& beam_in_flange) const noexcept override {
-    return sim::cast_beam_mm(fist_, beam_in_flange, plane_);
-  }
-  Pose true_flange_in_base() const noexcept override { return fist_; }
-  Pose plane_in_base() const noexcept override { return plane_; }
-  TimeNs sim_time_ns() const noexcept override { return now_ns_; }
 
  protected:
   Result on_activate() override {
@@ -149,26 +135,19 @@ class SimKuka final : public sdk::RobotInterface, public sdk::SimWorld {
     } else {
       fist_ = fsoll_;
     }
-    // 3. the world
-    plane_ = plane_motion_->pose_at(now_ns_);
-
     out.stamp_ns = now_ns_;
     out.ipoc = tick_;
     out.fist = fist_;
     out.fsoll = fsoll_;
     out.late_replies = 0;
     out.valid = true;
-    publish();
+    channels_.set(ch_.clipped_steps, static_cast<double>(clipped_steps_));
     if (const RobotFault f = fault_at(now_ns_); f != RobotFault::none) {
       if (f == RobotFault::raise) throw std::runtime_error("injected fault: receive() throws");
       if (f == RobotFault::error) return Result::error;
       out.valid = false;  // invalid_state
     }
-
-    const auto& pattern = plane_motion_->pattern();
-    if (pattern && now_ns_ >= pattern->duration_ns()) pattern_ended_ = true;
-    if (stopped_.load() || (stop_at_pattern_end_ && pattern_ended_)) return Result::stopped;
-    return Result::ok;
+    return stopped_.load() ? Result::stopped : Result::ok;
   }
 
   // Injected faults of the robot interface (`faults:`), for the fault scenarios and tests.
@@ -264,18 +243,12 @@ class SimKuka final : public sdk::RobotInterface, public sdk::SimWorld {
     fsoll_ = next;
   }
 
-  void publish() noexcept {
-    world_channels_->publish(*plane_motion_, now_ns_, plane_, fist_, fsoll_);
-    channels_.set(ch_.clipped_steps, static_cast<double>(clipped_steps_));
-  }
-
   struct ChannelIds {
     sdk::ChannelId step_rotation, step_clipped, clipped_steps;
   };
 
   std::string instance_;
   sdk::Channels& channels_;
-  std::optional<sim::WorldChannels> world_channels_;  // the world's columns, shared with kuka_rsi
   ChannelIds ch_{};
   TimeNs period_ns_ = 12'000'000;
   int delay_ = 2;
@@ -284,14 +257,11 @@ class SimKuka final : public sdk::RobotInterface, public sdk::SimWorld {
   double max_step_trans_mm_ = 0.0;
   std::optional<double> max_total_rot_rad_;
   std::optional<double> max_total_trans_mm_;
-  bool stop_at_pattern_end_ = true;
 
   Pose start_flange_ = Pose::Identity();
   Pose fsoll_ = Pose::Identity();
   Pose fist_ = Pose::Identity();
   Pose activation_fsoll_ = Pose::Identity();
-  Pose plane_ = Pose::Identity();
-  std::optional<sim::PlaneMotion> plane_motion_;
   std::vector<Pending> pending_;  // ring of transport_delay_cycles slots, by tick
 
   std::uint64_t tick_ = 0;
@@ -299,7 +269,6 @@ class SimKuka final : public sdk::RobotInterface, public sdk::SimWorld {
   bool has_received_ = false;
   TimeNs now_ns_ = 0;
   bool active_ = false;
-  bool pattern_ended_ = false;
   std::atomic<bool> stopped_{false};
   std::uint64_t clipped_steps_ = 0;
   std::uint64_t total_rejections_ = 0;
@@ -310,4 +279,4 @@ class SimKuka final : public sdk::RobotInterface, public sdk::SimWorld {
 }  // namespace
 
 MINT_PLUGIN(SimKuka, "sim_kuka", "0.1.0",
-            "Simulated KUKA robot (RSI-style increments, transport delay, limits) with a moving target plane")
+            "Simulated KUKA robot (RSI-style increments, transport delay, servo lag, limits); the plane is a world plugin's")

@@ -20,16 +20,11 @@ robot:
     max_step_rotation_deg: 0.5
     max_step_translation_mm: 8.0
     start_flange: { xyz_mm: [1200, 0, 0], abc_deg: [0, 0, 0] }
-    world:
-      plane: { xyz_mm: [1200, 0, 630], abc_deg: [0, 0, 0] }
-      pattern: patterns/paper_fig8.yaml
-      actuation_noise_deg: 0.05
-      stop_at_pattern_end: true
 modules:
   - name: perp
     plugin: perpendicularity
     params:
-      mount: { xyz_mm: [0, 0, 550], abc_deg: [0, 0, 0] }
+      mount: &perp_frame { xyz_mm: [0, 0, 550], abc_deg: [0, 0, 0] }
       sensors:
         - { name: S1, plugin: wenglor_cp08, pose: { xyz_mm: [0, 0, 0] },  params: { source: sim } }
         - { name: S2, plugin: wenglor_cp08, pose: { xyz_mm: [20, 0, 0] }, params: { source: sim } }
@@ -44,3 +39,14 @@ modules:
       compensator: { plugin: deadbeat, params: { max_step_deg: 0.5, gain: 0.3 } }
       inflight: all
       square_tolerance_deg: [0.1, 0.1]
+# The simulated world (plugins/worlds/sim_plane): created before the robot, the sensors and the
+# modules; advanced every cycle from the robot's reported flange pose. It writes the truth (the
+# true tilt) in the module frame: report_frames reuses the module's mount (the YAML alias).
+world:
+  plugin: sim_plane
+  params:
+    plane: { xyz_mm: [1200, 0, 630], abc_deg: [0, 0, 0] }
+    pattern: patterns/paper_fig8.yaml
+    actuation_noise_deg: 0.05
+    stop_at_pattern_end: true
+    report_frames: { perp: *perp_frame }   # the truth in the module frame S (its mount)

@@ -22,16 +22,11 @@ robot:
     max_step_rotation_deg: 0.5            # the robot's own per-cycle increment limit
     max_step_translation_mm: 8.0
     start_flange: { xyz_mm: [1200, 0, 0], abc_deg: [0, 0, 0] }
-    world:
-      plane: { xyz_mm: [1200, 0, 700], abc_deg: [0, 0, 0] }
-      pattern: patterns/paper_fig8.yaml
-      actuation_noise_deg: 0.05           # the KR500's orientation accuracy
-      stop_at_pattern_end: true
 modules:
   - name: perp
     plugin: perpendicularity
     params:
-      mount: { xyz_mm: [0, 0, 550], abc_deg: [0, 0, 0] }   # F_H_S: the module 550 mm in front of the flange
+      mount: &perp_frame { xyz_mm: [0, 0, 550], abc_deg: [0, 0, 0] }   # F_H_S: the module 550 mm in front of the flange
       sensors:
         - { name: S1, plugin: leuze_odsl8, pose: { xyz_mm: [0, 0, 0] },   params: { source: sim, preset: paper } }
         - { name: S2, plugin: banner_q50,  pose: { xyz_mm: [100, 0, 0] }, params: { source: sim, preset: paper } }
@@ -42,3 +37,14 @@ modules:
       compensator: { plugin: unity_saturation, params: { max_step_deg: 0.5, deadband_deg: [0.5, 1.5] } }
       inflight: all
       square_tolerance_deg: [0.5, 1.5]
+# The simulated world (plugins/worlds/sim_plane): created before the robot, the sensors and the
+# modules; advanced every cycle from the robot's reported flange pose. It writes the truth (the
+# true tilt) in the module frame: report_frames reuses the module's mount (the YAML alias).
+world:
+  plugin: sim_plane
+  params:
+    plane: { xyz_mm: [1200, 0, 700], abc_deg: [0, 0, 0] }
+    pattern: patterns/paper_fig8.yaml
+    actuation_noise_deg: 0.05           # the KR500's orientation accuracy
+    stop_at_pattern_end: true
+    report_frames: { perp: *perp_frame }   # the truth in the module frame S (its mount)

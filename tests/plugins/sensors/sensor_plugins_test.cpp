@@ -6,6 +6,7 @@
 #include <mint/sdk/geometry.hpp>
 #include <mint/sdk/robot.hpp>
 #include <mint/sdk/sensor.hpp>
+#include <mint/sdk/world.hpp>
 
 #include <gtest/gtest.h>
 
@@ -211,7 +212,7 @@ TEST(SensorPlugins, ParameterErrorsAreClear) {
 
 TEST(SensorPlugins, SimSourceWithoutSimulatedRobotSaysSo) {
   const std::string e = creation_error("leuze_odsl8", "{ source: sim }");
-  EXPECT_NE(e.find("source: sim needs a simulated robot (sim_kuka)"), std::string::npos) << e;
+  EXPECT_NE(e.find("source: sim needs a simulated world"), std::string::npos) << e;
 }
 
 TEST(SensorPlugins, SimSourceReadsTheWorldAlongTheMountedBeam) {
@@ -220,11 +221,13 @@ TEST(SensorPlugins, SimSourceReadsTheWorldAlongTheMountedBeam) {
   // in the flange frame. Closed form: s(x) = 140 + x tan(2 deg), independent of y.
   mint::testing::PluginHost host;
   const double tilt = 2.0;
+  auto world = host.make<sdk::World>(
+      "sim_plane", "{ plane: { xyz_mm: [1000, 0, 650], abc_deg: [0, " + std::to_string(180.0 - tilt) + ", 0] } }",
+      "world");
   auto robot = host.make<sdk::RobotInterface>(
       "sim_kuka",
       "{ max_step_rotation_deg: 0.1, max_step_translation_mm: 0.5, transport_delay_cycles: 2,"
-      "  start_flange: { xyz_mm: [1000, 0, 800], abc_deg: [0, 180, 0] },"
-      "  world: { plane: { xyz_mm: [1000, 0, 650], abc_deg: [0, " + std::to_string(180.0 - tilt) + ", 0] } } }",
+      "  start_flange: { xyz_mm: [1000, 0, 800], abc_deg: [0, 180, 0] } }",
       "robot");
   ASSERT_EQ(robot->activate(), Result::ok);
   const std::string exact = "{ source: sim, noise_std_mm: 0, linearity_mm: 0, resolution_mm: 0, adc_bits: 0 }";
@@ -241,6 +244,7 @@ TEST(SensorPlugins, SimSourceReadsTheWorldAlongTheMountedBeam) {
   ASSERT_EQ(s3->mount(mount_at(0, 85)), Result::ok);
   sdk::RobotState st;
   ASSERT_EQ(robot->receive(0, st), Result::ok);
+  ASSERT_EQ(world->advance(st), Result::ok);  // as the runtime does after every receive()
   sdk::DistanceSample r1, r2, r3;
   ASSERT_EQ(s1->sample(kPeriod, r1), Result::ok);
   ASSERT_EQ(s2->sample(kPeriod, r2), Result::ok);

@@ -26,6 +26,6 @@ add_dependencies(mint_sensor_io_tests mint_sensor_banner_q50 mint_sensor_leuze_o
 mint_add_test(mint_modbus_closed_loop_tests
   SOURCES modbus_closed_loop_test.cpp
   LIBRARIES mint_core mint_test_support mint_modbus_test_server nlohmann_json::nlohmann_json)
-add_dependencies(mint_modbus_closed_loop_tests mint_robot_sim_kuka mint_module_perpendicularity
+add_dependencies(mint_modbus_closed_loop_tests mint_robot_sim_kuka mint_world_sim_plane mint_module_perpendicularity
                  mint_sensor_leuze_odsl8 mint_sensor_banner_q50 mint_filter_kalman mint_estimator_vectorial
                  mint_estimator_tangent mint_estimator_plane_fit mint_compensator_unity_saturation)

@@ -162,8 +162,8 @@ Run run_through_modbus(std::vector<core::Override> overrides, const std::string&
                          source_yaml(server.port(), i, kSensors[static_cast<std::size_t>(i)].current)});
   core::Runtime rt(core::load_config(kConfigs + "prototype_sim.yaml", overrides), loader());
   Run r;
-  r.feed.world = dynamic_cast<const sdk::SimWorld*>(&rt.robot());
-  EXPECT_NE(r.feed.world, nullptr) << "sim_kuka offers the simulated world";
+  r.feed.world = dynamic_cast<const sdk::SimWorld*>(rt.world());
+  EXPECT_NE(r.feed.world, nullptr) << "the world plugin sim_plane offers the simulated world";
   if (!r.feed.world) return r;
   r.feed.server = &server;
   r.feed.truth.reserve(4096);
@@ -189,9 +189,9 @@ std::array<double, 2> closed_form_tilt_deg(const std::array<double, 3>& d) {
 }  // namespace
 
 TEST(ModbusClosedLoop, PrototypeCorrectsAOneDegreeStepFromModbusReadings) {
-  const auto r = run_through_modbus({{"robot.params.world.pattern", kData + "step_c1.yaml"}}, "prototype_step");
+  const auto r = run_through_modbus({{"world.params.pattern", kData + "step_c1.yaml"}}, "prototype_step");
   const Table& t = r.table;
-  EXPECT_EQ(r.result.stop_reason, "robot stopped (robot)");
+  EXPECT_EQ(r.result.stop_reason, "world ended (world)");
   EXPECT_EQ(r.feed.sync_failures, 0u);
   ASSERT_EQ(t.rows.size(), r.result.cycles);
   ASSERT_GE(r.feed.truth.size(), t.rows.size());
@@ -243,18 +243,18 @@ TEST(ModbusClosedLoop, PrototypeCorrectsAOneDegreeStepFromModbusReadings) {
 
   // The correction, as with source: sim (tests/runtime): square before the step, tilted by the
   // step, back inside the paper's band (0.5 deg about x, 1.5 deg about y) within a second.
-  EXPECT_LT(max_abs(t, "perp.true_rx_deg", 1.0, 1.99), 0.5);
-  EXPECT_GT(max_abs(t, "perp.true_rx_deg", 2.0, 2.05), 0.9);
-  EXPECT_LT(max_abs(t, "perp.true_rx_deg", 3.0, 6.0), 0.5);
-  EXPECT_LT(max_abs(t, "perp.true_ry_deg", 3.0, 6.0), 1.5);
+  EXPECT_LT(max_abs(t, "world.perp.true_rx_deg", 1.0, 1.99), 0.5);
+  EXPECT_GT(max_abs(t, "world.perp.true_rx_deg", 2.0, 2.05), 0.9);
+  EXPECT_LT(max_abs(t, "world.perp.true_rx_deg", 3.0, 6.0), 0.5);
+  EXPECT_LT(max_abs(t, "world.perp.true_ry_deg", 3.0, 6.0), 1.5);
 }
 
 TEST(ModbusClosedLoop, AFixedTiltedPlaneIsEstimatedAsItsClosedFormAndSquaredUp) {
   core::RunOptions o;
   o.stop_after.duration_s = 3.0;
   const auto r = run_through_modbus(
-      {{"robot.params.world", "{ plane: { xyz_mm: [1200, 0, 700], abc_deg: [0, 2, 1] }, "
-                              "actuation_noise_deg: 0, stop_at_pattern_end: false }"}},
+      {{"world.params", "{ plane: { xyz_mm: [1200, 0, 700], abc_deg: [0, 2, 1] }, "
+                              "actuation_noise_deg: 0, stop_at_pattern_end: false, report_frames: { perp: { xyz_mm: [0, 0, 550] } } }"}},
       "tilted_plane", o);
   const Table& t = r.table;
   EXPECT_EQ(r.feed.sync_failures, 0u);
@@ -270,7 +270,7 @@ TEST(ModbusClosedLoop, AFixedTiltedPlaneIsEstimatedAsItsClosedFormAndSquaredUp) 
     }
   ASSERT_LT(first, 2u);
   const double rx = t.num(first, "perp.raw_theta_rx_deg"), ry = t.num(first, "perp.raw_theta_ry_deg");
-  const double true_rx = t.num(first, "perp.true_rx_deg"), true_ry = t.num(first, "perp.true_ry_deg");
+  const double true_rx = t.num(first, "world.perp.true_rx_deg"), true_ry = t.num(first, "world.perp.true_ry_deg");
   const auto cf = closed_form_tilt_deg(r.feed.truth[first]);
   std::printf("tilted plane: estimated (%.4f, %.4f) deg, closed form (%.4f, %.4f), true (%.4f, %.4f) deg\n", rx,
               ry, cf[0], cf[1], true_rx, true_ry);
@@ -280,6 +280,6 @@ TEST(ModbusClosedLoop, AFixedTiltedPlaneIsEstimatedAsItsClosedFormAndSquaredUp) 
   EXPECT_NEAR(rx, true_rx, 0.03);
   EXPECT_NEAR(ry, true_ry, 0.03);
   // ... and the loop squares the module up.
-  EXPECT_LT(max_abs(t, "perp.true_rx_deg", 2.5, 3.0), 0.5);
-  EXPECT_LT(max_abs(t, "perp.true_ry_deg", 2.5, 3.0), 1.5);
+  EXPECT_LT(max_abs(t, "world.perp.true_rx_deg", 2.5, 3.0), 0.5);
+  EXPECT_LT(max_abs(t, "world.perp.true_ry_deg", 2.5, 3.0), 1.5);
 }

@@ -68,6 +68,7 @@ struct RunConfig {
   sdk::Params root;
   CycleConfig cycle;
   LimitsConfig limits;
+  std::optional<PluginEntry> world;  // `world:` (optional): a simulated world, created first
   PluginEntry robot;
   std::vector<PluginEntry> modules;
   std::string record_dir;  // empty: not set in the file

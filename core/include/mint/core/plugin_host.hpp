@@ -21,6 +21,10 @@ class PluginHost final : public sdk::PluginFactory {
   sdk::Owned<sdk::Plugin> create(sdk::PluginKind kind, std::string_view plugin_name,
                                  std::string_view instance_name, const sdk::Params& params) override;
   using sdk::PluginFactory::create;
+  // The same, with the instance's seed (CreateContext::seed) drawn from the stream of another
+  // name: instance_seed(run seed, seed_stream). The world draws from the robot's stream.
+  sdk::Owned<sdk::Plugin> create(sdk::PluginKind kind, std::string_view plugin_name, std::string_view instance_name,
+                                 const sdk::Params& params, std::string_view seed_stream);
 
   sdk::Services& services() { return services_; }
   sdk::Channels& channels() { return channels_; }

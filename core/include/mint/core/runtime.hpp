@@ -1,9 +1,11 @@
 #pragma once
-// The runtime: creates the robot and the modules from a RunConfig, runs the fixed-period cycle
-// (receive → modules → merge and limit → send → record) and writes run.csv and summary.json.
+// The runtime: creates the world (if any), the robot and the modules from a RunConfig, runs the
+// fixed-period cycle (receive → advance the world → modules → merge and limit → send → record)
+// and writes run.csv and summary.json.
 #include <mint/core/config.hpp>
 #include <mint/core/loader.hpp>
 #include <mint/sdk/robot.hpp>
+#include <mint/sdk/world.hpp>
 
 #include <atomic>
 #include <cstdint>
@@ -80,6 +82,7 @@ struct RunResult {
   std::uint64_t limited_steps = 0;  // ticks where the core's limits clipped the correction
   std::uint64_t robot_errors = 0;
   std::uint64_t robot_timeouts = 0;  // clock: robot: receives that timed out (ticks skipped)
+  std::uint64_t world_errors = 0;    // failed world advance() results (threw included)
   std::uint64_t module_errors = 0;    // failed update() results (threw included)
   std::uint64_t module_overruns = 0;  // update() longer than its budget
   std::uint64_t fault_ticks = 0;      // ticks with core.fault != 0 (a zero correction was sent)
@@ -97,8 +100,9 @@ struct RunResult {
 
 class Runtime {
  public:
-  // Creates every plugin (the robot first, so its services exist for the modules). Throws
-  // sdk::ConfigError or LoadError with a located message on any problem.
+  // Creates every plugin: the world first (its services exist for everything after it), then the
+  // robot, then the modules. Throws sdk::ConfigError or LoadError with a located message on any
+  // problem.
   Runtime(RunConfig config, PluginLoader& loader);
   ~Runtime();
   Runtime(const Runtime&) = delete;
@@ -111,7 +115,8 @@ class Runtime {
 
   RunResult run(const RunOptions& options);
 
-  // Test hooks: the modules and robot as created.
+  // Test hooks: the world (nullptr without a `world:` block), robot and modules as created.
+  sdk::World* world();
   sdk::RobotInterface& robot();
   std::size_t module_count() const;
 
@@ -122,5 +127,12 @@ class Runtime {
 
 // Splits a run seed and an instance name into that instance's seed (splitmix64 of both).
 std::uint64_t instance_seed(std::uint64_t run_seed, std::string_view instance) noexcept;
+
+class PluginHost;
+// Creates the configuration's world (null without a `world:` block). Its seed is the robot's
+// stream, instance_seed(run seed, robot instance name): the stream the plane's actuation noise was
+// drawn from while the robot plugins carried the world, so runs stay bit-identical per seed (the
+// robot plugins draw no random numbers). docs/simulation.md, "Seeds".
+sdk::Owned<sdk::World> create_world(PluginHost& host, const RunConfig& config);
 
 }  // namespace mint::core

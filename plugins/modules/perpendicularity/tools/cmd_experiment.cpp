@@ -30,6 +30,9 @@ experiment::Tolerances tolerances_of(const core::PluginEntry& perp) {
   return t;
 }
 
+// The world whose report frame (named after the module) holds the truth (docs/simulation.md).
+std::string world_of(const core::RunConfig& cfg) { return cfg.world ? cfg.world->instance : "world"; }
+
 const core::PluginEntry* find_perpendicularity(const core::RunConfig& cfg) {
   for (const auto& m : cfg.modules)
     if (m.plugin == "perpendicularity") return &m;
@@ -37,7 +40,8 @@ const core::PluginEntry* find_perpendicularity(const core::RunConfig& cfg) {
 }
 
 double pattern_length_s(const core::RunConfig& cfg) {
-  const sdk::Params world = cfg.robot.params.child_or_empty("world");
+  if (!cfg.world) return sdk::kNaN;
+  const sdk::Params world = cfg.world->params;
   if (!world.has("pattern")) return sdk::kNaN;
   return experiment::pattern_duration_s(experiment::read_pattern(world.file_path("pattern")));
 }
@@ -76,7 +80,7 @@ int analyse_recorded_run(const ExperimentArgs& a) {
       return kExitConfigError;
     }
     const int rc = experiment::write_experiment_outputs(
-        a.analyse_only, experiment::perpendicularity_columns(perp->instance, cfg.robot.instance), tolerances_of(*perp));
+        a.analyse_only, experiment::perpendicularity_columns(perp->instance, world_of(cfg)), tolerances_of(*perp));
     if (rc != 0) return kExitFailure;
     fmt::print("wrote {}/metrics.json, {}/report.md and plots in {}/plots\n", a.analyse_only, a.analyse_only,
                a.analyse_only);
@@ -114,7 +118,7 @@ int run_experiment(const ExperimentArgs& a) {
     const auto r = rt.run(opt);
     bar.finish();
     if (!a.quiet) print_run_result(r);
-    const int rc = experiment::write_experiment_outputs(a.out, experiment::perpendicularity_columns(perp->instance, rt.config().robot.instance),
+    const int rc = experiment::write_experiment_outputs(a.out, experiment::perpendicularity_columns(perp->instance, world_of(rt.config())),
                                                         tolerances_of(*perp));
     if (rc != 0) return kExitFailure;
     fmt::print("wrote {}/metrics.json, {}/report.md and plots in {}/plots\n", a.out, a.out, a.out);

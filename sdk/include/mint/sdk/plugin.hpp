@@ -34,6 +34,7 @@ enum class PluginKind : std::uint32_t {
   compensator = 4,
   robot = 5,
   module = 6,
+  world = 7,
 };
 
 constexpr const char* to_string(PluginKind k) noexcept {
@@ -44,6 +45,7 @@ constexpr const char* to_string(PluginKind k) noexcept {
     case PluginKind::compensator: return "compensator";
     case PluginKind::robot: return "robot";
     case PluginKind::module: return "module";
+    case PluginKind::world: return "world";
   }
   return "unknown";
 }

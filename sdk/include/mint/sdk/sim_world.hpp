@@ -1,6 +1,7 @@
 #pragma once
-// The simulated world, offered by a simulated robot as the service "sim_world": the robot's true
-// flange pose and a target surface. Sensors with `source: sim` cast their beams into it.
+// The simulated world, offered by a world plugin (world.hpp; plugins/worlds/sim_plane) as the
+// service "sim_world": the robot's true flange pose and a target surface, as of the cycle's
+// advance(). Sensors with `source: sim` cast their beams into it.
 #include <mint/sdk/services.hpp>
 #include <mint/sdk/types.hpp>
 

@@ -7,13 +7,13 @@
 #include <cstdint>
 
 #define MINT_SDK_VERSION_MAJOR 0
-#define MINT_SDK_VERSION_MINOR 2
+#define MINT_SDK_VERSION_MINOR 3
 #define MINT_SDK_VERSION_PATCH 0
-#define MINT_SDK_VERSION_STRING "0.2.0"
+#define MINT_SDK_VERSION_STRING "0.3.0"
 
 namespace mint::sdk {
 
-inline constexpr std::uint32_t kAbiVersion = 2;
+inline constexpr std::uint32_t kAbiVersion = 3;
 inline constexpr const char* kSdkVersion = MINT_SDK_VERSION_STRING;
 
 }  // namespace mint::sdk

@@ -37,7 +37,7 @@ TEST(DrillingSim, FeedStartsAfterSquareReachesDepthRetractsWithTheTiltInToleranc
   const Table t = read_csv(res.csv);
   ASSERT_GT(t.rows.size(), 100u);
   const auto c_square = t.col("perp.square"), c_phase = t.col("drill.phase"), c_depth = t.col("drill.depth_mm"),
-             c_rx = t.col("perp.true_rx_deg"), c_ry = t.col("perp.true_ry_deg");
+             c_rx = t.col("world.perp.true_rx_deg"), c_ry = t.col("world.perp.true_ry_deg");
   // The plate starts 1.5 deg / -1 deg off: not square at first.
   EXPECT_GT(std::abs(t.rows[0][c_ry]), 1.0);
 

@@ -8,7 +8,7 @@ add_dependencies(mint_rsi_plugin_test mint_robot_kuka_rsi)
 mint_add_test(mint_rsi_world_test
   SOURCES kuka_rsi_world_test.cpp
   LIBRARIES mint_test_support mint_rsi_codec mint_rsi_udp Threads::Threads)
-add_dependencies(mint_rsi_world_test mint_robot_kuka_rsi)
+add_dependencies(mint_rsi_world_test mint_robot_kuka_rsi mint_world_sim_plane)
 
 mint_add_test(mint_rsi_loopback_test
   SOURCES loopback_test.cpp
@@ -20,6 +20,6 @@ add_dependencies(mint_rsi_loopback_test mint_robot_kuka_rsi)
 mint_add_test(mint_rsi_runtime_loopback_test
   SOURCES runtime_loopback_test.cpp
   LIBRARIES mint_core mint_rsi_sim mint_rsi_udp mint_test_support Threads::Threads)
-add_dependencies(mint_rsi_runtime_loopback_test mint_robot_kuka_rsi mint_module_perpendicularity
+add_dependencies(mint_rsi_runtime_loopback_test mint_robot_kuka_rsi mint_world_sim_plane mint_module_perpendicularity
                  mint_sensor_leuze_odsl8 mint_sensor_banner_q50 mint_filter_kalman mint_estimator_vectorial
                  mint_estimator_tangent mint_estimator_plane_fit mint_compensator_unity_saturation)

@@ -1,7 +1,7 @@
-// The whole runtime over real UDP: mint's Runtime with kuka_rsi (clock: robot, a simulated target
-// plane hosted by kuka_rsi) against mint-rsi-sim's controller on a thread, at 4 ms on 127.0.0.1.
-// A short pattern (two steps) must be followed and end the run by itself (Stop to the
-// controller). Late replies are counted and printed, not asserted: the machine is shared.
+// The whole runtime over real UDP: mint's Runtime with kuka_rsi (clock: robot) and the world
+// plugin sim_plane (the simulated target plane, advanced from the RIst and IPOC kuka_rsi reports)
+// against mint-rsi-sim's controller on a thread, at 4 ms on 127.0.0.1. A short pattern (two
+// steps) must be followed and the world must end the run by itself (Stop to the controller). Late replies are counted and printed, not asserted: the machine is shared.
 #include "rsi_test_support.hpp"
 #include "support/run_csv.hpp"
 
@@ -124,7 +124,7 @@ LoopbackRun run_loopback(const std::string& name, const rsi_sim::FaultOptions& f
 
 // The largest |value| of a column over the last 0.3 s of hold i (the correction has settled).
 double settled_max_abs(const Csv& csv, const std::string& column, int hold) {
-  const std::size_t t = csv.col("robot.world_time_s"), c = csv.col(column);
+  const std::size_t t = csv.col("world.time_s"), c = csv.col(column);
   const double end = (hold + 1) * kHoldS, from = end - 0.3;
   double m = 0;
   int n = 0;
@@ -140,14 +140,18 @@ double settled_max_abs(const Csv& csv, const std::string& column, int hold) {
 TEST(RsiRuntimeLoopback, FollowsTheTwoStepPatternAndStopsTheControllerAtItsEnd) {
   const LoopbackRun run = run_loopback("clean", {});
   const auto& robot = run.summary["plugins"]["robot"];
+  const auto& world = run.summary["plugins"]["world"];
 
-  // Ended by the pattern, on both sides: mint sent Stop, the controller took it.
-  EXPECT_EQ(run.mint.stop_reason, "robot stopped (robot)");
-  EXPECT_EQ(robot["stop_reason"], "pattern_end");
-  EXPECT_EQ(robot["pattern_ended"], "yes");
+  // Ended by the world's pattern, on both sides: mint sent Stop, the controller took it.
+  EXPECT_EQ(run.mint.stop_reason, "world ended (world)");
+  EXPECT_EQ(robot["stop_reason"], "stop");
+  EXPECT_EQ(world["pattern_ended"], "yes");
+  EXPECT_EQ(world["time"], "ipoc");
   EXPECT_EQ(run.sim.stop_reason, "stop");
   EXPECT_GE(run.sim.stop_replies, 1u);
-  EXPECT_NEAR(robot["world_time_s"].get<double>(), kSegments * kHoldS, 0.05);
+  EXPECT_NEAR(world["time_s"].get<double>(), kSegments * kHoldS, 0.05);
+  EXPECT_NEAR(world["pattern_duration_s"].get<double>(), kSegments * kHoldS, 1e-12);
+  EXPECT_EQ(run.summary["world_errors"].get<double>(), 0.0);
 
   // Every IPOC echoed at most once: the controller saw no second reply to a packet, and a reply
   // with another IPOC than the current one only for a cycle it counted late (a reply that
@@ -164,8 +168,8 @@ TEST(RsiRuntimeLoopback, FollowsTheTwoStepPatternAndStopsTheControllerAtItsEnd) 
   // The pattern was followed: at the end of every hold the module is square to the plane
   // within the paper's tolerances (0.5 deg about x, 1.5 deg about y).
   for (int hold = 0; hold < kSegments; ++hold) {
-    EXPECT_LT(settled_max_abs(run.csv, "perp.true_rx_deg", hold), 0.5) << "hold " << hold;
-    EXPECT_LT(settled_max_abs(run.csv, "perp.true_ry_deg", hold), 1.5) << "hold " << hold;
+    EXPECT_LT(settled_max_abs(run.csv, "world.perp.true_rx_deg", hold), 0.5) << "hold " << hold;
+    EXPECT_LT(settled_max_abs(run.csv, "world.perp.true_ry_deg", hold), 1.5) << "hold " << hold;
   }
   // The robot really turned through RKorr: at the end the plane stands at C = 1 deg (B back to
   // 0), so the controller's accumulated correction is a turn of 1 deg, within the 0.5 deg band.
@@ -216,8 +220,8 @@ TEST(RsiRuntimeLoopback, OnePercentLossBothWaysIsCountedOnBothSidesAndNothingIsC
   const auto& robot = run.summary["plugins"]["robot"];
 
   // mint kept running to the pattern's end.
-  EXPECT_EQ(run.mint.stop_reason, "robot stopped (robot)");
-  EXPECT_EQ(robot["stop_reason"], "pattern_end");
+  EXPECT_EQ(run.mint.stop_reason, "world ended (world)");
+  EXPECT_EQ(robot["stop_reason"], "stop");
   EXPECT_EQ(run.sim.stop_reason, "stop");
   ASSERT_GT(run.sim.dropped, 0u);
   ASSERT_GT(run.sim.replies_dropped, 0u);
@@ -240,8 +244,8 @@ TEST(RsiRuntimeLoopback, OnePercentLossBothWaysIsCountedOnBothSidesAndNothingIsC
 
   // And the pattern was still followed at the end of every hold.
   for (int hold = 0; hold < kSegments; ++hold) {
-    EXPECT_LT(settled_max_abs(run.csv, "perp.true_rx_deg", hold), 0.5) << "hold " << hold;
-    EXPECT_LT(settled_max_abs(run.csv, "perp.true_ry_deg", hold), 1.5) << "hold " << hold;
+    EXPECT_LT(settled_max_abs(run.csv, "world.perp.true_rx_deg", hold), 0.5) << "hold " << hold;
+    EXPECT_LT(settled_max_abs(run.csv, "world.perp.true_ry_deg", hold), 1.5) << "hold " << hold;
   }
 }
 

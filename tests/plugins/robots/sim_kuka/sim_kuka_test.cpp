@@ -1,5 +1,6 @@
 // sim_kuka through its plugin interface: transport delay, flange-frame composition, clipping,
-// total limits, servo lag, the world service, the pattern, stop, parameters, the contract.
+// total limits, servo lag, stop, parameters, the contract. It simulates only the robot: the
+// world (plane, pattern, beams) is the world plugin's (sim_plane_test.cpp).
 #include <mint/testkit/robot_contract.hpp>
 #include <support/plugin_fixture.hpp>
 
@@ -18,13 +19,9 @@ using sdk::Result;
 
 namespace {
 
-const std::string kStepPattern = std::string(MINT_SOURCE_DIR) + "/tests/plugins/robots/sim_kuka/data/step_pattern.yaml";
-
-std::string config(const std::string& extra = "", const std::string& world_extra = "") {
+std::string config(const std::string& extra = "") {
   return "{ max_step_rotation_deg: 0.1, max_step_translation_mm: 0.5, transport_delay_cycles: 2,\n"
-         "  start_flange: { xyz_mm: [1000, 0, 800], abc_deg: [0, 180, 0] },\n"
-         "  world: { plane: { xyz_mm: [1000, 0, 650], abc_deg: [0, 180, 0] }, actuation_noise_deg: 0"
-         + world_extra + " }" + extra + " }";
+         "  start_flange: { xyz_mm: [1000, 0, 800], abc_deg: [0, 180, 0] }" + extra + " }";
 }
 
 // `text` with its first `from` replaced by `to`.
@@ -192,80 +189,21 @@ TEST(SimKuka, ServoLagIsFirstOrder) {
   EXPECT_NEAR(1000.0 - s.fist.translation().x(), 10.0 * (1 - std::exp(-1.0)), 1e-9);
 }
 
-TEST(SimKuka, RegistersTheWorldAndCastsBeamsFromTheTrueFlange) {
+TEST(SimKuka, OffersNoWorldAndReportsTimeAndTick) {
+  // The plane is not the robot's: no "sim_world" service; the state carries the time (stamp) and
+  // the tick (IPOC) the world is advanced with.
   mint::testing::PluginHost host;
   auto robot = host.make<sdk::RobotInterface>("sim_kuka", config(), "robot");
-  auto* world = host.services.find<sdk::SimWorld>();
-  ASSERT_NE(world, nullptr) << "sim_kuka registers \"sim_world\" in its constructor";
+  EXPECT_EQ(host.services.find<sdk::SimWorld>(), nullptr);
   ASSERT_EQ(robot->activate(), Result::ok);
   sdk::RobotState s;
-  ASSERT_EQ(robot->receive(0, s), Result::ok);
-  // Flange 150 mm above the plane, both pointing down: a beam from the flange origin along z.
-  sdk::Beam beam;
-  EXPECT_NEAR(world->cast_beam_mm(beam), 150.0, 1e-9);
-  beam.origin_mm = sdk::Vec3(100, 0, 20);
-  EXPECT_NEAR(world->cast_beam_mm(beam), 130.0, 1e-9);
-  // Tilt the flange by 0.1 deg about its y axis: the beam at flange x = 100 reads
-  // 150 / cos - 100 tan... closed form via the plane equation: s = (h - x sin(t)) / cos(t)
-  // with h = 150 measured from the flange origin, t = 0.1 deg (sign from the flange frame).
-  ASSERT_EQ(robot->send(increment(rot(sdk::Vec3::UnitY(), 0.1))), Result::ok);
-  for (int i = 0; i < 2; ++i) {
+  for (std::uint64_t k = 0; k < 3; ++k) {
     ASSERT_EQ(robot->receive(0, s), Result::ok);
+    EXPECT_EQ(s.ipoc, k);
+    EXPECT_EQ(s.stamp_ns, static_cast<sdk::TimeNs>(k) * 12'000'000);
     ASSERT_EQ(robot->send(sdk::Correction::zero()), Result::ok);
   }
-  const double t = sdk::deg2rad(0.1);
-  sdk::Beam b2;
-  b2.origin_mm = sdk::Vec3(100, 0, 0);
-  EXPECT_NEAR(world->cast_beam_mm(b2), (150.0 + 100.0 * std::sin(t)) / std::cos(t), 1e-9);
-  EXPECT_TRUE(world->true_flange_in_base().isApprox(s.fist, 1e-15));
-  EXPECT_EQ(world->sim_time_ns(), 2 * 12'000'000);
-}
-
-TEST(SimKuka, PlaneFollowsThePatternAndStopsAtItsEnd) {
-  mint::testing::PluginHost host;
-  host.cycle.period_ns = 10'000'000;  // 10 ms: the pattern's times fall on ticks
-  auto robot = host.make<sdk::RobotInterface>(
-      "sim_kuka", config("", ", pattern: " + kStepPattern + ", stop_at_pattern_end: true"), "robot");
-  auto* world = host.services.find<sdk::SimWorld>();
-  ASSERT_NE(world, nullptr);
-  ASSERT_EQ(robot->activate(), Result::ok);
-  const Pose origin = sdk::pose_from_kuka({1000, 0, 650, 0, 180, 0});
-  const sdk::ChannelId pb = host.channels.find("robot.pattern_b_deg");
-  const sdk::ChannelId pc = host.channels.find("robot.pattern_c_deg");
-  ASSERT_NE(pb, sdk::kNoChannel);
-  sdk::RobotState s;
-  int ticks = 0;
-  Result r = Result::ok;
-  while ((r = robot->receive(0, s)) == Result::ok && ticks < 1000) {
-    const sdk::TimeNs t = world->sim_time_ns();
-    const sdk::Mat3 rel = origin.linear().transpose() * world->plane_in_base().linear();
-    if (t == 1'250'000'000) {  // halfway through the 0.5 s slerp to B = 2 deg
-      EXPECT_LT(sdk::rotation_angle_rad(rel.transpose() *
-                                        Eigen::AngleAxisd(sdk::deg2rad(1.0), sdk::Vec3::UnitY()).toRotationMatrix()),
-                1e-9);
-      EXPECT_NEAR(host.channels.get(pb), 1.0, 1e-9);
-    }
-    if (t == 2'600'000'000) {
-      EXPECT_NEAR(host.channels.get(pb), 2.0, 1e-9);
-      EXPECT_NEAR(host.channels.get(pc), -3.0, 1e-9);
-    }
-    EXPECT_EQ(robot->send(sdk::Correction::zero()), Result::ok);
-    ++ticks;
-  }
-  EXPECT_EQ(r, Result::stopped);
-  EXPECT_EQ(ticks, 300) << "ticks 0..299 run; tick 300 is t = 3.0 s, the pattern's end";
-  EXPECT_EQ(s.ipoc, 300u);
-  EXPECT_TRUE(s.valid) << "the last state is still reported";
-}
-
-TEST(SimKuka, WithoutStopAtEndTheLastSegmentIsHeld) {
-  mint::testing::PluginHost host;
-  host.cycle.period_ns = 10'000'000;
-  auto robot = host.make<sdk::RobotInterface>(
-      "sim_kuka", config("", ", pattern: " + kStepPattern + ", stop_at_pattern_end: false"), "robot");
-  ASSERT_EQ(robot->activate(), Result::ok);
-  sdk::RobotState s;
-  for (int k = 0; k < 400; ++k) ASSERT_EQ(robot->receive(0, s), Result::ok) << k;
+  for (int k = 0; k < 400; ++k) ASSERT_EQ(robot->receive(0, s), Result::ok) << "no pattern ends a robot";
 }
 
 TEST(SimKuka, StopAndGarbage) {
@@ -289,16 +227,14 @@ TEST(SimKuka, StopAndGarbage) {
 
 TEST(SimKuka, ParametersAreCheckedWithClearMessages) {
   mint::testing::PluginHost host;
-  const std::string no_limit = creation_error(
-      host, "{ max_step_translation_mm: 0.5, start_flange: { xyz_mm: [0,0,0], abc_deg: [0,0,0] },"
-            " world: { plane: { xyz_mm: [0,0,100], abc_deg: [0,0,0] } } }");
+  const std::string no_limit =
+      creation_error(host, "{ max_step_translation_mm: 0.5, start_flange: { xyz_mm: [0,0,0], abc_deg: [0,0,0] } }");
   EXPECT_NE(no_limit.find("max_step_rotation_deg: missing required key"), std::string::npos) << no_limit;
   const std::string zero = creation_error(host, swap(config(), "max_step_rotation_deg: 0.1", "max_step_rotation_deg: 0"));
   EXPECT_NE(zero.find("must be > 0"), std::string::npos) << zero;
-  const std::string typo = creation_error(host, config("", ", patern: x.yaml"));
-  EXPECT_NE(typo.find("world.patern: unknown key"), std::string::npos) << typo;
-  const std::string missing = creation_error(host, config("", ", pattern: /nonexistent.yaml"));
-  EXPECT_NE(missing.find("/nonexistent.yaml"), std::string::npos) << missing;
+  // The world is a plugin of its own now: a `world:` here is refused, located.
+  const std::string world = creation_error(host, config(", world: { plane: { xyz_mm: [0,0,100], abc_deg: [0,0,0] } }"));
+  EXPECT_NE(world.find("world: unknown key"), std::string::npos) << world;
   const std::string delay = creation_error(host, swap(config(), "transport_delay_cycles: 2", "transport_delay_cycles: 0"));
   EXPECT_NE(delay.find("transport_delay_cycles"), std::string::npos) << delay;
 }
@@ -306,23 +242,12 @@ TEST(SimKuka, ParametersAreCheckedWithClearMessages) {
 TEST(SimKuka, PublishesItsChannels) {
   mint::testing::PluginHost host;
   auto robot = host.make<sdk::RobotInterface>("sim_kuka", config(), "robot");
-  for (const char* name : {"robot.plane_a_deg", "robot.plane_b_deg", "robot.plane_c_deg",
-                           "robot.pattern_a_deg", "robot.pattern_b_deg", "robot.pattern_c_deg",
-                           "robot.pattern_segment", "robot.flange_x_mm", "robot.flange_y_mm",
-                           "robot.flange_z_mm", "robot.flange_a_deg", "robot.flange_b_deg",
-                           "robot.flange_c_deg", "robot.fsoll_a_deg", "robot.fsoll_b_deg",
-                           "robot.fsoll_c_deg", "robot.step_rotation_deg", "robot.step_clipped",
-                           "robot.clipped_steps"})
+  for (const char* name : {"robot.step_rotation_deg", "robot.step_clipped", "robot.clipped_steps"})
     EXPECT_NE(host.channels.find(name), sdk::kNoChannel) << name;
+  EXPECT_EQ(host.channels.size(), 3u) << "the plane and the flange poses are the world's columns";
   sdk::RobotState s;
   ASSERT_EQ(robot->receive(0, s), Result::ok);
-  EXPECT_NEAR(host.channels.get(host.channels.find("robot.flange_z_mm")), 800.0, 1e-9);
-  // The plane's ABC describe B = 180 (ABC is not unique there: compare the rotations).
-  const auto ch = [&](const char* n) { return sdk::deg2rad(host.channels.get(host.channels.find(n))); };
-  const sdk::Mat3 plane = sdk::rotation_from_abc_rad(ch("robot.plane_a_deg"), ch("robot.plane_b_deg"),
-                                                     ch("robot.plane_c_deg"));
-  EXPECT_LT(sdk::rotation_angle_rad(plane.transpose() * sdk::rotation_from_abc_rad(0, sdk::deg2rad(180.0), 0)),
-            1e-9);
+  EXPECT_NEAR(s.fist.translation().z(), 800.0, 1e-9);
 }
 
 TEST(SimKuka, MeetsTheRobotContract) {

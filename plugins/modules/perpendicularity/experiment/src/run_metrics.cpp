@@ -238,14 +238,16 @@ JsonObject metrics_json(const RunMetrics& m) {
   return o;
 }
 
-ExperimentColumns perpendicularity_columns(const std::string& perp, const std::string& robot) {
+ExperimentColumns perpendicularity_columns(const std::string& perp, const std::string& world) {
   ExperimentColumns c;
-  c.plane_abc = {robot + ".plane_a_deg", robot + ".plane_b_deg", robot + ".plane_c_deg"};
-  c.module_abc = {perp + ".module_a_deg", perp + ".module_b_deg", perp + ".module_c_deg"};
+  // The truth is the world's, written in its report frame named after the module (report_frames).
+  const std::string frame = world + "." + perp;
+  c.plane_abc = {world + ".plane_a_deg", world + ".plane_b_deg", world + ".plane_c_deg"};
+  c.module_abc = {frame + ".a_deg", frame + ".b_deg", frame + ".c_deg"};
   // Module x is turned by KUKA C, module y by B (the module is square to the plane at the origin).
-  c.rx = {robot + ".pattern_c_deg", perp + ".module_c_deg", perp + ".true_rx_deg", perp + ".raw_theta_rx_deg",
+  c.rx = {world + ".pattern_c_deg", frame + ".c_deg", frame + ".true_rx_deg", perp + ".raw_theta_rx_deg",
           perp + ".theta_rx_deg"};
-  c.ry = {robot + ".pattern_b_deg", perp + ".module_b_deg", perp + ".true_ry_deg", perp + ".raw_theta_ry_deg",
+  c.ry = {world + ".pattern_b_deg", frame + ".b_deg", frame + ".true_ry_deg", perp + ".raw_theta_ry_deg",
           perp + ".theta_ry_deg"};
   c.cycle_us = "core.cycle_us";
   return c;

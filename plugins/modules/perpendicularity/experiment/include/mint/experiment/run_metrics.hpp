@@ -37,9 +37,10 @@ struct ExperimentColumns {
   std::string cycle_us = "cycle_us";  // optional: cycle execution time, for its percentiles
 };
 
-// The columns written by the perpendicularity module `perp` and a robot `robot` that publishes
-// the plane and its pattern (sim_kuka, kuka_rsi with a world): the one place they are wired.
-ExperimentColumns perpendicularity_columns(const std::string& perp, const std::string& robot);
+// The columns written by the perpendicularity module `perp` and by the world `world` (sim_plane:
+// the plane, its pattern, and the truth in its report frame named `perp`): the one place they are
+// wired.
+ExperimentColumns perpendicularity_columns(const std::string& perp, const std::string& world);
 
 // Tolerance bands of the paper (Sec. 3.1) and the analysis windows.
 struct Tolerances {

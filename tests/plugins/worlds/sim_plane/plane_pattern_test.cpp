@@ -14,7 +14,7 @@ using sim::PlanePattern;
 
 namespace {
 
-const std::string kStepPattern = std::string(MINT_SOURCE_DIR) + "/tests/plugins/robots/sim_kuka/data/step_pattern.yaml";
+const std::string kStepPattern = std::string(MINT_SOURCE_DIR) + "/tests/plugins/worlds/sim_plane/data/step_pattern.yaml";
 
 constexpr sdk::TimeNs ms(double v) { return static_cast<sdk::TimeNs>(v * 1e6); }
 

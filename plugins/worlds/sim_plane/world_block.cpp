@@ -1,0 +1,144 @@
+#include "world_block.hpp"
+
+#include <mint/plane_math/tilt.hpp>
+#include <mint/sdk/geometry.hpp>
+
+#include <cctype>
+#include <string>
+
+namespace mint::sim {
+
+sdk::Pose read_pose(const sdk::Params& p) {
+  p.reject_unknown_keys({"xyz_mm", "abc_deg"});
+  const auto xyz = p.numbers<3>("xyz_mm");
+  std::array<double, 3> abc{0, 0, 0};
+  if (p.has("abc_deg")) abc = p.numbers<3>("abc_deg");
+  return sdk::pose_from_kuka({xyz[0], xyz[1], xyz[2], abc[0], abc[1], abc[2]});
+}
+
+WorldBlock read_world_block(const sdk::Params& world, std::uint64_t seed) {
+  world.reject_unknown_keys({"plane", "pattern", "actuation_noise_deg", "stop_at_pattern_end", "time",
+                             "ipoc_unit_ms", "report_frames"});
+  const sdk::Pose origin = read_pose(world.child("plane"));
+  std::optional<PlanePattern> pattern;
+  if (world.has("pattern")) pattern = PlanePattern::load(world.file_path("pattern"));
+  const double noise_deg =
+      world.has("actuation_noise_deg") ? world.number_in("actuation_noise_deg", 0.0, 10.0) : 0.05;
+  WorldBlock b;
+  b.stop_at_pattern_end = world.boolean_or("stop_at_pattern_end", true);
+  const std::string time = world.string_or("time", "stamp");
+  if (time == "stamp") b.time = TimeSource::stamp;
+  else if (time == "ipoc") b.time = TimeSource::ipoc;
+  else world.fail("time", "expected stamp or ipoc, got '" + time + "'");
+  if (world.has("ipoc_unit_ms")) {
+    if (b.time != TimeSource::ipoc) world.fail("ipoc_unit_ms", "only the IPOC clock uses it: add time: ipoc or remove it");
+    b.ipoc_unit_ns = static_cast<std::int64_t>(world.number_in("ipoc_unit_ms", 0.001, 1000.0) * 1e6);
+  }
+  if (world.has("report_frames")) {
+    const sdk::Params frames = world.child("report_frames");
+    if (!frames.is_map()) frames.fail("", "expected a map { NAME: { xyz_mm, abc_deg } } (F_H_frame)");
+    for (const std::string& name : frames.keys()) {
+      for (char c : name)
+        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'))
+          frames.fail(name, "frame names may use letters, digits, '_' and '-' only (got '" + name + "')");
+      b.report_frames.push_back({name, read_pose(frames.child(name))});
+    }
+  }
+  b.motion.emplace(origin, std::move(pattern), sdk::deg2rad(noise_deg), seed);
+  return b;
+}
+
+sdk::TimeNs WorldClock::advance(sdk::TimeNs stamp_ns, std::uint64_t ipoc) noexcept {
+  sdk::TimeNs t = now_ns_;
+  if (source_ == TimeSource::stamp) {
+    if (!started_) stamp0_ = stamp_ns;
+    t = stamp_ns - stamp0_;
+  } else {
+    if (!started_ || ipoc < last_ipoc_) {
+      // The first state is t = 0; an IPOC that goes back is a new RSI session (the robot
+      // interface drops reordered packets): its time continues from where the last one was.
+      base_ns_ = now_ns_;
+      ipoc0_ = ipoc;
+    } else if (first_step_ == 0 && ipoc > last_ipoc_) {
+      first_step_ = ipoc - last_ipoc_;
+    }
+    last_ipoc_ = ipoc;
+    t = base_ns_ + static_cast<sdk::TimeNs>(ipoc - ipoc0_) * ipoc_unit_ns_;
+  }
+  started_ = true;
+  if (t > now_ns_) now_ns_ = t;
+  return now_ns_;
+}
+
+// The operations and their order are those of the perpendicularity module's former write_truth
+// (so the recorded truth is bit-identical to the runs before the world was a plugin).
+FrameTruth frame_truth(const sdk::Pose& fist, const sdk::Pose& flange_T_frame, const sdk::Pose& plane) noexcept {
+  const sdk::Pose frame = fist * flange_T_frame;
+  const sdk::Vec3 n = frame.linear().transpose() * plane.linear().col(2);
+  const auto tilt = plane_math::tilt_from_normal(n.normalized());
+  const sdk::KukaPose k = sdk::kuka_from_pose(frame);
+  return {sdk::rad2deg(tilt.rx_rad), sdk::rad2deg(tilt.ry_rad), k.a_deg, k.b_deg, k.c_deg};
+}
+
+WorldChannels::WorldChannels(sdk::Channels& channels, std::string_view instance,
+                             const std::vector<ReportFrame>& frames)
+    : channels_(channels), frames_(frames) {
+  const std::string prefix(instance);
+  auto add = [&](const std::string& signal) { return channels.add(prefix + "." + signal); };
+  plane_a_ = add("plane_a_deg");
+  plane_b_ = add("plane_b_deg");
+  plane_c_ = add("plane_c_deg");
+  pattern_a_ = add("pattern_a_deg");
+  pattern_b_ = add("pattern_b_deg");
+  pattern_c_ = add("pattern_c_deg");
+  pattern_segment_ = add("pattern_segment");
+  flange_x_ = add("flange_x_mm");
+  flange_y_ = add("flange_y_mm");
+  flange_z_ = add("flange_z_mm");
+  flange_a_ = add("flange_a_deg");
+  flange_b_ = add("flange_b_deg");
+  flange_c_ = add("flange_c_deg");
+  fsoll_a_ = add("fsoll_a_deg");
+  fsoll_b_ = add("fsoll_b_deg");
+  fsoll_c_ = add("fsoll_c_deg");
+  time_s_ = add("time_s");
+  for (const ReportFrame& f : frames)
+    frame_ids_.push_back({add(f.name + ".true_rx_deg"), add(f.name + ".true_ry_deg"), add(f.name + ".a_deg"),
+                          add(f.name + ".b_deg"), add(f.name + ".c_deg")});
+}
+
+void WorldChannels::publish(const PlaneMotion& motion, sdk::TimeNs now_ns, const sdk::Pose& plane,
+                            const sdk::Pose& fist, const sdk::Pose& fsoll) noexcept {
+  const sdk::KukaPose p = sdk::kuka_from_pose(plane);
+  channels_.set(plane_a_, p.a_deg);
+  channels_.set(plane_b_, p.b_deg);
+  channels_.set(plane_c_, p.c_deg);
+  const sdk::Vec3 rel = sdk::abc_rad_from_rotation(motion.commanded_relative_at(now_ns));
+  channels_.set(pattern_a_, sdk::rad2deg(rel.x()));
+  channels_.set(pattern_b_, sdk::rad2deg(rel.y()));
+  channels_.set(pattern_c_, sdk::rad2deg(rel.z()));
+  const auto& pattern = motion.pattern();
+  channels_.set(pattern_segment_, pattern ? static_cast<double>(pattern->phase_at(now_ns).to) : 0.0);
+  const sdk::KukaPose f = sdk::kuka_from_pose(fist);
+  channels_.set(flange_x_, f.x_mm);
+  channels_.set(flange_y_, f.y_mm);
+  channels_.set(flange_z_, f.z_mm);
+  channels_.set(flange_a_, f.a_deg);
+  channels_.set(flange_b_, f.b_deg);
+  channels_.set(flange_c_, f.c_deg);
+  const sdk::KukaPose s = sdk::kuka_from_pose(fsoll);
+  channels_.set(fsoll_a_, s.a_deg);
+  channels_.set(fsoll_b_, s.b_deg);
+  channels_.set(fsoll_c_, s.c_deg);
+  channels_.set(time_s_, static_cast<double>(now_ns) * 1e-9);
+  for (std::size_t i = 0; i < frames_.size(); ++i) {
+    const FrameTruth t = frame_truth(fist, frames_[i].flange_T_frame, plane);
+    channels_.set(frame_ids_[i].true_rx, t.true_rx_deg);
+    channels_.set(frame_ids_[i].true_ry, t.true_ry_deg);
+    channels_.set(frame_ids_[i].a, t.a_deg);
+    channels_.set(frame_ids_[i].b, t.b_deg);
+    channels_.set(frame_ids_[i].c, t.c_deg);
+  }
+}
+
+}  // namespace mint::sim

@@ -1,0 +1,20 @@
+#pragma once
+// Contract checks any world plugin can be run against (GoogleTest, header-only): a thin wrapper
+// over world_checks.hpp, which `mint plugin-check` runs without GoogleTest.
+//
+//   auto world = host.make<sdk::World>(info, "{plane: {xyz_mm: [0, 0, 700], abc_deg: [0, 0, 0]}}", "world");
+//   mint::testkit::WorldContractOptions opt;
+//   opt.allocations = mint::testkit::alloc_counter_probe();  // if the test links mint_alloc_counter
+//   mint::testkit::check_world_contract(*world, host.services, opt);
+#include <mint/testkit/gtest_report.hpp>
+#include <mint/testkit/world_checks.hpp>
+
+namespace mint::testkit {
+
+inline void check_world_contract(sdk::World& world, const sdk::Services& services,
+                                 const WorldContractOptions& opt = {}) {
+  SCOPED_TRACE("world contract");
+  expect_checks_passed(world_checks(world, services, opt));
+}
+
+}  // namespace mint::testkit
