@@ -1,6 +1,7 @@
 #include "layout.hpp"
 
 #include <mint/sdk/geometry.hpp>
+#include <mint/sdk/pose_params.hpp>
 
 #include <set>
 
@@ -13,13 +14,7 @@ std::vector<sdk::Beam> Layout::beams() const {
   return out;
 }
 
-sdk::Pose read_pose(const sdk::Params& p) {
-  p.reject_unknown_keys({"xyz_mm", "abc_deg"});
-  const auto xyz = p.numbers<3>("xyz_mm");
-  std::array<double, 3> abc{0, 0, 0};
-  if (p.has("abc_deg")) abc = p.numbers<3>("abc_deg");
-  return sdk::pose_from_kuka({xyz[0], xyz[1], xyz[2], abc[0], abc[1], abc[2]});
-}
+sdk::Pose read_pose(const sdk::Params& p) { return sdk::pose_from_params(p); }
 
 Layout read_layout(const sdk::Params& params) {
   Layout layout;

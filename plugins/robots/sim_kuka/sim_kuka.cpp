@@ -11,6 +11,7 @@
 #include "sim_geometry.hpp"
 
 #include <mint/sdk/geometry.hpp>
+#include <mint/sdk/pose_params.hpp>
 #include <mint/sdk/robot.hpp>
 
 #include <atomic>
@@ -32,14 +33,6 @@ double positive(const sdk::Params& p, std::string_view key) {
   const double v = p.number(key);
   if (!(v > 0.0)) p.fail(key, "must be > 0 (a limit of zero would forbid every correction)");
   return v;
-}
-
-// `{ xyz_mm: [..], abc_deg: [..] }` as a pose (KUKA ABC).
-Pose read_pose(const sdk::Params& p) {
-  p.reject_unknown_keys({"xyz_mm", "abc_deg"});
-  const auto xyz = p.numbers<3>("xyz_mm");
-  const auto abc = p.numbers<3>("abc_deg");
-  return sdk::pose_from_kuka({xyz[0], xyz[1], xyz[2], abc[0], abc[1], abc[2]});
 }
 
 class SimKuka final : public sdk::RobotInterface {
@@ -77,7 +70,7 @@ class SimKuka final : public sdk::RobotInterface {
       max_total_trans_mm_ = positive(p, "max_total_translation_mm");
     if (p.has("faults")) read_faults(p.child("faults"));
 
-    start_flange_ = read_pose(p.child("start_flange"));
+    start_flange_ = sdk::pose_from_params(p.child("start_flange"));
     fsoll_ = fist_ = activation_fsoll_ = start_flange_;
 
 

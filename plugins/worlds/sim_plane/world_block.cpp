@@ -2,24 +2,17 @@
 
 #include <mint/plane_math/tilt.hpp>
 #include <mint/sdk/geometry.hpp>
+#include <mint/sdk/pose_params.hpp>
 
 #include <cctype>
 #include <string>
 
 namespace mint::sim {
 
-sdk::Pose read_pose(const sdk::Params& p) {
-  p.reject_unknown_keys({"xyz_mm", "abc_deg"});
-  const auto xyz = p.numbers<3>("xyz_mm");
-  std::array<double, 3> abc{0, 0, 0};
-  if (p.has("abc_deg")) abc = p.numbers<3>("abc_deg");
-  return sdk::pose_from_kuka({xyz[0], xyz[1], xyz[2], abc[0], abc[1], abc[2]});
-}
-
 WorldBlock read_world_block(const sdk::Params& world, std::uint64_t seed) {
   world.reject_unknown_keys({"plane", "pattern", "actuation_noise_deg", "stop_at_pattern_end", "time",
                              "ipoc_unit_ms", "report_frames"});
-  const sdk::Pose origin = read_pose(world.child("plane"));
+  const sdk::Pose origin = sdk::pose_from_params(world.child("plane"));
   std::optional<PlanePattern> pattern;
   if (world.has("pattern")) pattern = PlanePattern::load(world.file_path("pattern"));
   const double noise_deg =
@@ -41,7 +34,7 @@ WorldBlock read_world_block(const sdk::Params& world, std::uint64_t seed) {
       for (char c : name)
         if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'))
           frames.fail(name, "frame names may use letters, digits, '_' and '-' only (got '" + name + "')");
-      b.report_frames.push_back({name, read_pose(frames.child(name))});
+      b.report_frames.push_back({name, sdk::pose_from_params(frames.child(name))});
     }
   }
   b.motion.emplace(origin, std::move(pattern), sdk::deg2rad(noise_deg), seed);

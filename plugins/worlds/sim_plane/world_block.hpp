@@ -23,10 +23,6 @@
 
 namespace mint::sim {
 
-// `{ xyz_mm: [..], abc_deg: [..] }` as a pose (KUKA ABC); abc_deg may be left out (0, 0, 0),
-// so a module's `mount:` can be reused as a report frame.
-sdk::Pose read_pose(const sdk::Params& p);
-
 // A frame the world writes the truth in: F_H_frame, fixed to the flange (e.g. a module's mount).
 struct ReportFrame {
   std::string name;
