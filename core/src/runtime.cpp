@@ -71,8 +71,8 @@ struct Runtime::Impl {
   EventQueue& events;
   sdk::Channels& channels;
 
-  // Declaration order matters: modules (and the sensors they own) go before the robot, and both
-  // before the world, whose services they use.
+  // Declaration order matters (destruction runs backwards): the modules and the sensors they own
+  // go before the robot, and all of them before the world, whose services they use.
   sdk::Owned<sdk::World> world{nullptr, sdk::PluginDeleter{}};
   sdk::Owned<sdk::RobotInterface> robot{nullptr, sdk::PluginDeleter{}};
   std::vector<sdk::Owned<sdk::Module>> modules;
