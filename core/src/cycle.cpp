@@ -89,7 +89,7 @@ std::uint64_t Cycle::run() {
     const Flow received = receive();
     if (received == Flow::end) break;
     if (received == Flow::skip) continue;
-    // (A world stage goes here: the simulated world advanced from state_.fist before the modules.)
+    if (world() == Flow::end) break;
     if (modules() == Flow::end) break;
     arbitration();
     compose();
@@ -149,6 +149,23 @@ Cycle::Flow Cycle::receive() {
   ctx_.tick = tick_;
   ctx_.now_ns =
       cfg_.cycle.clock == sdk::ClockKind::offline ? static_cast<sdk::TimeNs>(tick_) * cfg_.cycle.period_ns : t_received_;
+  return Flow::next;
+}
+
+Cycle::Flow Cycle::world() {
+  if (!parts_.world) return Flow::next;
+  // The world follows the robot's reported state, also an invalid one (docs/simulation.md).
+  const sdk::Result wr = parts_.world->advance(state_);
+  if (wr == sdk::Result::stopped) {
+    res_.stop_reason = "world ended (" + cfg_.world->instance + ")";
+    world_ended_ = true;
+    return Flow::end;
+  }
+  if (sdk::failed(wr)) {
+    ++res_.world_errors;
+    parts_.events.post({t_received_, sdk::EventLevel::warn, "core", "world advance failed (result {})",
+                        static_cast<double>(wr), 0});
+  }
   return Flow::next;
 }
 

@@ -17,6 +17,7 @@
 #include <mint/sdk/channels.hpp>
 #include <mint/sdk/module.hpp>
 #include <mint/sdk/robot.hpp>
+#include <mint/sdk/world.hpp>
 
 #include <spdlog/logger.h>
 
@@ -30,6 +31,7 @@ namespace mint::core {
 // What a run works on: the plugins and tables the Runtime owns.
 struct CycleParts {
   const RunConfig& cfg;
+  sdk::World* world;  // null without a `world:` block
   sdk::RobotInterface& robot;
   const std::vector<sdk::Owned<sdk::Module>>& modules;
   const std::vector<std::string>& module_names;
@@ -75,6 +77,8 @@ class Cycle {
   std::uint64_t run();
 
   const RunLength& length() const noexcept { return length_; }
+  // The world ended the run (stop_at_pattern_end): the robot is to be sent Stop with the last answer.
+  bool world_ended() const noexcept { return world_ended_; }
   const CycleStats& stats() const noexcept { return stats_; }
   const PeriodicScheduler& scheduler() const noexcept { return scheduler_; }
   const std::vector<ModuleFaults>& faults() const noexcept { return faults_; }
@@ -87,6 +91,7 @@ class Cycle {
   // The stages, in their order in run().
   Flow begin_tick();  // test hook, stop flag, pacing on the real-time clock
   Flow receive();     // the robot's state; the tick's time
+  Flow world();       // the simulated world follows the robot's reported state
   Flow modules() noexcept;     // every active module's update(), checked and supervised
   void arbitration() noexcept; // each increment masked to its module's claims
   void compose() noexcept;     // the increments composed in configuration order
@@ -111,6 +116,7 @@ class Cycle {
 
   // Per run.
   CycleStats stats_;
+  bool world_ended_ = false;
   std::vector<std::string> stage_names_;  // for the watchdog: robot.receive, <module>.update..., robot.send
   std::vector<ModuleFaults> faults_;
   std::vector<std::int64_t> budget_ns_;  // per module; 0 = no budget

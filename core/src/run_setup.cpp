@@ -79,6 +79,8 @@ void activate_plugins(const CycleParts& parts) {
   auto fail = [](const std::string& who, sdk::Result r) {
     throw std::runtime_error(who + ": activate() returned " + std::string(sdk::to_string(r)));
   };
+  if (parts.world)
+    if (const auto r = parts.world->activate(); sdk::failed(r)) fail(parts.cfg.world->instance, r);
   if (const auto r = parts.robot.activate(); sdk::failed(r)) fail(parts.cfg.robot.instance, r);
   for (std::size_t i = 0; i < parts.modules.size(); ++i)
     if (const auto r = parts.modules[i]->activate(); sdk::failed(r)) fail(parts.module_names[i], r);
@@ -90,13 +92,17 @@ void apply_cycle_realtime(const CycleParts& parts) {
   for (const auto& w : apply_realtime({rt.priority, rt.cpu, rt.lock_memory})) parts.log.warn("realtime: {}", w);
 }
 
-void shut_down_plugins(const CycleParts& parts, bool robot_stopped) {
+void shut_down_plugins(const CycleParts& parts, bool robot_stopped, bool world_ended) {
   if (!robot_stopped) {
-    parts.robot.send(sdk::Correction::zero());
+    // A world that ended the run: Stop with this cycle's answer (RSI: zero and <Stop>1</Stop>).
+    sdk::Correction last = sdk::Correction::zero();
+    last.stop_requested = world_ended;
+    parts.robot.send(last);
     parts.robot.stop();
   }
   for (auto it = parts.modules.rbegin(); it != parts.modules.rend(); ++it) (*it)->deactivate();
   parts.robot.deactivate();
+  if (parts.world) parts.world->deactivate();
 }
 
 }  // namespace mint::core

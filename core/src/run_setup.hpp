@@ -52,6 +52,6 @@ void apply_cycle_realtime(const CycleParts& parts);
 
 // After the loop: a zero correction and Stop (unless the watchdog has stopped the robot
 // already), the modules deactivated in reverse order, then the robot.
-void shut_down_plugins(const CycleParts& parts, bool robot_stopped);
+void shut_down_plugins(const CycleParts& parts, bool robot_stopped, bool world_ended);
 
 }  // namespace mint::core

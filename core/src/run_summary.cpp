@@ -56,6 +56,7 @@ nlohmann::json counters_json(const RunConfig& cfg, const RunResult& res) {
   j["limited_steps"] = res.limited_steps;
   j["robot_errors"] = res.robot_errors;
   j["robot_timeouts"] = res.robot_timeouts;
+  j["world_errors"] = res.world_errors;
   j["module_errors"] = res.module_errors;
   j["module_overruns"] = res.module_overruns;
   j["fault_ticks"] = res.fault_ticks;
@@ -86,6 +87,10 @@ void add_stages(const CycleParts& parts, const CycleStats& st, nlohmann::json& j
 
 void add_reports(const CycleParts& parts, nlohmann::json& j) {
   {
+    if (parts.world) {
+      JsonReport w(j["plugins"][parts.cfg.world->instance]);
+      parts.world->report(w);
+    }
     JsonReport r(j["plugins"][parts.cfg.robot.instance]);
     parts.robot.report(r);
   }

@@ -7,6 +7,7 @@
 #include <mint/core/arbitration.hpp>
 #include <mint/core/plugin_host.hpp>
 #include <mint/sdk/geometry.hpp>
+#include <mint/sdk/world.hpp>
 
 #include <spdlog/spdlog.h>
 
@@ -23,6 +24,12 @@ std::uint64_t instance_seed(std::uint64_t run_seed, std::string_view instance) n
   return z ^ (z >> 31);
 }
 
+sdk::Owned<sdk::World> create_world(PluginHost& host, const RunConfig& cfg) {
+  if (!cfg.world) return sdk::Owned<sdk::World>(nullptr, sdk::PluginDeleter{});
+  const PluginEntry& w = *cfg.world;
+  return sdk::owned_cast<sdk::World>(host.create(sdk::World::kKind, w.plugin, w.instance, w.params, cfg.robot.instance));
+}
+
 struct Runtime::Impl {
   RunConfig cfg;
   PluginHost host;
@@ -30,8 +37,9 @@ struct Runtime::Impl {
   EventQueue& events;
   sdk::Channels& channels;
 
-  // Declaration order matters: modules (and the sensors they own) go before the robot, whose
-  // services they use.
+  // Declaration order matters (destruction runs backwards): the modules and the sensors they own
+  // go before the robot, and all of them before the world, whose services they use.
+  sdk::Owned<sdk::World> world{nullptr, sdk::PluginDeleter{}};
   sdk::Owned<sdk::RobotInterface> robot{nullptr, sdk::PluginDeleter{}};
   std::vector<sdk::Owned<sdk::Module>> modules;
   std::vector<std::string> module_names;
@@ -51,6 +59,7 @@ struct Runtime::Impl {
         log(default_logger()),
         events(host.events()),
         channels(host.channels()) {
+    world = create_world(host, cfg);
     robot = create<sdk::RobotInterface>(cfg.robot);
     for (const auto& m : cfg.modules) {
       modules.push_back(create<sdk::Module>(m));
@@ -61,7 +70,7 @@ struct Runtime::Impl {
     check_claims(cfg.modules, claims);
   }
 
-  CycleParts parts() { return {cfg, *robot, modules, module_names, claims, channels, events, *log}; }
+  CycleParts parts() { return {cfg, world.get(), *robot, modules, module_names, claims, channels, events, *log}; }
 
   template <class T>
   sdk::Owned<T> create(const PluginEntry& e) {
@@ -75,6 +84,7 @@ Runtime::~Runtime() = default;
 
 const RunConfig& Runtime::config() const { return impl_->cfg; }
 const sdk::Channels& Runtime::channels() const { return impl_->channels; }
+sdk::World* Runtime::world() { return impl_->world.get(); }
 sdk::RobotInterface& Runtime::robot() { return *impl_->robot; }
 std::size_t Runtime::module_count() const { return impl_->modules.size(); }
 
@@ -128,7 +138,7 @@ RunResult Runtime::run(const RunOptions& opt) {
   if (opt.on_progress && cycle.length().known) opt.on_progress(1.0, res.cycles);
 
   // Shutdown, then flush everything.
-  shut_down_plugins(parts, res.watchdog_tripped);
+  shut_down_plugins(parts, res.watchdog_tripped, cycle.world_ended());
   recorder.close();
   housekeeping.stop();
   write_summary(parts, cycle, recorder, res);
