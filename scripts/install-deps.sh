@@ -7,6 +7,7 @@ packages=(
   nlohmann-json3-dev libtinyxml2-dev libmodbus-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
+  clang-format
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -41,7 +41,8 @@ if(GTest_FOUND)
 endif()
 )";
 
-constexpr const char* kSensorSource = R"(// @NAME@: the datasheet model of <vendor, device> (README.md has the figures and their sources).
+constexpr const char* kSensorSource =
+    R"(// @NAME@: the datasheet model of <vendor, device> (README.md has the figures and their sources).
 #include <mint/sdk/plugin.hpp>
 #include <mint/sdk/sensor.hpp>
 #include <mint/sdk/sources.hpp>
@@ -129,7 +130,8 @@ class @CLASS@ final : public DistanceSensor {
 MINT_PLUGIN(@NAME@::@CLASS@, "@NAME@", "0.1.0", "<one line: vendor, device, range>")
 )";
 
-constexpr const char* kSensorTest = R"(// The SDK's sensor contract against @NAME@ (compiled into this test: no loader needed).
+constexpr const char* kSensorTest =
+    R"(// The SDK's sensor contract against @NAME@ (compiled into this test: no loader needed).
 #include <mint/testkit/local_host.hpp>
 #include <mint/testkit/sensor_contract.hpp>
 
@@ -240,7 +242,8 @@ class @CLASS@ final : public Module {
 MINT_PLUGIN(@NAME@::@CLASS@, "@NAME@", "0.1.0", "<one line: what it does>")
 )";
 
-constexpr const char* kModuleTest = R"(// The SDK's module contract against @NAME@ (compiled into this test: no loader needed).
+constexpr const char* kModuleTest =
+    R"(// The SDK's module contract against @NAME@ (compiled into this test: no loader needed).
 #include <mint/testkit/local_host.hpp>
 #include <mint/testkit/module_contract.hpp>
 
@@ -280,7 +283,10 @@ std::string class_name(const std::string& snake) {
   std::string out;
   bool up = true;
   for (char c : snake) {
-    if (c == '_') { up = true; continue; }
+    if (c == '_') {
+      up = true;
+      continue;
+    }
     out += up ? static_cast<char>(std::toupper(static_cast<unsigned char>(c))) : c;
     up = false;
   }
@@ -311,7 +317,8 @@ struct NewPluginArgs {
 
 int run_new_plugin(const NewPluginArgs& a) {
   if (!valid_name(a.name)) {
-    fmt::print(stderr, "mint: error: plugin name '{}': use lower case letters, digits and _ (starting with a letter)\n", a.name);
+    fmt::print(stderr, "mint: error: plugin name '{}': use lower case letters, digits and _ (starting with a letter)\n",
+               a.name);
     return kExitConfigError;
   }
   const char* source = nullptr;
@@ -338,11 +345,10 @@ int run_new_plugin(const NewPluginArgs& a) {
       {"CLASS", class_name(a.name)},
       {"KIND", a.kind},
       {"SDK_MAJOR_MINOR", std::to_string(MINT_SDK_VERSION_MAJOR) + "." + std::to_string(MINT_SDK_VERSION_MINOR)}};
-  const std::pair<fs::path, const char*> files[] = {
-      {"CMakeLists.txt", kCMakeLists},
-      {a.name + ".cpp", source},
-      {"README.md", readme},
-      {fs::path("test") / (a.name + "_contract_test.cpp"), test}};
+  const std::pair<fs::path, const char*> files[] = {{"CMakeLists.txt", kCMakeLists},
+                                                    {a.name + ".cpp", source},
+                                                    {"README.md", readme},
+                                                    {fs::path("test") / (a.name + "_contract_test.cpp"), test}};
   fs::create_directories(dir / "test", ec);
   if (ec) {
     fmt::print(stderr, "mint: error: cannot create {}: {}\n", dir.string(), ec.message());
@@ -357,9 +363,10 @@ int run_new_plugin(const NewPluginArgs& a) {
     }
     fmt::print("wrote {}\n", (dir / rel).string());
   }
-  fmt::print("\nnext:\n  cmake -S {0} -B {0}/build -DCMAKE_PREFIX_PATH=<mint install prefix>\n"
-             "  cmake --build {0}/build\n  mint plugin-check {0}/build/mint_{1}_{2}.so\n",
-             dir.string(), a.kind, a.name);
+  fmt::print(
+      "\nnext:\n  cmake -S {0} -B {0}/build -DCMAKE_PREFIX_PATH=<mint install prefix>\n"
+      "  cmake --build {0}/build\n  mint plugin-check {0}/build/mint_{1}_{2}.so\n",
+      dir.string(), a.kind, a.name);
   return kExitOk;
 }
 
@@ -368,7 +375,9 @@ int run_new_plugin(const NewPluginArgs& a) {
 void add_new_plugin_command(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("new-plugin", "write a ready plugin project of any kind to start from");
   auto a = std::make_shared<NewPluginArgs>();
-  cmd->add_option("kind", a->kind, "sensor | filter | estimator | compensator | robot | module | world")->required()->check(CLI::IsMember({"sensor", "module", "filter", "estimator", "compensator", "robot", "world"}));
+  cmd->add_option("kind", a->kind, "sensor | filter | estimator | compensator | robot | module | world")
+      ->required()
+      ->check(CLI::IsMember({"sensor", "module", "filter", "estimator", "compensator", "robot", "world"}));
   cmd->add_option("name", a->name, "the plugin's name, e.g. acme_laser")->required();
   cmd->add_option("--dir", a->dir, "where to write it (default ./NAME)");
   cmd->add_flag("--force", a->force, "write into a non-empty directory");

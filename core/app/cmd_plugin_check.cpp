@@ -3,9 +3,9 @@
 // prints what passed, what failed and what was not checked.
 #include "commands.hpp"
 
+#include <mint/alloc_counter.hpp>
 #include <mint/core/config.hpp>
 #include <mint/core/loader.hpp>
-#include <mint/alloc_counter.hpp>
 #include <mint/core/plugin_host.hpp>
 #include <mint/core/runtime.hpp>
 #include <mint/sdk/geometry.hpp>
@@ -61,17 +61,17 @@ std::uint64_t count_allocations(void (*fn)(void*), void* context) {
 }
 
 struct PluginCheckArgs {
-  std::string target;                    // a file path or a plugin name
-  std::string kind;                      // for a name: which kind (when several share it)
-  std::string params = "{}";             // the plugin's params block (YAML)
+  std::string target;         // a file path or a plugin name
+  std::string kind;           // for a name: which kind (when several share it)
+  std::string params = "{}";  // the plugin's params block (YAML)
   std::string params_file;
   std::vector<std::string> plugin_dirs;
-  double max_step_deg = sdk::kNaN;       // compensators: the configured per-cycle limit
+  double max_step_deg = sdk::kNaN;  // compensators: the configured per-cycle limit
   // Modules that read other modules' channels: the run config to check the module in (its
   // entry's params and instance name; the robot and the modules before it are created first,
   // so their channels and services exist), and channels to create or set (NAME=VALUE).
   std::string config;
-  std::string instance;                  // --config: which module entry (default: the first of this plugin)
+  std::string instance;  // --config: which module entry (default: the first of this plugin)
   std::vector<std::string> channels;
 };
 
@@ -81,9 +81,7 @@ struct GivenEntry {
   std::string instance = "check";
 };
 
-bool looks_like_path(const std::string& s) {
-  return s.find('/') != std::string::npos || s.ends_with(".so");
-}
+bool looks_like_path(const std::string& s) { return s.find('/') != std::string::npos || s.ends_with(".so"); }
 
 // The YAML text of the params block with `source` replaced by a fixed distance (sensors).
 std::string with_fixed_source(const std::string& params_yaml, double distance_mm) {
@@ -148,13 +146,15 @@ CheckReport kind_checks(const PluginCheckArgs& a, const sdk::PluginInfo& info, c
     }
     case sdk::PluginKind::estimator: {
       auto e = create_check.template operator()<sdk::Estimator>(a.params);
-      if (e) for (auto& r : testkit::estimator_checks(*e, testkit::orthogonal_layout(20, 20), 50.0, count_allocations))
-        report.push_back(r);
+      if (e)
+        for (auto& r : testkit::estimator_checks(*e, testkit::orthogonal_layout(20, 20), 50.0, count_allocations))
+          report.push_back(r);
       break;
     }
     case sdk::PluginKind::filter: {
       auto f = create_check.template operator()<sdk::Filter>(a.params);
-      if (f) for (auto& r : testkit::filter_checks(*f, 0.012, count_allocations)) report.push_back(r);
+      if (f)
+        for (auto& r : testkit::filter_checks(*f, 0.012, count_allocations)) report.push_back(r);
       break;
     }
     case sdk::PluginKind::compensator: {
@@ -184,15 +184,17 @@ CheckReport kind_checks(const PluginCheckArgs& a, const sdk::PluginInfo& info, c
       auto r = create_check.template operator()<sdk::RobotInterface>(a.params);
       testkit::RobotContractOptions opt;
       opt.allocations = allocation_probe();
-      if (r) for (auto& x : testkit::robot_checks(*r, opt)) report.push_back(x);
+      if (r)
+        for (auto& x : testkit::robot_checks(*r, opt)) report.push_back(x);
       break;
     }
     case sdk::PluginKind::module: {
       testkit::ModuleContractOptions opt;
       opt.allocations = allocation_probe();
       testkit::ModuleUnderTest mut{[&] {
-                                     return given.params ? host.create<sdk::Module>(name, given.instance, *given.params)
-                                                         : make.template operator()<sdk::Module>(a.params, given.instance);
+                                     return given.params
+                                                ? host.create<sdk::Module>(name, given.instance, *given.params)
+                                                : make.template operator()<sdk::Module>(a.params, given.instance);
                                    },
                                    &host.channels(), given.instance};
       report = testkit::module_checks(mut, opt);
@@ -202,7 +204,8 @@ CheckReport kind_checks(const PluginCheckArgs& a, const sdk::PluginInfo& info, c
       auto w = create_check.template operator()<sdk::World>(a.params);
       testkit::WorldContractOptions opt;
       opt.allocations = allocation_probe();
-      if (w) for (auto& x : testkit::world_checks(*w, host.services(), opt)) report.push_back(x);
+      if (w)
+        for (auto& x : testkit::world_checks(*w, host.services(), opt)) report.push_back(x);
       break;
     }
   }
@@ -229,7 +232,8 @@ struct ModuleContext {
                                a.instance.empty() ? "no module entry uses the plugin '" + std::string(info.name) + "'"
                                                   : "no module entry is named '" + a.instance + "'");
       if (cfg->modules[at].plugin != info.name)
-        cfg->modules[at].entry.fail("plugin", "this entry uses '" + cfg->modules[at].plugin + "', not '" + info.name + "'");
+        cfg->modules[at].entry.fail("plugin",
+                                    "this entry uses '" + cfg->modules[at].plugin + "', not '" + info.name + "'");
       if (auto w = core::create_world(host, *cfg)) plugins.push_back(std::move(w));
       plugins.push_back(host.create(sdk::PluginKind::robot, cfg->robot.plugin, cfg->robot.instance, cfg->robot.params));
       for (std::size_t i = 0; i < at; ++i) {
@@ -289,9 +293,9 @@ FoundPlugin find_plugin(PluginCheckArgs& a, const std::vector<fs::path>& extra, 
       const auto& i = probe.open_file(a.target);
       a.kind = sdk::to_string(i.kind);
       const std::string expected = core::plugin_file_name(i.kind, i.name);
-      loads.expect(fs::path(a.target).filename() == expected,
-                   a.target + ": holds the " + a.kind + " plugin '" + i.name + "': its file must be named " + expected +
-                       " (the loader finds plugins by file name)");
+      loads.expect(fs::path(a.target).filename() == expected, a.target + ": holds the " + a.kind + " plugin '" +
+                                                                  i.name + "': its file must be named " + expected +
+                                                                  " (the loader finds plugins by file name)");
       search.push_back(fs::absolute(a.target).parent_path().lexically_normal());
       a.target = i.name;
     } catch (const std::exception& e) {
@@ -304,9 +308,9 @@ FoundPlugin find_plugin(PluginCheckArgs& a, const std::vector<fs::path>& extra, 
   if (!loads.ok()) return found;
   std::vector<sdk::PluginKind> kinds;
   if (!a.kind.empty()) {
-    for (auto k : {sdk::PluginKind::sensor, sdk::PluginKind::filter, sdk::PluginKind::estimator,
-                   sdk::PluginKind::compensator, sdk::PluginKind::robot, sdk::PluginKind::module,
-                   sdk::PluginKind::world})
+    for (auto k :
+         {sdk::PluginKind::sensor, sdk::PluginKind::filter, sdk::PluginKind::estimator, sdk::PluginKind::compensator,
+          sdk::PluginKind::robot, sdk::PluginKind::module, sdk::PluginKind::world})
       if (a.kind == sdk::to_string(k)) kinds.push_back(k);
     found.bad_kind = kinds.empty();
   } else {
@@ -323,9 +327,9 @@ FoundPlugin find_plugin(PluginCheckArgs& a, const std::vector<fs::path>& extra, 
     }
   }
   if (!found.info) {
-    loads.expect(false, problem.empty() ? "no plugin named '" + a.target +
-                                              "' on the search path (`mint plugins` lists them)"
-                                        : problem);
+    loads.expect(false, problem.empty()
+                            ? "no plugin named '" + a.target + "' on the search path (`mint plugins` lists them)"
+                            : problem);
   } else {
     found.file = found.loader->file_of(*found.info).string();
     loads.note(found.file);
@@ -406,7 +410,8 @@ void add_plugin_check_command(CLI::App& app, Action& action) {
                   "modules: check it as configured in this run config (its params and name; the robot and the "
                   "modules before it are created first, so their channels exist)")
       ->type_name("FILE");
-  cmd->add_option("--instance", a->instance, "with --config: the module entry's name (default: the first using the plugin)");
+  cmd->add_option("--instance", a->instance,
+                  "with --config: the module entry's name (default: the first using the plugin)");
   cmd->add_option("--channel", a->channels,
                   "modules: create (or set) a channel the module reads, e.g. upstream.ready=1 (repeatable)")
       ->type_name("NAME=VALUE");

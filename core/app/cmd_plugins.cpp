@@ -21,7 +21,8 @@ void print_schema(const sdk::PluginInfo& info) {
     const sdk::ParamSpec& p = info.params[i];
     std::string range;
     if ((p.type == sdk::ParamType::number || p.type == sdk::ParamType::integer ||
-         p.type == sdk::ParamType::number_list) && (p.min > -1e299 || p.max < 1e299))
+         p.type == sdk::ParamType::number_list) &&
+        (p.min > -1e299 || p.max < 1e299))
       range = fmt::format("{:g} to {:g}", p.min, p.max);
     std::string help = p.help ? p.help : "";
     for (auto& c : help)
@@ -47,9 +48,8 @@ void add_plugins_command(CLI::App& app, Action& action) {
       std::vector<std::filesystem::path> extra(dirs->begin(), dirs->end());
       core::PluginLoader loader(core::PluginLoader::default_search_path(extra));
       auto records = loader.list();
-      std::sort(records.begin(), records.end(), [](const auto& a, const auto& b) {
-        return std::tie(a.kind, a.name) < std::tie(b.kind, b.name);
-      });
+      std::sort(records.begin(), records.end(),
+                [](const auto& a, const auto& b) { return std::tie(a.kind, a.name) < std::tie(b.kind, b.name); });
       if (*schema) {
         for (const auto& r : records) {
           if (!r.problem.empty()) continue;

@@ -16,8 +16,7 @@ void add_run_command(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("run", "run the cycle and record every tick");
   add_config_options(*cmd, a->cfg);
   cmd->add_option("--clock", a->clock, "override cycle.clock")->check(CLI::IsMember({"realtime", "robot", "offline"}));
-  cmd->add_option("--duration", a->duration, "stop after this long (10s, 500ms, 2min)")
-      ->check(duration_validator());
+  cmd->add_option("--duration", a->duration, "stop after this long (10s, 500ms, 2min)")->check(duration_validator());
   cmd->add_option("--cycles", a->cycles, "stop after N cycles");
   cmd->add_option("--out", a->out, "output directory (run.csv, summary.json)");
   cmd->add_flag("--quiet", a->quiet, "no log lines");

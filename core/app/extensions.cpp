@@ -115,8 +115,8 @@ int exec_extension(const Extension& e, int argc, char** argv) {
   for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
   args.push_back(nullptr);
   ::execv(program.c_str(), args.data());
-  fmt::print(std::cerr, "mint: error: cannot run {} (the '{}' command of package {}): {}\n", program, e.name,
-             e.package, std::strerror(errno));
+  fmt::print(std::cerr, "mint: error: cannot run {} (the '{}' command of package {}): {}\n", program, e.name, e.package,
+             std::strerror(errno));
   return 1;
 }
 

@@ -19,7 +19,8 @@ int run_extension(const CLI::App& app, int argc, char** argv) {
   const std::string name = argv[1];
   if (auto e = mint::app::find_extension(name)) return mint::app::exec_extension(*e, argc, argv);
   std::vector<std::string> built_ins;
-  for (const auto* sub : app.get_subcommands([](const CLI::App*) { return true; })) built_ins.push_back(sub->get_name());
+  for (const auto* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    built_ins.push_back(sub->get_name());
   fmt::print(std::cerr, "mint: error: '{}' is not a mint command: not built in ({}) and no program mint-{} in\n", name,
              fmt::join(built_ins, ", "), name);
   for (const auto& dir : mint::app::extension_search_dirs()) fmt::print(std::cerr, "  {}\n", dir.string());

@@ -4,7 +4,8 @@ namespace mint::app {
 
 namespace {
 
-constexpr const char* kFilterSource = R"mint(// @NAME@: <what this filter does to the distances>. The skeleton is a first-order low-pass
+constexpr const char* kFilterSource =
+    R"mint(// @NAME@: <what this filter does to the distances>. The skeleton is a first-order low-pass
 // per channel (exponential smoothing with time constant tau_ms), started from the first valid
 // sample so that a steady signal comes out unchanged.
 #include <mint/sdk/filter.hpp>
@@ -75,7 +76,8 @@ class @CLASS@ final : public Filter {
 MINT_PLUGIN(@NAME@::@CLASS@, "@NAME@", "0.1.0", "<one line: what the filter does>")
 )mint";
 
-constexpr const char* kFilterTest = R"mint(// The SDK's filter contract against @NAME@ (compiled into this test: no loader needed).
+constexpr const char* kFilterTest =
+    R"mint(// The SDK's filter contract against @NAME@ (compiled into this test: no loader needed).
 #include <mint/testkit/filter_contract.hpp>
 #include <mint/testkit/local_host.hpp>
 
@@ -91,7 +93,8 @@ TEST(@CLASS@, MeetsTheFilterContract) {
 }
 )mint";
 
-constexpr const char* kEstimatorSource = R"mint(// @NAME@: <how this estimator finds the plane>. The skeleton is the plane through the spots of
+constexpr const char* kEstimatorSource =
+    R"mint(// @NAME@: <how this estimator finds the plane>. The skeleton is the plane through the spots of
 // the first three beams, with mint's theta convention (n = Ry(ry) * Rx(rx) * e_z; mint's
 // docs/conventions.md §Tilt angles).
 #include <mint/sdk/estimator.hpp>
@@ -168,7 +171,8 @@ class @CLASS@ final : public Estimator {
 MINT_PLUGIN(@NAME@::@CLASS@, "@NAME@", "0.1.0", "<one line: how it estimates the plane>")
 )mint";
 
-constexpr const char* kEstimatorTest = R"mint(// The SDK's estimator contract against @NAME@ (compiled into this test: no loader needed).
+constexpr const char* kEstimatorTest =
+    R"mint(// The SDK's estimator contract against @NAME@ (compiled into this test: no loader needed).
 #include <mint/testkit/estimator_contract.hpp>
 #include <mint/testkit/local_host.hpp>
 
@@ -184,7 +188,8 @@ TEST(@CLASS@, MeetsTheEstimatorContract) {
 }
 )mint";
 
-constexpr const char* kCompensatorSource = R"mint(// @NAME@: <the control law>. The skeleton is a proportional law, u = gain * error, limited to
+constexpr const char* kCompensatorSource =
+    R"mint(// @NAME@: <the control law>. The skeleton is a proportional law, u = gain * error, limited to
 // max_step_deg and to the robot's own per-cycle limit when that is smaller.
 #include <mint/sdk/compensator.hpp>
 #include <mint/sdk/geometry.hpp>
@@ -234,7 +239,8 @@ class @CLASS@ final : public Compensator {
 MINT_PLUGIN(@NAME@::@CLASS@, "@NAME@", "0.1.0", "<one line: the control law>")
 )mint";
 
-constexpr const char* kCompensatorTest = R"mint(// The SDK's compensator contract against @NAME@ (compiled into this test: no loader needed).
+constexpr const char* kCompensatorTest =
+    R"mint(// The SDK's compensator contract against @NAME@ (compiled into this test: no loader needed).
 #include <mint/sdk/geometry.hpp>
 #include <mint/testkit/compensator_contract.hpp>
 #include <mint/testkit/local_host.hpp>
@@ -251,7 +257,8 @@ TEST(@CLASS@, MeetsTheCompensatorContract) {
 }
 )mint";
 
-constexpr const char* kRobotSource = R"mint(// @NAME@: <which robot or controller, over what>. The skeleton is a robot that holds still and
+constexpr const char* kRobotSource =
+    R"mint(// @NAME@: <which robot or controller, over what>. The skeleton is a robot that holds still and
 // applies every accepted increment to its setpoint at once (FIST = FSOLL): replace receive() and
 // send() with the controller's protocol.
 #include <mint/sdk/geometry.hpp>
@@ -324,7 +331,8 @@ class @CLASS@ final : public RobotInterface {
 MINT_PLUGIN(@NAME@::@CLASS@, "@NAME@", "0.1.0", "<one line: which robot, over what>")
 )mint";
 
-constexpr const char* kRobotTest = R"mint(// The SDK's robot contract against @NAME@ (compiled into this test: no loader needed).
+constexpr const char* kRobotTest =
+    R"mint(// The SDK's robot contract against @NAME@ (compiled into this test: no loader needed).
 #include <mint/testkit/local_host.hpp>
 #include <mint/testkit/robot_contract.hpp>
 
@@ -341,7 +349,8 @@ TEST(@CLASS@, MeetsTheRobotContract) {
 }
 )mint";
 
-constexpr const char* kWorldSource = R"mint(// @NAME@: <which simulated surroundings>. The skeleton is a fixed plane at a given distance along
+constexpr const char* kWorldSource =
+    R"mint(// @NAME@: <which simulated surroundings>. The skeleton is a fixed plane at a given distance along
 // BASE z, facing away from the robot: it offers it to `source: sim` sensors as the service
 // "sim_world" and follows the flange pose the robot reports.
 #include <mint/sdk/plugin.hpp>
@@ -397,7 +406,8 @@ class @CLASS@ final : public World, public SimWorld {
 MINT_PLUGIN(@NAME@::@CLASS@, "@NAME@", "0.1.0", "<one line: which simulated world>")
 )mint";
 
-constexpr const char* kWorldTest = R"mint(// The SDK's world contract against @NAME@ (compiled into this test: no loader needed).
+constexpr const char* kWorldTest =
+    R"mint(// The SDK's world contract against @NAME@ (compiled into this test: no loader needed).
 #include <mint/testkit/local_host.hpp>
 #include <mint/testkit/world_contract.hpp>
 
@@ -414,14 +424,19 @@ TEST(@CLASS@, MeetsTheWorldContract) {
 )mint";
 
 // One README for the four kinds: what the skeleton is, how to build and check it.
-#define MINT_KIND_README(KIND, PARAMS, CHECK_ARGS, USE)                                                 \
-  "# @NAME@ — <what it does>\n\nA mint " KIND " plugin (`mint new-plugin " KIND " @NAME@`). The "      \
-  "skeleton passes the SDK's " KIND " contract as written; README and source say `<...>` where "      \
-  "your figures and reasoning go.\n\n## Parameters\n| key | type | unit | required | meaning |\n"      \
-  "|---|---|---|---|---|\n" PARAMS "\n## Build, check, use\n```sh\n"                                   \
-  "cmake -S . -B build -DCMAKE_PREFIX_PATH=/opt/mint && cmake --build build\n"                         \
-  "(cd build && ctest)                                  # the SDK's " KIND " contract\n"              \
-  "mint plugin-check build/mint_" KIND "_@NAME@.so" CHECK_ARGS "\n"                                    \
+#define MINT_KIND_README(KIND, PARAMS, CHECK_ARGS, USE)                                           \
+  "# @NAME@ — <what it does>\n\nA mint " KIND " plugin (`mint new-plugin " KIND                   \
+  " @NAME@`). The "                                                                               \
+  "skeleton passes the SDK's " KIND                                                               \
+  " contract as written; README and source say `<...>` where "                                    \
+  "your figures and reasoning go.\n\n## Parameters\n| key | type | unit | required | meaning |\n" \
+  "|---|---|---|---|---|\n" PARAMS                                                                \
+  "\n## Build, check, use\n```sh\n"                                                               \
+  "cmake -S . -B build -DCMAKE_PREFIX_PATH=/opt/mint && cmake --build build\n"                    \
+  "(cd build && ctest)                                  # the SDK's " KIND                        \
+  " contract\n"                                                                                   \
+  "mint plugin-check build/mint_" KIND "_@NAME@.so" CHECK_ARGS                                    \
+  "\n"                                                                                            \
   "MINT_PLUGIN_PATH=$PWD/build mint plugins\n```\nIn a config: " USE "\n"
 
 constexpr PluginTemplate kFilter{
@@ -441,12 +456,13 @@ constexpr PluginTemplate kCompensator{
                      "`modules[0].params.compensator: { plugin: @NAME@, params: { max_step_deg: 0.1 } }`.")};
 constexpr PluginTemplate kRobot{
     kRobotSource, kRobotTest,
-    MINT_KIND_README("robot",
-                     "| `max_step_rotation_deg` | number 0..10 | deg | yes | the controller's per-cycle rotation limit |\n"
-                     "| `max_step_translation_mm` | number 0..100 | mm | yes | the controller's per-cycle translation limit |\n"
-                     "| `transport_delay_cycles` | integer 0..16 | cycles | no (0) | until an increment shows in FSOLL |\n",
-                     " --params '{max_step_rotation_deg: 0.5, max_step_translation_mm: 8}'",
-                     "`robot: { plugin: @NAME@, params: { max_step_rotation_deg: 0.5, max_step_translation_mm: 8 } }`.")};
+    MINT_KIND_README(
+        "robot",
+        "| `max_step_rotation_deg` | number 0..10 | deg | yes | the controller's per-cycle rotation limit |\n"
+        "| `max_step_translation_mm` | number 0..100 | mm | yes | the controller's per-cycle translation limit |\n"
+        "| `transport_delay_cycles` | integer 0..16 | cycles | no (0) | until an increment shows in FSOLL |\n",
+        " --params '{max_step_rotation_deg: 0.5, max_step_translation_mm: 8}'",
+        "`robot: { plugin: @NAME@, params: { max_step_rotation_deg: 0.5, max_step_translation_mm: 8 } }`.")};
 
 constexpr PluginTemplate kWorld{
     kWorldSource, kWorldTest,

@@ -47,11 +47,12 @@ void check_claims(std::span<const PluginEntry> modules, std::span<const sdk::Dof
       const PluginEntry& second = modules[j];
       const bool in_file = second.claims.has_value();
       const std::string whose_first = modules[i].claims ? "its `claims:`" : "its plugin's own claims";
-      second.entry.fail(in_file ? "claims" : "plugin",
-                        "module '" + second.instance + "' claims " + to_string(both) + ", already claimed by module '" +
-                            modules[i].instance + "' (modules[" + std::to_string(i) + "], " + whose_first + ": " +
-                            to_string(claims[i]) + "); two modules may not command the same degree of freedom: "
-                            "narrow one of them with `claims:` (docs/configuration.md)");
+      second.entry.fail(in_file ? "claims" : "plugin", "module '" + second.instance + "' claims " + to_string(both) +
+                                                           ", already claimed by module '" + modules[i].instance +
+                                                           "' (modules[" + std::to_string(i) + "], " + whose_first +
+                                                           ": " + to_string(claims[i]) +
+                                                           "); two modules may not command the same degree of freedom: "
+                                                           "narrow one of them with `claims:` (docs/configuration.md)");
     }
   }
 }

@@ -69,8 +69,7 @@ void apply_override(YAML::Node root, const Override& o) {
     const bool last = s + 1 == steps.size();
     const PathStep& st = steps[s];
     if (st.index >= 0) {
-      if (!node.IsSequence())
-        override_error(o, "'" + walked + "' is not a list");
+      if (!node.IsSequence()) override_error(o, "'" + walked + "' is not a list");
       if (static_cast<std::size_t>(st.index) >= node.size())
         override_error(o, "'" + walked + "' has " + std::to_string(node.size()) + " entries, no [" +
                               std::to_string(st.index) + "]");
@@ -81,8 +80,7 @@ void apply_override(YAML::Node root, const Override& o) {
       }
       node.reset(node[static_cast<std::size_t>(st.index)]);
     } else {
-      if (!node.IsMap() && !node.IsNull())
-        override_error(o, "'" + walked + "' is not a map");
+      if (!node.IsMap() && !node.IsNull()) override_error(o, "'" + walked + "' is not a map");
       walked += (walked.empty() ? "" : ".") + st.key;
       if (last) {
         node[st.key] = value;
@@ -128,8 +126,8 @@ RunConfig build(const Params& root, const std::string& file) {
   cfg.file = file;
   cfg.root = root;
   if (!root.is_map()) root.fail("", "expected a map at the top level");
-  root.reject_unknown_keys({"mint", "description", "cycle", "limits", "world", "robot", "modules", "record",
-                            "plugin_path"});
+  root.reject_unknown_keys(
+      {"mint", "description", "cycle", "limits", "world", "robot", "modules", "record", "plugin_path"});
   const auto version = root.integer("mint");
   if (version != kConfigSchemaVersion)
     root.fail("mint", "schema version " + std::to_string(version) + " is not supported (this mint reads " +
@@ -174,8 +172,7 @@ RunConfig build(const Params& root, const std::string& file) {
   cfg.limits.max_step_translation_mm = limits.number_in("max_step_translation_mm", 0.0, 100.0);
   cfg.limits.max_total_rotation_rad = sdk::deg2rad(limits.number_in("max_total_rotation_deg", 0.0, 180.0));
   cfg.limits.max_total_translation_mm = limits.number_in("max_total_translation_mm", 0.0, 10'000.0);
-  cfg.limits.max_step_change_rotation_rad =
-      sdk::deg2rad(limits.number_in("max_step_change_rotation_deg", 0.0, 20.0));
+  cfg.limits.max_step_change_rotation_rad = sdk::deg2rad(limits.number_in("max_step_change_rotation_deg", 0.0, 20.0));
   cfg.limits.max_step_change_translation_mm = limits.number_in("max_step_change_translation_mm", 0.0, 200.0);
 
   cfg.robot = read_entry(root.child("robot"), "robot");
@@ -242,8 +239,7 @@ const char* to_string(sdk::ClockKind c) noexcept {
 
 Override parse_override(const std::string& text) {
   const auto eq = text.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw ConfigError("--set", 0, 0, text, "expected key.path=value");
+  if (eq == std::string::npos || eq == 0) throw ConfigError("--set", 0, 0, text, "expected key.path=value");
   return {text.substr(0, eq), text.substr(eq + 1)};
 }
 

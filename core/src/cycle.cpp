@@ -13,8 +13,8 @@ RunLength RunLength::of(const RunLimits& stop_after, double period_s) {
   RunLength l;
   if (stop_after.cycles) l.max_cycles = *stop_after.cycles;
   if (stop_after.duration_s)
-    l.max_cycles =
-        std::min<std::uint64_t>(l.max_cycles, static_cast<std::uint64_t>(std::llround(*stop_after.duration_s / period_s)));
+    l.max_cycles = std::min<std::uint64_t>(l.max_cycles,
+                                           static_cast<std::uint64_t>(std::llround(*stop_after.duration_s / period_s)));
   l.known = l.max_cycles != ~0ull;
   l.progress_every = l.known ? std::max<std::uint64_t>(1, l.max_cycles / 100) : 5000;
   return l;
@@ -138,8 +138,8 @@ Cycle::Flow Cycle::receive() {
   if (sdk::failed(rr)) {
     ++res_.robot_errors;
     state_.valid = false;
-    parts_.events.post({t_received_, sdk::EventLevel::warn, "core", "robot receive failed (result {})",
-                        static_cast<double>(rr), 0});
+    parts_.events.post(
+        {t_received_, sdk::EventLevel::warn, "core", "robot receive failed (result {})", static_cast<double>(rr), 0});
   }
   if (cfg_.cycle.clock == sdk::ClockKind::robot && sdk::succeeded(rr)) {
     if (last_packet_ns_ >= 0)
@@ -147,8 +147,8 @@ Cycle::Flow Cycle::receive() {
     last_packet_ns_ = t_received_;
   }
   ctx_.tick = tick_;
-  ctx_.now_ns =
-      cfg_.cycle.clock == sdk::ClockKind::offline ? static_cast<sdk::TimeNs>(tick_) * cfg_.cycle.period_ns : t_received_;
+  ctx_.now_ns = cfg_.cycle.clock == sdk::ClockKind::offline ? static_cast<sdk::TimeNs>(tick_) * cfg_.cycle.period_ns
+                                                            : t_received_;
   return Flow::next;
 }
 
@@ -163,8 +163,8 @@ Cycle::Flow Cycle::world() {
   }
   if (sdk::failed(wr)) {
     ++res_.world_errors;
-    parts_.events.post({t_received_, sdk::EventLevel::warn, "core", "world advance failed (result {})",
-                        static_cast<double>(wr), 0});
+    parts_.events.post(
+        {t_received_, sdk::EventLevel::warn, "core", "world advance failed (result {})", static_cast<double>(wr), 0});
   }
   return Flow::next;
 }
@@ -220,15 +220,17 @@ void Cycle::on_module_fault(std::size_t i, CoreFault f, sdk::Result r, sdk::Time
   if (f == CoreFault::module_overrun) {
     ++mf.overruns;
     ++res_.module_overruns;
-    parts_.events.post({now_ns, sdk::EventLevel::warn, name, "update took {} us, over its budget of {} us: zero correction",
+    parts_.events.post({now_ns, sdk::EventLevel::warn, name,
+                        "update took {} us, over its budget of {} us: zero correction",
                         static_cast<double>(took_ns) * 1e-3, static_cast<double>(budget_ns_[i]) * 1e-3});
   } else {
     ++res_.module_errors;
     ++(f == CoreFault::module_threw ? mf.threw : mf.errors);
     parts_.events.post({now_ns, sdk::EventLevel::warn, name,
-                        f == CoreFault::module_threw   ? "update threw (result {}): zero correction"
-                        : f == CoreFault::module_error ? "update failed (result {}): zero correction"
-                                                       : "correction not finite or not rigid (result {}): zero correction",
+                        f == CoreFault::module_threw ? "update threw (result {}): zero correction"
+                        : f == CoreFault::module_error
+                            ? "update failed (result {}): zero correction"
+                            : "correction not finite or not rigid (result {}): zero correction",
                         static_cast<double>(r), 0});
   }
   if (mf.policy == FaultPolicy::deactivate) {
@@ -332,7 +334,7 @@ Cycle::Flow Cycle::supervise() {
   }
   if (stopping_module_ < parts_.modules.size()) {
     res_.stop_reason = "module " + parts_.module_names[stopping_module_] + ": " +
-                       (stopping_fault_ == CoreFault::module_overrun ? "update overran its budget"
+                       (stopping_fault_ == CoreFault::module_overrun   ? "update overran its budget"
                         : stopping_fault_ == CoreFault::module_threw   ? "update threw"
                         : stopping_fault_ == CoreFault::module_invalid ? "correction not finite or not rigid"
                                                                        : "update failed") +

@@ -44,8 +44,8 @@ struct CycleParts {
 // The core's own channels in run.csv (run_setup.hpp adds them).
 struct CoreChannels {
   sdk::ChannelId cycle_us{}, limited{}, robot_valid{};
-  sdk::ChannelId fault{};         // CoreFault of this tick
-  sdk::ChannelId fault_module{};  // 1-based, 0 = none
+  sdk::ChannelId fault{};               // CoreFault of this tick
+  sdk::ChannelId fault_module{};        // 1-based, 0 = none
   std::array<sdk::ChannelId, 6> cmd{};  // x, y, z in mm, rx, ry, rz in deg
   // Per module: the DOFs removed from its increment this tick (bits x=1 .. rz=32; arbitration.hpp).
   std::vector<sdk::ChannelId> masked;
@@ -89,16 +89,16 @@ class Cycle {
   enum class Flow { next, skip, end };
 
   // The stages, in their order in run().
-  Flow begin_tick();  // test hook, stop flag, pacing on the real-time clock
-  Flow receive();     // the robot's state; the tick's time
-  Flow world();       // the simulated world follows the robot's reported state
-  Flow modules() noexcept;     // every active module's update(), checked and supervised
-  void arbitration() noexcept; // each increment masked to its module's claims
-  void compose() noexcept;     // the increments composed in configuration order
-  void limit() noexcept;       // the core's limits (limits.hpp)
-  Flow send() noexcept;        // the command to the robot
-  void record() noexcept;      // the core's channels and the row of run.csv
-  Flow supervise();   // stop requests, on_fault: stop, progress
+  Flow begin_tick();            // test hook, stop flag, pacing on the real-time clock
+  Flow receive();               // the robot's state; the tick's time
+  Flow world();                 // the simulated world follows the robot's reported state
+  Flow modules() noexcept;      // every active module's update(), checked and supervised
+  void arbitration() noexcept;  // each increment masked to its module's claims
+  void compose() noexcept;      // the increments composed in configuration order
+  void limit() noexcept;        // the core's limits (limits.hpp)
+  Flow send() noexcept;         // the command to the robot
+  void record() noexcept;       // the core's channels and the row of run.csv
+  Flow supervise();             // stop requests, on_fault: stop, progress
 
   // Helpers of the modules stage.
   CoreFault check_module(std::size_t i, sdk::Result r, sdk::TimeNs took_ns) const noexcept;

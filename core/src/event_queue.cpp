@@ -56,7 +56,7 @@ bool EventQueue::try_pop(sdk::Event& out) noexcept {
   const std::size_t seq = cell.sequence.load(std::memory_order_acquire);
   if (static_cast<std::ptrdiff_t>(seq) - static_cast<std::ptrdiff_t>(pos + 1) < 0) return false;
   out = cell.event;
-  dequeue_pos_.store(pos + 1, std::memory_order_relaxed);  // single consumer
+  dequeue_pos_.store(pos + 1, std::memory_order_relaxed);           // single consumer
   cell.sequence.store(pos + mask_ + 1, std::memory_order_release);  // free for the next lap
   return true;
 }
@@ -77,14 +77,12 @@ std::size_t EventQueue::drain(spdlog::logger& log) {
   std::size_t n = 0;
   sdk::Event e;
   while (try_pop(e)) {
-    log.log(to_spdlog(e.level), "[{:.3f} s] {}", static_cast<double>(e.stamp_ns) * 1e-9,
-            format_message(e));
+    log.log(to_spdlog(e.level), "[{:.3f} s] {}", static_cast<double>(e.stamp_ns) * 1e-9, format_message(e));
     ++n;
   }
   const std::uint64_t dropped_now = dropped();
   if (dropped_now != dropped_reported_) {
-    log.warn("{} cycle events dropped (event queue of {} full)", dropped_now - dropped_reported_,
-             capacity());
+    log.warn("{} cycle events dropped (event queue of {} full)", dropped_now - dropped_reported_, capacity());
     dropped_reported_ = dropped_now;
   }
   return n;

@@ -21,8 +21,7 @@ bool exactly_identity(const sdk::Pose& p) noexcept {
 
 LimitOutcome CorrectionLimiter::apply(sdk::Pose& inc) const noexcept {
   // The step and step-change limits follow the one clipping rule (mint/sdk/step_limit.hpp).
-  const sdk::StepOutcome step =
-      sdk::limit_step(inc, {limits_.max_step_rotation_rad, limits_.max_step_translation_mm});
+  const sdk::StepOutcome step = sdk::limit_step(inc, {limits_.max_step_rotation_rad, limits_.max_step_translation_mm});
   if (step == sdk::StepOutcome::refused) return LimitOutcome::invalid_refused;
   LimitOutcome outcome = step == sdk::StepOutcome::scaled ? LimitOutcome::step_scaled : LimitOutcome::within;
   const sdk::StepLimit change{limits_.max_step_change_rotation_rad, limits_.max_step_change_translation_mm};

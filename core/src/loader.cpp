@@ -17,10 +17,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr sdk::PluginKind kAllKinds[] = {sdk::PluginKind::sensor,      sdk::PluginKind::filter,
-                                         sdk::PluginKind::estimator,   sdk::PluginKind::compensator,
-                                         sdk::PluginKind::robot,       sdk::PluginKind::module,
-                                         sdk::PluginKind::world};
+constexpr sdk::PluginKind kAllKinds[] = {
+    sdk::PluginKind::sensor, sdk::PluginKind::filter, sdk::PluginKind::estimator, sdk::PluginKind::compensator,
+    sdk::PluginKind::robot,  sdk::PluginKind::module, sdk::PluginKind::world};
 
 bool known_kind(sdk::PluginKind k) {
   return std::find(std::begin(kAllKinds), std::end(kAllKinds), k) != std::end(kAllKinds);
@@ -45,8 +44,7 @@ fs::path normalized(const fs::path& p) {
 bool parse_file_name(const std::string& file_name, sdk::PluginKind& kind, std::string& name) {
   constexpr std::string_view prefix = "mint_", suffix = ".so";
   std::string_view s = file_name;
-  if (s.size() <= prefix.size() + suffix.size() || !s.starts_with(prefix) || !s.ends_with(suffix))
-    return false;
+  if (s.size() <= prefix.size() + suffix.size() || !s.starts_with(prefix) || !s.ends_with(suffix)) return false;
   s.remove_prefix(prefix.size());
   s.remove_suffix(suffix.size());
   const auto underscore = s.find('_');
@@ -104,9 +102,8 @@ std::string check_info(const sdk::PluginInfo* info, const fs::path& file) {
     return f + ": built for mint ABI " + std::to_string(info->abi_version) + ", this mint has ABI " +
            std::to_string(sdk::kAbiVersion) + " (rebuild the plugin against this mint's SDK)";
   if (info->struct_size != sizeof(sdk::PluginInfo))
-    return f + ": its plugin info record has " + std::to_string(info->struct_size) +
-           " bytes, this mint expects " + std::to_string(sizeof(sdk::PluginInfo)) +
-           " (built against a different SDK; rebuild the plugin)";
+    return f + ": its plugin info record has " + std::to_string(info->struct_size) + " bytes, this mint expects " +
+           std::to_string(sizeof(sdk::PluginInfo)) + " (built against a different SDK; rebuild the plugin)";
   if (!known_kind(info->kind))
     return f + ": unknown plugin kind " + std::to_string(static_cast<std::uint32_t>(info->kind));
   const std::string host_id = sdk::host_build_id();
@@ -116,8 +113,7 @@ std::string check_info(const sdk::PluginInfo* info, const fs::path& file) {
            "' (compiler, C++ library ABI, Eigen and spdlog must match; rebuild the plugin with "
            "the same toolchain)";
   if (!info->name || !*info->name) return f + ": its plugin info record has no name";
-  if (!info->create || !info->destroy)
-    return f + ": its plugin info record has no create or destroy function";
+  if (!info->create || !info->destroy) return f + ": its plugin info record has no create or destroy function";
   return {};
 }
 
@@ -125,8 +121,7 @@ std::string check_info(const sdk::PluginInfo* info, const fs::path& file) {
 std::string check_identity(const sdk::PluginInfo& info, const fs::path& file, sdk::PluginKind kind,
                            std::string_view name) {
   if (info.kind != kind)
-    return file.string() + ": is " + with_article(info.kind) + " plugin, expected " +
-           with_article(kind);
+    return file.string() + ": is " + with_article(info.kind) + " plugin, expected " + with_article(kind);
   if (name != info.name)
     return file.string() + ": holds the plugin '" + info.name + "', expected '" + std::string(name) +
            "' (a plugin file must be named " + plugin_file_name(info.kind, info.name) + ")";
@@ -226,8 +221,7 @@ const PluginLoader::Entry* PluginLoader::entry_of(const sdk::PluginInfo& info) c
 
 const fs::path& PluginLoader::file_of(const sdk::PluginInfo& info) const {
   const Entry* e = entry_of(info);
-  if (!e) throw LoadError(std::string("plugin '") + text_or_empty(info.name) +
-                          "' was not opened by this loader");
+  if (!e) throw LoadError(std::string("plugin '") + text_or_empty(info.name) + "' was not opened by this loader");
   return e->file;
 }
 
@@ -283,8 +277,7 @@ std::vector<PluginRecord> PluginLoader::list() const {
 
 const sdk::PluginInfo& PluginLoader::find(sdk::PluginKind kind, std::string_view name) {
   if (name.empty() || name.find('/') != std::string_view::npos)
-    throw LoadError("invalid " + std::string(sdk::to_string(kind)) + " plugin name '" +
-                    std::string(name) + "'");
+    throw LoadError("invalid " + std::string(sdk::to_string(kind)) + " plugin name '" + std::string(name) + "'");
   const std::string file_name = plugin_file_name(kind, name);
   for (const auto& dir : search_path_) {
     const fs::path candidate = dir / file_name;
@@ -297,8 +290,8 @@ const sdk::PluginInfo& PluginLoader::find(sdk::PluginKind kind, std::string_view
     return *e.info;
   }
 
-  std::string message = std::string(sdk::to_string(kind)) + " plugin '" + std::string(name) +
-                        "' not found: no " + file_name + " in ";
+  std::string message =
+      std::string(sdk::to_string(kind)) + " plugin '" + std::string(name) + "' not found: no " + file_name + " in ";
   if (search_path_.empty()) message += "any directory (the plugin search path is empty)";
   for (std::size_t i = 0; i < search_path_.size(); ++i) {
     std::error_code ec;
@@ -307,8 +300,7 @@ const sdk::PluginInfo& PluginLoader::find(sdk::PluginKind kind, std::string_view
   }
   std::vector<std::string> others;
   for (const auto& r : list())
-    if (r.problem.empty() && r.kind == kind &&
-        std::find(others.begin(), others.end(), r.name) == others.end())
+    if (r.problem.empty() && r.kind == kind && std::find(others.begin(), others.end(), r.name) == others.end())
       others.push_back(r.name);
   if (others.empty()) {
     message += "; no " + std::string(sdk::to_string(kind)) + " plugins were found there";
@@ -328,8 +320,7 @@ const sdk::PluginInfo& PluginLoader::find(sdk::PluginKind kind, std::string_view
 
 sdk::Owned<sdk::Plugin> PluginLoader::create(const sdk::PluginInfo& info, const sdk::CreateContext& ctx) {
   const Entry* e = entry_of(info);
-  if (!e) throw LoadError(std::string("plugin '") + text_or_empty(info.name) +
-                          "' was not opened by this loader");
+  if (!e) throw LoadError(std::string("plugin '") + text_or_empty(info.name) + "' was not opened by this loader");
   // ConfigError propagates, located. The plugin reads its params with the schema attached.
   // When ctx.params lacks it, the attached copy lives as long as the object (in its deleter).
   struct Keep {

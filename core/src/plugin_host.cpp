@@ -32,8 +32,14 @@ sdk::Owned<sdk::Plugin> PluginHost::create(sdk::PluginKind kind, std::string_vie
   }
   kept_params_.push_back(params.with_schema(info->params, info->param_count));  // its defaults apply
   kept_names_.emplace_back(instance_name);
-  const sdk::CreateContext ctx{kept_names_.back(), kept_params_.back(), *log_,    events_,
-                               services_,          channels_,           *this,    cycle_,
+  const sdk::CreateContext ctx{kept_names_.back(),
+                               kept_params_.back(),
+                               *log_,
+                               events_,
+                               services_,
+                               channels_,
+                               *this,
+                               cycle_,
                                instance_seed(cycle_.seed, seed_stream)};
   auto obj = loader_.create(*info, ctx);
   created_.push_back(std::string(instance_name) + ": " + sdk::to_string(kind) + " '" + info->name + "' v" +

@@ -18,8 +18,8 @@ void pin_to_cpu(int cpu, std::vector<std::string>& warnings) {
   if (cpu == -1) return;
   const long online = sysconf(_SC_NPROCESSORS_ONLN);
   if (cpu < 0 || cpu >= CPU_SETSIZE) {
-    warnings.push_back("realtime.cpu " + std::to_string(cpu) +
-                       " is not a CPU number (use 0.." + std::to_string(online > 0 ? online - 1 : 0) +
+    warnings.push_back("realtime.cpu " + std::to_string(cpu) + " is not a CPU number (use 0.." +
+                       std::to_string(online > 0 ? online - 1 : 0) +
                        ", or -1 for no pinning); the cycle thread is not pinned");
     return;
   }
@@ -27,8 +27,8 @@ void pin_to_cpu(int cpu, std::vector<std::string>& warnings) {
   CPU_ZERO(&set);
   CPU_SET(static_cast<std::size_t>(cpu), &set);
   if (const int rc = pthread_setaffinity_np(pthread_self(), sizeof set, &set); rc != 0) {
-    warnings.push_back("could not pin the cycle thread to CPU " + std::to_string(cpu) + " (" +
-                       error_text(rc) + "; this machine has " + std::to_string(online) +
+    warnings.push_back("could not pin the cycle thread to CPU " + std::to_string(cpu) + " (" + error_text(rc) +
+                       "; this machine has " + std::to_string(online) +
                        " online CPUs, or the CPU is outside this process's cpuset); not pinned");
   }
 }
@@ -46,8 +46,7 @@ void set_fifo_priority(int priority, std::vector<std::string>& warnings) {
   sched_param param{};
   param.sched_priority = priority;
   if (const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param); rc != 0) {
-    warnings.push_back("could not set SCHED_FIFO priority " + std::to_string(priority) + " (" +
-                       error_text(rc) +
+    warnings.push_back("could not set SCHED_FIFO priority " + std::to_string(priority) + " (" + error_text(rc) +
                        "); the cycle runs with normal scheduling. Allow it with CAP_SYS_NICE or an "
                        "rtprio limit (/etc/security/limits.conf)");
   }

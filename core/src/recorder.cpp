@@ -15,7 +15,7 @@ namespace mint::core {
 
 namespace {
 
-constexpr std::size_t kWriteChunkBytes = 1 << 20;  // write out early when this much is formatted
+constexpr std::size_t kWriteChunkBytes = 1 << 20;           // write out early when this much is formatted
 constexpr auto kPollPeriod = std::chrono::milliseconds(5);  // writer looks at the ring this often
 
 std::string csv_field(const std::string& name) {
@@ -104,17 +104,13 @@ char* Recorder::RowFormatter::format(char* out, const double* row) noexcept {
   return out;
 }
 
-Recorder::Recorder(const std::filesystem::path& csv_file, std::vector<std::string> columns,
-                   std::size_t queue_rows)
+Recorder::Recorder(const std::filesystem::path& csv_file, std::vector<std::string> columns, std::size_t queue_rows)
     : file_(csv_file),
       columns_(std::move(columns)),
-      ring_(queue_rows == 0 ? throw std::invalid_argument("Recorder queue_rows must be at least 1")
-                            : queue_rows,
-            columns_.empty() ? throw std::invalid_argument("Recorder needs at least one column")
-                             : columns_.size()) {
+      ring_(queue_rows == 0 ? throw std::invalid_argument("Recorder queue_rows must be at least 1") : queue_rows,
+            columns_.empty() ? throw std::invalid_argument("Recorder needs at least one column") : columns_.size()) {
   fd_ = ::open(file_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd_ < 0)
-    throw std::runtime_error("cannot open " + file_.string() + " for writing: " + std::strerror(errno));
+  if (fd_ < 0) throw std::runtime_error("cannot open " + file_.string() + " for writing: " + std::strerror(errno));
   std::string header;
   for (std::size_t i = 0; i < columns_.size(); ++i) {
     if (i) header += ',';

@@ -16,7 +16,7 @@ CoreChannels add_core_channels(sdk::Channels& channels, const std::vector<std::s
   c.robot_valid = channels.add("core.robot_valid");
   c.fault = channels.add("core.fault");
   c.fault_module = channels.add("core.fault_module");
-  c.cmd = {channels.add("core.cmd_x_mm"),   channels.add("core.cmd_y_mm"),  channels.add("core.cmd_z_mm"),
+  c.cmd = {channels.add("core.cmd_x_mm"),   channels.add("core.cmd_y_mm"),   channels.add("core.cmd_z_mm"),
            channels.add("core.cmd_rx_deg"), channels.add("core.cmd_ry_deg"), channels.add("core.cmd_rz_deg")};
   for (const auto& n : module_names) c.masked.push_back(channels.add("core.masked." + n));
   channels.freeze();
@@ -62,9 +62,10 @@ Watchdog::TripFn watchdog_trip(const CycleParts& parts, RunResult& result) {
 
 Watchdog::NoReturnFn watchdog_no_return(spdlog::logger& log) {
   return [&log](const char* stage) {
-    log.critical("watchdog: {} still has not returned 1 s after Stop; ending the process (run.csv holds "
-                 "every row flushed so far, summary.json is not written)",
-                 stage);
+    log.critical(
+        "watchdog: {} still has not returned 1 s after Stop; ending the process (run.csv holds "
+        "every row flushed so far, summary.json is not written)",
+        stage);
     log.flush();
     std::fflush(nullptr);
     std::_Exit(1);

@@ -23,8 +23,8 @@ class JsonReport final : public sdk::ReportSink {
 };
 
 nlohmann::json timing_json(const LatencyStats::Summary& s) {
-  return {{"count", s.count}, {"p50_us", s.p50}, {"p99_us", s.p99}, {"p999_us", s.p999}, {"max_us", s.max},
-          {"mean_us", s.mean}};
+  return {{"count", s.count},  {"p50_us", s.p50}, {"p99_us", s.p99},
+          {"p999_us", s.p999}, {"max_us", s.max}, {"mean_us", s.mean}};
 }
 
 void collect(const Cycle& cycle, const Recorder& recorder, const EventQueue& events, RunResult& res) {
@@ -62,11 +62,16 @@ nlohmann::json counters_json(const RunConfig& cfg, const RunResult& res) {
   j["fault_ticks"] = res.fault_ticks;
   j["watchdog_tripped"] = res.watchdog_tripped;
   for (const auto& f : res.module_faults)
-    j["module_faults"][f.name] = {{"on_fault", to_string(f.policy)}, {"threw", f.threw}, {"errors", f.errors},
-                                  {"overruns", f.overruns}, {"deactivated", f.deactivated}};
+    j["module_faults"][f.name] = {{"on_fault", to_string(f.policy)},
+                                  {"threw", f.threw},
+                                  {"errors", f.errors},
+                                  {"overruns", f.overruns},
+                                  {"deactivated", f.deactivated}};
   for (const auto& a : res.arbitration)
-    j["arbitration"][a.name] = {{"claims", a.claims}, {"masked_ticks", a.masked_ticks},
-                                {"max_removed_mm", a.max_removed_mm}, {"max_removed_deg", a.max_removed_deg}};
+    j["arbitration"][a.name] = {{"claims", a.claims},
+                                {"masked_ticks", a.masked_ticks},
+                                {"max_removed_mm", a.max_removed_mm},
+                                {"max_removed_deg", a.max_removed_deg}};
   j["rows_written"] = res.rows_written;
   j["rows_dropped"] = res.rows_dropped;
   j["events_dropped"] = res.events_dropped;

@@ -27,7 +27,8 @@ std::uint64_t instance_seed(std::uint64_t run_seed, std::string_view instance) n
 sdk::Owned<sdk::World> create_world(PluginHost& host, const RunConfig& cfg) {
   if (!cfg.world) return sdk::Owned<sdk::World>(nullptr, sdk::PluginDeleter{});
   const PluginEntry& w = *cfg.world;
-  return sdk::owned_cast<sdk::World>(host.create(sdk::World::kKind, w.plugin, w.instance, w.params, cfg.robot.instance));
+  return sdk::owned_cast<sdk::World>(
+      host.create(sdk::World::kKind, w.plugin, w.instance, w.params, cfg.robot.instance));
 }
 
 struct Runtime::Impl {
@@ -97,8 +98,8 @@ std::vector<std::string> Runtime::describe() const {
   out.push_back(fmt::format("limits:  step {} deg / {} mm, step change {} deg / {} mm, total {} deg / {} mm",
                             sdk::rad2deg(c.limits.max_step_rotation_rad), c.limits.max_step_translation_mm,
                             sdk::rad2deg(c.limits.max_step_change_rotation_rad),
-                            c.limits.max_step_change_translation_mm,
-                            sdk::rad2deg(c.limits.max_total_rotation_rad), c.limits.max_total_translation_mm));
+                            c.limits.max_step_change_translation_mm, sdk::rad2deg(c.limits.max_total_rotation_rad),
+                            c.limits.max_total_translation_mm));
   for (const auto& line : impl_->host.created()) out.push_back("plugin:  " + line);
   for (std::size_t i = 0; i < impl_->modules.size(); ++i)
     out.push_back(fmt::format("claims:  {}: {}{}", impl_->module_names[i], to_string(impl_->claims[i]),

@@ -5,8 +5,7 @@
 
 namespace mint::core {
 
-PeriodicScheduler::PeriodicScheduler(Clock& clock, sdk::TimeNs period_ns)
-    : clock_(clock), period_ns_(period_ns) {
+PeriodicScheduler::PeriodicScheduler(Clock& clock, sdk::TimeNs period_ns) : clock_(clock), period_ns_(period_ns) {
   if (period_ns <= 0)
     throw std::invalid_argument("scheduler period must be positive, got " + std::to_string(period_ns) + " ns");
 }

@@ -35,8 +35,7 @@ std::string_view trim(std::string_view s, int* column = nullptr) {
 
 bool is_nan_word(std::string_view s) {
   return s.size() == 3 && std::tolower(static_cast<unsigned char>(s[0])) == 'n' &&
-         std::tolower(static_cast<unsigned char>(s[1])) == 'a' &&
-         std::tolower(static_cast<unsigned char>(s[2])) == 'n';
+         std::tolower(static_cast<unsigned char>(s[1])) == 'a' && std::tolower(static_cast<unsigned char>(s[2])) == 'n';
 }
 
 // A number as std::from_chars reads it (locale-independent); a leading '+' is allowed.
@@ -66,8 +65,8 @@ struct Record {
 // receive each record; the header's field count is checked for every row here, except a cut
 // last line when `partial_last_row` is given (which is then set and ends the walk).
 template <class OnHeader, class OnRow>
-void walk(std::string_view text, const std::string& file, bool* partial_last_row,
-          OnHeader&& on_header, OnRow&& on_row) {
+void walk(std::string_view text, const std::string& file, bool* partial_last_row, OnHeader&& on_header,
+          OnRow&& on_row) {
   Record r;
   std::size_t pos = 0;
   std::size_t header_size = 0;
@@ -110,8 +109,9 @@ void walk(std::string_view text, const std::string& file, bool* partial_last_row
         *partial_last_row = true;  // the last line of a run stopped while writing
         return;
       }
-      throw CsvError(file, r.line, 1, "expected " + std::to_string(header_size) + " fields (as the header), got " +
-                                          std::to_string(r.fields.size()));
+      throw CsvError(file, r.line, 1,
+                     "expected " + std::to_string(header_size) + " fields (as the header), got " +
+                         std::to_string(r.fields.size()));
     }
     on_row(r);
   }
@@ -165,8 +165,7 @@ double CsvTable::number(std::size_t row, std::size_t col) const {
   double v = 0.0;
   bool out_of_range = false;
   if (!parse_number(c, v, out_of_range) || !std::isfinite(v))
-    fail(row, col, out_of_range ? "number out of range: '" + c + "'"
-                                : "expected a finite number, got '" + c + "'");
+    fail(row, col, out_of_range ? "number out of range: '" + c + "'" : "expected a finite number, got '" + c + "'");
   return v;
 }
 
@@ -242,8 +241,8 @@ CsvColumns parse_csv_columns(std::string_view text, const std::string& file_name
           bool out_of_range = false;
           if (!f.empty() && !is_nan_word(f) && !parse_number(f, v, out_of_range))
             throw CsvError(file_name, r.line, r.columns[i],
-                           "column '" + t.names[i] + "': " +
-                               (out_of_range ? "number out of range: '" : "expected a number, got '") +
+                           "column '" + t.names[i] +
+                               "': " + (out_of_range ? "number out of range: '" : "expected a number, got '") +
                                std::string(f) + "'");
           t.columns[i].push_back(v);
         }

@@ -17,8 +17,8 @@ struct ParamsNode {
   YAML::Node node;
   std::string file;
   std::string path;
-  int line = 0;    // 1-based; 0 unknown
-  int column = 0;  // 1-based; 0 unknown
+  int line = 0;                      // 1-based; 0 unknown
+  int column = 0;                    // 1-based; 0 unknown
   const ParamSpec* specs = nullptr;  // the schema attached by with_schema(), if any
   std::size_t spec_count = 0;
 };
@@ -96,8 +96,7 @@ bool parse_bool(const std::string& t, bool& out) {
 
 }  // namespace
 
-ConfigError::ConfigError(std::string file, int line, int column, std::string key_path,
-                         std::string what)
+ConfigError::ConfigError(std::string file, int line, int column, std::string key_path, std::string what)
     : std::runtime_error(format_error(file, line, column, key_path, what)),
       file_(std::move(file)),
       key_path_(std::move(key_path)),
@@ -105,8 +104,9 @@ ConfigError::ConfigError(std::string file, int line, int column, std::string key
       line_(line),
       column_(column) {}
 
-Params::Params() : Params(std::make_shared<detail::ParamsNode>(
-                              detail::ParamsNode{YAML::Node(YAML::NodeType::Map), "", "", 0, 0, nullptr, 0})) {}
+Params::Params()
+    : Params(std::make_shared<detail::ParamsNode>(
+          detail::ParamsNode{YAML::Node(YAML::NodeType::Map), "", "", 0, 0, nullptr, 0})) {}
 
 Params::Params(std::shared_ptr<const detail::ParamsNode> n) : node_(std::move(n)) {}
 
@@ -150,9 +150,7 @@ bool Params::is_map() const { return node_->node.IsMap(); }
 bool Params::is_list() const { return node_->node.IsSequence(); }
 bool Params::is_scalar() const { return node_->node.IsScalar(); }
 bool Params::is_null() const { return !node_->node.IsDefined() || node_->node.IsNull(); }
-std::size_t Params::size() const {
-  return (node_->node.IsMap() || node_->node.IsSequence()) ? node_->node.size() : 0;
-}
+std::size_t Params::size() const { return (node_->node.IsMap() || node_->node.IsSequence()) ? node_->node.size() : 0; }
 
 bool Params::has(std::string_view key) const {
   if (!node_->node.IsMap()) return false;
@@ -188,8 +186,8 @@ void Params::fail(std::string_view key, const std::string& problem) const {
       }
     }
   }
-  throw ConfigError(node_->file, node_->line, node_->column,
-                    key.empty() ? node_->path : join_path(node_->path, key), problem);
+  throw ConfigError(node_->file, node_->line, node_->column, key.empty() ? node_->path : join_path(node_->path, key),
+                    problem);
 }
 
 Params Params::child(std::string_view key) const {
@@ -468,8 +466,7 @@ Params validate(const Params& block, const ParamSpec* specs, std::size_t count) 
   if (!block.is_null() && !block.is_map()) block.fail("", "expected a map of parameters");
   for (std::size_t i = 0; i < count; ++i) {
     const std::string problem = default_problem(specs[i]);
-    if (!problem.empty())
-      block.fail(specs[i].key, "the plugin's schema is wrong (not this configuration): " + problem);
+    if (!problem.empty()) block.fail(specs[i].key, "the plugin's schema is wrong (not this configuration): " + problem);
   }
   std::vector<std::string_view> allowed;
   allowed.reserve(count);

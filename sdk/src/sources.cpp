@@ -74,9 +74,10 @@ class FixedSource final : public DistanceSource {
 class ReplaySource final : public DistanceSource {
  public:
   enum class Index { time, tick };
-  ReplaySource(std::vector<double> keys, std::vector<double> values, Index index,
-               TimeNs period_ns)
-      : keys_(std::move(keys)), values_(std::move(values)), index_(index),
+  ReplaySource(std::vector<double> keys, std::vector<double> values, Index index, TimeNs period_ns)
+      : keys_(std::move(keys)),
+        values_(std::move(values)),
+        index_(index),
         period_ns_(period_ns > 0 ? period_ns : 12'000'000) {}
 
   Result mount(const SensorMount&) override { return Result::ok; }
@@ -94,8 +95,7 @@ class ReplaySource final : public DistanceSource {
       auto it = std::upper_bound(keys_.begin(), keys_.end(), t + eps);
       if (it == keys_.begin()) return Result::no_data;
       const std::size_t i = static_cast<std::size_t>(it - keys_.begin()) - 1;
-      if (i + 1 == keys_.size() &&
-          t > keys_.back() + static_cast<double>(period_ns_) * 1e-9 + eps)
+      if (i + 1 == keys_.size() && t > keys_.back() + static_cast<double>(period_ns_) * 1e-9 + eps)
         return Result::no_data;  // past the end of the recording
       out.distance_mm = values_[i];
       return Result::ok;
@@ -120,8 +120,7 @@ std::unique_ptr<DistanceSource> make_replay(const Params& source, const CreateCo
   const std::string column = source.string("column");
   const std::string index_name = source.string_or("index", "time");
   if (index_name != "time" && index_name != "tick")
-    source.fail("index", "expected 'time' (the time_s column) or 'tick' (the tick column), got '" +
-                             index_name + "'");
+    source.fail("index", "expected 'time' (the time_s column) or 'tick' (the tick column), got '" + index_name + "'");
   const auto index = index_name == "time" ? ReplaySource::Index::time : ReplaySource::Index::tick;
   const std::string key_column = index == ReplaySource::Index::time ? "time_s" : "tick";
 
@@ -134,12 +133,10 @@ std::unique_ptr<DistanceSource> make_replay(const Params& source, const CreateCo
     throw ConfigError(e.file(), e.line(), e.column(), source.path() + ".file", e.problem());
   }
   const std::size_t vcol = table.find(column);
-  if (vcol == table.header.size())
-    source.fail("column", "replay file '" + file + "' has no column '" + column + "'");
+  if (vcol == table.header.size()) source.fail("column", "replay file '" + file + "' has no column '" + column + "'");
   const std::size_t kcol = table.find(key_column);
   if (kcol == table.header.size())
-    source.fail("index", "replay file '" + file + "' has no column '" + key_column +
-                             "' to index by");
+    source.fail("index", "replay file '" + file + "' has no column '" + key_column + "' to index by");
 
   // The CSV reader's errors name file:line:column and the column; here they also name the key.
   std::vector<double> keys, values;
@@ -156,8 +153,7 @@ std::unique_ptr<DistanceSource> make_replay(const Params& source, const CreateCo
     throw ConfigError(e.file(), e.line(), e.column(), source.path() + ".file", e.problem());
   }
   if (keys.empty()) source.fail("file", "replay file '" + file + "' has no data rows");
-  return std::make_unique<ReplaySource>(std::move(keys), std::move(values), index,
-                                        ctx.cycle.period_ns);
+  return std::make_unique<ReplaySource>(std::move(keys), std::move(values), index, ctx.cycle.period_ns);
 }
 
 std::unique_ptr<DistanceSource> make_sim(const Params& source, const CreateContext& ctx) {
@@ -176,9 +172,10 @@ std::unique_ptr<DistanceSource> make_source(const Params& source, const CreateCo
   if (source.is_scalar()) {
     kind = source.as_string();
     if (kind != "sim")
-      source.fail("", "a source given as a word must be 'sim'; use a map for the others, e.g. "
-                      "{ kind: fixed, distance_mm: 100 }, { kind: replay, file: run.csv, "
-                      "column: perp.S1.raw_mm }, { kind: modbus_tcp, ... } or { kind: serial, ... }");
+      source.fail("",
+                  "a source given as a word must be 'sim'; use a map for the others, e.g. "
+                  "{ kind: fixed, distance_mm: 100 }, { kind: replay, file: run.csv, "
+                  "column: perp.S1.raw_mm }, { kind: modbus_tcp, ... } or { kind: serial, ... }");
   } else if (source.is_map()) {
     kind = source.string("kind");
   } else {
@@ -196,8 +193,7 @@ std::unique_ptr<DistanceSource> make_source(const Params& source, const CreateCo
   if (kind == "replay") return make_replay(source, ctx);
   if (kind == "modbus_tcp") return transport::make_modbus_tcp_source(source);
   if (kind == "serial") return transport::make_serial_source(source);
-  source.fail("kind", "unknown source kind '" + kind +
-                          "' (expected sim, fixed, replay, modbus_tcp or serial)");
+  source.fail("kind", "unknown source kind '" + kind + "' (expected sim, fixed, replay, modbus_tcp or serial)");
 }
 
 }  // namespace mint::sdk

@@ -3,11 +3,11 @@
 // form, `claims:` parsing, the refusal of two modules claiming one DOF, and masking in a run.
 #include "correction_law.hpp"
 
+#include <mint/alloc_counter.hpp>
 #include <mint/core/arbitration.hpp>
 #include <mint/core/config.hpp>
 #include <mint/core/runtime.hpp>
 #include <mint/sdk/geometry.hpp>
-#include <mint/alloc_counter.hpp>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -25,7 +25,9 @@ using sdk::Vec3;
 
 namespace {
 
-Pose kuka(double x, double y, double z, double a, double b, double c) { return sdk::pose_from_kuka({x, y, z, a, b, c}); }
+Pose kuka(double x, double y, double z, double a, double b, double c) {
+  return sdk::pose_from_kuka({x, y, z, a, b, c});
+}
 
 Vec3 rotation_vector(const Pose& p) {
   const Eigen::AngleAxisd aa(p.linear());
@@ -107,9 +109,9 @@ TEST(Arbitration, RoundingIsRemovedButNotCounted) {
 // the translation (I - R) a of a rotation about a point a; in the pivot frame (origin A, module
 // axes) it is the pure rotation the compensator asked for, so masking to rx, ry removes nothing.
 TEST(Arbitration, PerpendicularityIncrementIsAPureRotationInItsPivotFrame) {
-  const Pose P = kuka(800, -200, 900, 30, 10, 170);     // predicted flange in BASE
-  const Pose F_H_S = kuka(5, -3, 250, 20, 0, 0);         // module turned 20 deg about z
-  const Vec3 spot_base = (P * F_H_S) * Vec3(4, -6, 120);  // A, 120 mm in front of the module
+  const Pose P = kuka(800, -200, 900, 30, 10, 170);            // predicted flange in BASE
+  const Pose F_H_S = kuka(5, -3, 250, 20, 0, 0);               // module turned 20 deg about z
+  const Vec3 spot_base = (P * F_H_S) * Vec3(4, -6, 120);       // A, 120 mm in front of the module
   const Vec3 rot(sdk::deg2rad(0.4), sdk::deg2rad(-0.3), 0.0);  // in the module frame
   const Pose dF = perpendicularity::pivot_increment(P, F_H_S, rot, spot_base);
   const Pose piv = perpendicularity::pivot_frame(P, F_H_S, spot_base);
@@ -148,18 +150,19 @@ TEST(Arbitration, ClaimsKeyIsParsedAndBadNamesAreLocated) {
   const std::string shipped = read_file(std::string(MINT_SOURCE_DIR) + "/configs/drilling_sim.yaml");
   const std::string head = shipped.substr(0, shipped.find("\nmodules:") + 10);
   const int first_module_line = line_of(head, "\nmodules:") + 2;
-  const auto cfg = core::parse_config(head + "  - {name: a, plugin: noop, claims: [rx, ry]}\n  - {name: b, plugin: noop}\n"
-                                              "  - {name: c, plugin: noop, claims: all}\n  - {name: d, plugin: noop, claims: []}\n",
-                                      "c.yaml");
+  const auto cfg =
+      core::parse_config(head +
+                             "  - {name: a, plugin: noop, claims: [rx, ry]}\n  - {name: b, plugin: noop}\n"
+                             "  - {name: c, plugin: noop, claims: all}\n  - {name: d, plugin: noop, claims: []}\n",
+                         "c.yaml");
   ASSERT_EQ(cfg.modules.size(), 4u);
   EXPECT_EQ(cfg.modules[0].claims, (DofSet{Dof::rx, Dof::ry}));
   EXPECT_FALSE(cfg.modules[1].claims.has_value());
   EXPECT_EQ(cfg.modules[2].claims, DofSet::all());
   EXPECT_EQ(cfg.modules[3].claims, DofSet::none());
 
-  const std::string bad_name = config_error([&] {
-    core::parse_config(head + "  - {name: a, plugin: noop, claims: [rx, rq]}\n", "c.yaml");
-  });
+  const std::string bad_name =
+      config_error([&] { core::parse_config(head + "  - {name: a, plugin: noop, claims: [rx, rq]}\n", "c.yaml"); });
   EXPECT_NE(bad_name.find("c.yaml:" + std::to_string(first_module_line) + ":"), std::string::npos) << bad_name;
   EXPECT_NE(bad_name.find("'rq' is not a degree of freedom"), std::string::npos) << bad_name;
   const std::string twice =
@@ -178,7 +181,8 @@ TEST(Arbitration, TwoModulesClaimingOneDofAreRefusedAtTheSecondModulesKey) {
   ASSERT_NE(both.find(drill_plugin), std::string::npos);
   both.replace(both.find(drill_plugin), drill_plugin.size(), drill_plugin + "    claims: [z, ry]\n");
   const int claims_line = line_of(both, "    claims: [z, ry]");
-  const std::string e = config_error([&] { core::Runtime rt(core::parse_config(both, "drill_claims.yaml"), loader()); });
+  const std::string e =
+      config_error([&] { core::Runtime rt(core::parse_config(both, "drill_claims.yaml"), loader()); });
   EXPECT_NE(e.find("drill_claims.yaml:" + std::to_string(claims_line) + ":"), std::string::npos) << e;
   EXPECT_NE(e.find("modules[1].claims"), std::string::npos) << e;
   EXPECT_NE(e.find("module 'drill' claims ry, already claimed by module 'perp' (modules[0], its plugin's own "

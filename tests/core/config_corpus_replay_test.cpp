@@ -17,7 +17,9 @@ std::string read(const std::filesystem::path& p) {
   ss << in.rdbuf();
   return ss.str();
 }
-int feed(const std::string& s) { return LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(s.data()), s.size()); }
+int feed(const std::string& s) {
+  return LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(s.data()), s.size());
+}
 }  // namespace
 
 TEST(ConfigCorpus, EverySeedAndItsPrefixesAreHandled) {

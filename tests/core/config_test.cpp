@@ -56,9 +56,10 @@ TEST(Config, GoodFileIsRead) {
 }
 
 TEST(Config, UnknownTopLevelKey) {
-  EXPECT_EQ(error_of(std::string(kGood) + "recrod: { dir: x }\n"),
-            "cfg.yaml:13:1: recrod: unknown key (allowed here: mint, description, cycle, limits, world, robot, modules, "
-            "record, plugin_path)");
+  EXPECT_EQ(
+      error_of(std::string(kGood) + "recrod: { dir: x }\n"),
+      "cfg.yaml:13:1: recrod: unknown key (allowed here: mint, description, cycle, limits, world, robot, modules, "
+      "record, plugin_path)");
 }
 
 TEST(Config, WrongSchemaVersion) {
@@ -75,9 +76,9 @@ TEST(Config, MissingSafetyLimitHasNoDefault) {
   EXPECT_EQ(error_of(replace(kGood, "  max_step_change_translation_mm: 0.25\n", "")),
             "cfg.yaml:4:3: limits.max_step_change_translation_mm: missing required key");
   std::string none = kGood;
-  for (const char* line : {"  max_step_rotation_deg: 0.1\n", "  max_step_translation_mm: 0.5\n",
-                           "  max_total_rotation_deg: 10\n", "  max_total_translation_mm: 20\n",
-                           "  max_step_change_rotation_deg: 0.05\n"})
+  for (const char* line :
+       {"  max_step_rotation_deg: 0.1\n", "  max_step_translation_mm: 0.5\n", "  max_total_rotation_deg: 10\n",
+        "  max_total_translation_mm: 20\n", "  max_step_change_rotation_deg: 0.05\n"})
     none = replace(none, line, "");
   EXPECT_EQ(error_of(replace(none, "limits:\n  max_step_change_translation_mm: 0.25\n", "")),
             "cfg.yaml:1:1: limits: missing required key");
@@ -104,8 +105,8 @@ TEST(Config, MissingPluginKey) {
 }
 
 TEST(Config, OverridesAreAppliedAndValidatedLikeTheFile) {
-  const auto c = parse_config(kGood, "cfg.yaml",
-                              {{"cycle.period_ms", "12"}, {"modules[0].params.a", "5"}, {"robot.params.extra", "[1, 2]"}});
+  const auto c = parse_config(
+      kGood, "cfg.yaml", {{"cycle.period_ms", "12"}, {"modules[0].params.a", "5"}, {"robot.params.extra", "[1, 2]"}});
   EXPECT_EQ(c.cycle.period_ns, 12'000'000);
   EXPECT_EQ(c.modules[0].params.integer("a"), 5);
   EXPECT_EQ(c.robot.params.numbers("extra").size(), 2u);

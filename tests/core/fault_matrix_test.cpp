@@ -15,13 +15,13 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
-#include <thread>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <optional>
 #include <sstream>
+#include <thread>
 
 #include "support/run_csv.hpp"
 
@@ -30,9 +30,9 @@ using namespace mint;
 namespace {
 
 const std::string kBase = std::string(MINT_SOURCE_DIR) + "/configs/faults/base_sim.yaml";
-constexpr std::uint64_t kOnset = 50;      // every fault starts at tick 50 (t = 0.6 s)
-constexpr std::uint64_t kLength = 10;     // ... and lasts 10 ticks, unless said otherwise
-constexpr std::uint64_t kRecover = 5;     // fault_detection.recover_cycles in base_sim.yaml
+constexpr std::uint64_t kOnset = 50;   // every fault starts at tick 50 (t = 0.6 s)
+constexpr std::uint64_t kLength = 10;  // ... and lasts 10 ticks, unless said otherwise
+constexpr std::uint64_t kRecover = 5;  // fault_detection.recover_cycles in base_sim.yaml
 constexpr std::uint64_t kCycles = 120;
 
 core::PluginLoader& loader() {
@@ -149,9 +149,9 @@ TEST(FaultMatrix, BaseScenarioHasNoFaultAndCorrectsEveryTick) {
 
 struct SensorCase {
   const char* kind;
-  double code;            // perp.fault
-  std::uint64_t latency;  // cycles from onset to detection
-  std::uint64_t length;   // ticks the injection lasts
+  double code;                       // perp.fault
+  std::uint64_t latency;             // cycles from onset to detection
+  std::uint64_t length;              // ticks the injection lasts
   std::uint64_t last_faulty_offset;  // last tick (from onset) the detector still sees a fault
   const char* extra;
 };
@@ -167,10 +167,8 @@ TEST_P(SensorFaults, DetectedHeldRecovered) {
 INSTANTIATE_TEST_SUITE_P(
     Matrix, SensorFaults,
     ::testing::Values(
-        SensorCase{"dropout", 1, 0, kLength, kLength - 1, ""},
-        SensorCase{"nan", 2, 0, kLength, kLength - 1, ""},
-        SensorCase{"inf", 2, 0, kLength, kLength - 1, ""},
-        SensorCase{"out_of_range", 3, 0, kLength, kLength - 1, ""},
+        SensorCase{"dropout", 1, 0, kLength, kLength - 1, ""}, SensorCase{"nan", 2, 0, kLength, kLength - 1, ""},
+        SensorCase{"inf", 2, 0, kLength, kLength - 1, ""}, SensorCase{"out_of_range", 3, 0, kLength, kLength - 1, ""},
         // the reading of tick 49 repeated: 25 equal readings (stuck_cycles) by tick 49 + 24
         SensorCase{"stuck", 4, 23, 30, 29, ""},
         // +20 mm in one cycle, beyond 800 mm/s (9.6 mm a cycle, 7 sigma of the Banner's
@@ -178,14 +176,14 @@ INSTANTIATE_TEST_SUITE_P(
         // clears 5 cycles later; it is seen again when the sensor jumps back
         SensorCase{"jump", 5, 0, kLength, 0, ", value_mm: 20"},
         // 12 ms old on its first tick (max_age_ms 18), 24 ms on the second
-        SensorCase{"stale", 6, 1, kLength, kLength - 1, ""},
-        SensorCase{"error", 7, 0, kLength, kLength - 1, ""},
+        SensorCase{"stale", 6, 1, kLength, kLength - 1, ""}, SensorCase{"error", 7, 0, kLength, kLength - 1, ""},
         SensorCase{"throw", 7, 0, kLength, kLength - 1, ""}),
     [](const auto& info) { return std::string(info.param.kind); });
 
 TEST(FaultMatrix, SensorOverrunIsTheModulesOverrun) {
   // S2 spins 5 ms inside sample(); the module's budget is 2 ms: the core drops that tick.
-  const RunOutput r = run("sensor_overrun", {sensor_fault("overrun", 3, ", busy_ms: 5"), {"modules[0].budget_us", "2000"}});
+  const RunOutput r =
+      run("sensor_overrun", {sensor_fault("overrun", 3, ", busy_ms: 5"), {"modules[0].budget_us", "2000"}});
   const Observed o = observe(r.table, "core.fault");
   report("sensor x overrun (budget_us 2000)", o);
   ASSERT_TRUE(o.detected);
@@ -230,10 +228,8 @@ TEST_P(SubPluginFaults, DetectedHeldRecovered) {
 
 INSTANTIATE_TEST_SUITE_P(Matrix, SubPluginFaults,
                          ::testing::Values(SubPluginCase{"filter", "throw", 8}, SubPluginCase{"filter", "error", 8},
-                                           SubPluginCase{"filter", "nan", 8},
-                                           SubPluginCase{"estimator", "throw", 9},
-                                           SubPluginCase{"estimator", "error", 9},
-                                           SubPluginCase{"estimator", "nan", 9},
+                                           SubPluginCase{"filter", "nan", 8}, SubPluginCase{"estimator", "throw", 9},
+                                           SubPluginCase{"estimator", "error", 9}, SubPluginCase{"estimator", "nan", 9},
                                            SubPluginCase{"estimator", "degenerate", 9},
                                            SubPluginCase{"compensator", "throw", 10},
                                            SubPluginCase{"compensator", "error", 10},
@@ -435,7 +431,7 @@ class RobotFaults : public ::testing::TestWithParam<const char*> {};
 TEST_P(RobotFaults, NoCommandFromAStateThatCouldNotBeRead) {
   const std::string kind = GetParam();
   const RunOutput r = run("robot_" + kind, {{"robot.params.faults", "[{kind: " + kind + ", at_s: " + seconds(kOnset) +
-                                                                  ", for_s: " + seconds(kLength) + "}]"}});
+                                                                        ", for_s: " + seconds(kLength) + "}]"}});
   const Table& t = r.table;
   const Observed o = observe(t, "core.fault");
   report("robot x " + kind, o);

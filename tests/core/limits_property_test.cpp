@@ -98,12 +98,13 @@ TEST(LimitsProperty, WhateverAModuleAsksTheCommandedStreamStaysWithinEveryLimit)
     prev_t = tr;
   }
   // The property is not vacuous: the stream moved, and every limit was reached.
-  std::printf("[ chaos ] %llu ticks: %llu moving (%llu at the change limit, %llu at the step limit), "
-              "%llu holds, %llu refused as garbage; total at the end %.3f deg / %.3f mm\n",
-              static_cast<unsigned long long>(kCycles), static_cast<unsigned long long>(moving),
-              static_cast<unsigned long long>(at_change_limit), static_cast<unsigned long long>(at_step_limit),
-              static_cast<unsigned long long>(holds), static_cast<unsigned long long>(refused),
-              sdk::rad2deg(sdk::rotation_angle_rad(total.linear())), total.translation().norm());
+  std::printf(
+      "[ chaos ] %llu ticks: %llu moving (%llu at the change limit, %llu at the step limit), "
+      "%llu holds, %llu refused as garbage; total at the end %.3f deg / %.3f mm\n",
+      static_cast<unsigned long long>(kCycles), static_cast<unsigned long long>(moving),
+      static_cast<unsigned long long>(at_change_limit), static_cast<unsigned long long>(at_step_limit),
+      static_cast<unsigned long long>(holds), static_cast<unsigned long long>(refused),
+      sdk::rad2deg(sdk::rotation_angle_rad(total.linear())), total.translation().norm());
   EXPECT_GT(moving, kCycles / 4);  // the rest: asked holds, garbage, and refusals at the totals
   EXPECT_GT(at_change_limit, 100u);
   EXPECT_GT(at_step_limit, 100u);

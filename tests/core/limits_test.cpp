@@ -169,10 +169,10 @@ TEST(Limits, RandomRequestsNeverExceedTheLimits) {
     ASSERT_LE(inc.translation().norm(), cfg.max_step_translation_mm + 1e-12);
     const bool hold = inc.isApprox(Pose::Identity(), 0);
     if (!hold) {
-      ASSERT_LE((rotation_vector(inc) - rotation_vector(previous)).norm(),
-                cfg.max_step_change_rotation_rad + 1e-12) << "request " << i;
-      ASSERT_LE((inc.translation() - previous.translation()).norm(),
-                cfg.max_step_change_translation_mm + 1e-12) << "request " << i;
+      ASSERT_LE((rotation_vector(inc) - rotation_vector(previous)).norm(), cfg.max_step_change_rotation_rad + 1e-12)
+          << "request " << i;
+      ASSERT_LE((inc.translation() - previous.translation()).norm(), cfg.max_step_change_translation_mm + 1e-12)
+          << "request " << i;
     }
     lim.commit(inc);
     previous = inc;

@@ -66,9 +66,9 @@ struct ContextHolder {
   mint::sdk::Params params;
   mint::sdk::CreateContext ctx;
   explicit ContextHolder(const std::string& yaml)
-      : params(mint::sdk::Params::parse(yaml, "<test>")),
-        ctx{"S1", params, *host.logger, host.events, host.services, host.channels, host,
-            host.cycle, 7} {}
+      : params(mint::sdk::Params::parse(yaml, "<test>")), ctx{"S1",        params,        *host.logger,
+                                                              host.events, host.services, host.channels,
+                                                              host,        host.cycle,    7} {}
 };
 
 }  // namespace
@@ -92,15 +92,14 @@ TEST(PluginLoader, NotFoundListsEveryDirectoryAndSuggestsNamesOfThatKind) {
   const fs::path missing = kDir / "no_such_subdirectory";
   PluginLoader loader({missing, kDir});
   EXPECT_EQ(load_error([&] { loader.find(PluginKind::sensor, "god"); }),
-            "sensor plugin 'god' not found: no mint_sensor_god.so in " + missing.string() +
-                " (no such directory), " + kDir.string() +
-                "; did you mean 'good' or 'throwing'?");
+            "sensor plugin 'god' not found: no mint_sensor_god.so in " + missing.string() + " (no such directory), " +
+                kDir.string() + "; did you mean 'good' or 'throwing'?");
   EXPECT_EQ(load_error([&] { loader.find(PluginKind::robot, "sim_kuka"); }),
             "robot plugin 'sim_kuka' not found: no mint_robot_sim_kuka.so in " + missing.string() +
                 " (no such directory), " + kDir.string() + "; no robot plugins were found there");
   EXPECT_EQ(load_error([&] { loader.find(PluginKind::filter, "pas"); }),
-            "filter plugin 'pas' not found: no mint_filter_pas.so in " + missing.string() +
-                " (no such directory), " + kDir.string() + "; did you mean 'pass'?");
+            "filter plugin 'pas' not found: no mint_filter_pas.so in " + missing.string() + " (no such directory), " +
+                kDir.string() + "; did you mean 'pass'?");
 }
 
 TEST(PluginLoader, EmptySearchPathIsSaid) {
@@ -121,8 +120,8 @@ TEST(PluginLoader, RefusesAnInfoRecordOfAnotherSize) {
   PluginLoader loader({kDir});
   const std::size_t expected = sizeof(mint::sdk::PluginInfo);
   EXPECT_EQ(load_error([&] { loader.find(PluginKind::sensor, "wrong_size"); }),
-            file("mint_sensor_wrong_size") + ": its plugin info record has " +
-                std::to_string(expected - 8) + " bytes, this mint expects " + std::to_string(expected) +
+            file("mint_sensor_wrong_size") + ": its plugin info record has " + std::to_string(expected - 8) +
+                " bytes, this mint expects " + std::to_string(expected) +
                 " (built against a different SDK; rebuild the plugin)");
 }
 
@@ -176,8 +175,7 @@ TEST(PluginLoader, OpenFileOfAMissingFileOrADirectory) {
 
 TEST(PluginLoader, RejectsNamesThatAreNotNames) {
   PluginLoader loader({kDir});
-  EXPECT_EQ(load_error([&] { loader.find(PluginKind::sensor, "../good"); }),
-            "invalid sensor plugin name '../good'");
+  EXPECT_EQ(load_error([&] { loader.find(PluginKind::sensor, "../good"); }), "invalid sensor plugin name '../good'");
   EXPECT_EQ(load_error([&] { loader.find(PluginKind::sensor, ""); }), "invalid sensor plugin name ''");
 }
 
@@ -235,8 +233,8 @@ TEST(PluginLoader, ACreatedObjectKeepsItsLibraryLoadedAfterTheLoaderIsGone) {
   std::optional<mint::sdk::Owned<mint::sdk::DistanceSensor>> sensor;
   {
     PluginLoader loader({kDir});
-    sensor = mint::sdk::owned_cast<mint::sdk::DistanceSensor>(
-        loader.create(loader.find(PluginKind::sensor, "good"), c.ctx));
+    sensor =
+        mint::sdk::owned_cast<mint::sdk::DistanceSensor>(loader.create(loader.find(PluginKind::sensor, "good"), c.ctx));
   }
   ASSERT_TRUE(*sensor);
   EXPECT_TRUE(is_loaded(path));
@@ -264,10 +262,9 @@ TEST(PluginLoader, ListShowsEveryFileWithItsProblemAndShadowedDuplicates) {
   std::vector<std::string> files;
   for (const auto& r : records) files.push_back(r.file.filename().string());
   const std::vector<std::string> expected_files = {
-      "mint_filter_pass.so",     "mint_sensor_good.so",      "mint_sensor_misnamed.so",
-      "mint_sensor_no_symbol.so", "mint_sensor_not_elf.so",  "mint_sensor_other_build.so",
-      "mint_sensor_throwing.so", "mint_sensor_unresolved.so", "mint_sensor_wrong_abi.so",
-      "mint_sensor_wrong_kind.so", "mint_sensor_wrong_size.so",
+      "mint_filter_pass.so", "mint_sensor_good.so", "mint_sensor_misnamed.so", "mint_sensor_no_symbol.so",
+      "mint_sensor_not_elf.so", "mint_sensor_other_build.so", "mint_sensor_throwing.so", "mint_sensor_unresolved.so",
+      "mint_sensor_wrong_abi.so", "mint_sensor_wrong_kind.so", "mint_sensor_wrong_size.so",
       // then the second directory
       "mint_filter_other.so", "mint_sensor_good.so"};
   EXPECT_EQ(files, expected_files);
@@ -326,11 +323,12 @@ TEST(PluginLoader, DefaultSearchPathIsExeDirThenEnvironmentThenExtra) {
   const std::string saved = old ? old : "";
   ::setenv("MINT_PLUGIN_PATH", "/opt/a::/opt/b/", 1);
   const auto path = PluginLoader::default_search_path({"/x/y", "/opt/a"});
-  if (old) ::setenv("MINT_PLUGIN_PATH", saved.c_str(), 1); else ::unsetenv("MINT_PLUGIN_PATH");
+  if (old) ::setenv("MINT_PLUGIN_PATH", saved.c_str(), 1);
+  else ::unsetenv("MINT_PLUGIN_PATH");
 
   const fs::path exe_dir = fs::read_symlink("/proc/self/exe").parent_path();
-  const std::vector<fs::path> expected = {(exe_dir / MINT_PLUGIN_RELATIVE_DIR).lexically_normal(),
-                                          "/opt/a", "/opt/b/", "/x/y"};
+  const std::vector<fs::path> expected = {(exe_dir / MINT_PLUGIN_RELATIVE_DIR).lexically_normal(), "/opt/a", "/opt/b/",
+                                          "/x/y"};
   EXPECT_EQ(path, expected);
   // In the build tree the exe-relative directory is where the real plugins are built.
   EXPECT_EQ(fs::weakly_canonical(path[0]), fs::weakly_canonical(MINT_BUILD_PLUGIN_DIR));

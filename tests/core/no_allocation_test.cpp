@@ -36,10 +36,10 @@ TEST(AllocCounter, CountsEveryKindOfAllocationOfThisThreadOnly) {
   void* b = ::operator new[](100, std::nothrow);
   sink = b;
   ::operator delete[](b, std::nothrow);
-  void* c = ::operator new(64, std::align_val_t{256});
+  void* c = ::operator new (64, std::align_val_t{256});
   sink = c;
   EXPECT_EQ(reinterpret_cast<std::uintptr_t>(c) % 256, 0u);
-  ::operator delete(c, std::align_val_t{256});
+  ::operator delete (c, std::align_val_t{256});
   auto v = std::make_unique<std::vector<double>>(1000);
   sink = v->data();
   v.reset();
@@ -92,8 +92,7 @@ TEST(NoAllocation, LatencyStatsAddEvenBeyondCapacity) {
 }
 
 TEST(NoAllocation, RecorderPushIncludingDrops) {
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("mint_noalloc_" + std::to_string(::getpid()) + ".csv");
+  const auto path = std::filesystem::temp_directory_path() / ("mint_noalloc_" + std::to_string(::getpid()) + ".csv");
   {
     mint::core::Recorder recorder(path, {"time_s", "a", "b", "c"}, 128);
     double row[4] = {0, 1, 2, 3};

@@ -187,8 +187,7 @@ TEST(Recorder, AKilledRunLeavesAReadableFile) {
       const double row[3] = {k * 0.012, double(k), 1.0 / (k + 1)};
       r.push(row);
     }
-    for (int i = 0; i < 1000 && r.rows_written() < 200; ++i)
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    for (int i = 0; i < 1000 && r.rows_written() < 200; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
     for (int k = 200; k < 300; ++k) {
       const double row[3] = {k * 0.012, double(k), 1.0 / (k + 1)};
       r.push(row);

@@ -21,9 +21,9 @@
 #include <chrono>
 #include <ctime>
 
-#include <sys/resource.h>
 #include <filesystem>
 #include <string>
+#include <sys/resource.h>
 #include <utility>
 #include <vector>
 
@@ -153,17 +153,26 @@ void run_config(benchmark::State& state, const std::string& config, std::vector<
 void BM_CoreOverheadNoop(benchmark::State& state) {
   run_config(state, kConfigs + "bench/noop_sim.yaml", {}, static_cast<std::uint64_t>(state.range(0)), "noop");
 }
-BENCHMARK(BM_CoreOverheadNoop)->Arg(100000)->Iterations(1)->UseManualTime()->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CoreOverheadNoop)
+    ->Arg(100000)
+    ->Iterations(1)
+    ->UseManualTime()
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
 
 void BM_PrototypeExperimentRun(benchmark::State& state) {
   run_config(state, kConfigs + "prototype_sim.yaml", {}, 0, "perp");
 }
-BENCHMARK(BM_PrototypeExperimentRun)->Iterations(1)->UseManualTime()->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PrototypeExperimentRun)
+    ->Iterations(1)
+    ->UseManualTime()
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
 
 // One module update per iteration, the robot's receive/send untimed around it.
 void BM_PerpendicularityUpdate(benchmark::State& state) {
-  const core::RunConfig cfg = core::load_config(kConfigs + "prototype_sim.yaml",
-                                                {{"world.params.stop_at_pattern_end", "false"}});
+  const core::RunConfig cfg =
+      core::load_config(kConfigs + "prototype_sim.yaml", {{"world.params.stop_at_pattern_end", "false"}});
   sdk::CycleInfo ci;
   ci.period_ns = cfg.cycle.period_ns;
   ci.clock = cfg.cycle.clock;

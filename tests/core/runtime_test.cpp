@@ -68,8 +68,8 @@ double max_abs(const Table& t, const std::string& column, double from_s, double 
 }  // namespace
 
 TEST(Runtime, PrototypeReturnsInsideTheToleranceWithinOneSecondOfAOneDegreeStep) {
-  const auto r = run(kConfigs + "prototype_sim.yaml", {{"world.params.pattern", kData + "step_c1.yaml"}},
-                     "prototype_step");
+  const auto r =
+      run(kConfigs + "prototype_sim.yaml", {{"world.params.pattern", kData + "step_c1.yaml"}}, "prototype_step");
   EXPECT_EQ(r.stop_reason, "world ended (world)");
   EXPECT_EQ(r.rows_dropped, 0u);
   EXPECT_EQ(r.module_errors, 0u);
@@ -99,17 +99,19 @@ TEST(Runtime, DfpStaticErrorStaysBelowFiveHundredthsOfADegree) {
 
 TEST(Runtime, TheDrillingPointStaysPutWhileTheModuleTurns) {
   // With the plane fixed and the module started tilted, the module turns about the spot A.
-  const auto r = run(kConfigs + "dfp_sim.yaml",
-                     {{"world.params", "{ plane: { xyz_mm: [1200, 0, 630], abc_deg: [0, 2, 1] }, "
-                                             "actuation_noise_deg: 0, stop_at_pattern_end: false, report_frames: { perp: { xyz_mm: [0, 0, 550] } } }"},
-                      {"modules[0].params.sensors[0].params.noise_std_mm", "0"},
-                      {"modules[0].params.sensors[1].params.noise_std_mm", "0"},
-                      {"modules[0].params.sensors[2].params.noise_std_mm", "0"}},
-                     "pivot", [] {
-                       core::RunOptions o;
-                       o.stop_after.duration_s = 2.0;
-                       return o;
-                     }());
+  const auto r =
+      run(kConfigs + "dfp_sim.yaml",
+          {{"world.params",
+            "{ plane: { xyz_mm: [1200, 0, 630], abc_deg: [0, 2, 1] }, "
+            "actuation_noise_deg: 0, stop_at_pattern_end: false, report_frames: { perp: { xyz_mm: [0, 0, 550] } } }"},
+           {"modules[0].params.sensors[0].params.noise_std_mm", "0"},
+           {"modules[0].params.sensors[1].params.noise_std_mm", "0"},
+           {"modules[0].params.sensors[2].params.noise_std_mm", "0"}},
+          "pivot", [] {
+            core::RunOptions o;
+            o.stop_after.duration_s = 2.0;
+            return o;
+          }());
   const Table t = read_csv(r.csv);
   EXPECT_GT(max_abs(t, "world.perp.true_ry_deg", 0, 0.05), 1.9);
   EXPECT_LT(max_abs(t, "world.perp.true_ry_deg", 1.5, 2.0), 0.05);

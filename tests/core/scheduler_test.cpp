@@ -32,9 +32,9 @@ TEST(MonotonicClock, StartsNearZeroAndNeverGoesBack) {
   EXPECT_GE(a, 0);
   const auto b = clock.now_ns();
   EXPECT_GE(b, a);
-  clock.sleep_until(b + 1'000'000);  // 1 ms
+  clock.sleep_until(b + 1'000'000);          // 1 ms
   EXPECT_GE(clock.now_ns(), b + 1'000'000);  // absolute deadline reached (no upper bound asserted)
-  clock.sleep_until(0);  // long past: returns at once
+  clock.sleep_until(0);                      // long past: returns at once
 }
 
 TEST(PeriodicScheduler, ReleasesTicksOnTheGrid) {
@@ -66,7 +66,7 @@ TEST(PeriodicScheduler, AnOverrunOfTwoAndAHalfPeriodsSkipsTwoAndStaysAligned) {
   clock.advance(kPeriod * 5 / 2);  // tick 1's cycle runs 2.5 periods: until 3.5 periods
 
   const TickTiming late = s.wait_next();
-  EXPECT_EQ(late.missed_cycles, 2u);         // deadlines 2P and 3P passed unused
+  EXPECT_EQ(late.missed_cycles, 2u);  // deadlines 2P and 3P passed unused
   EXPECT_EQ(late.tick, 4u);
   EXPECT_EQ(late.deadline_ns, 4 * kPeriod);  // aligned to the original grid
   EXPECT_EQ(late.woke_ns, 4 * kPeriod);
@@ -103,10 +103,10 @@ TEST(PeriodicScheduler, CountsSeveralOverruns) {
   FakeClock clock;
   PeriodicScheduler s(clock, 4'000'000);
   s.start();
-  s.wait_next();               // tick 0 at 0
-  clock.advance(9'000'000);    // to 9 ms: deadlines 4 and 8 passed -> tick 3 at 12
+  s.wait_next();             // tick 0 at 0
+  clock.advance(9'000'000);  // to 9 ms: deadlines 4 and 8 passed -> tick 3 at 12
   EXPECT_EQ(s.wait_next().deadline_ns, 12'000'000);
-  clock.advance(4'500'000);    // to 16.5 ms: deadline 16 passed -> tick 5 at 20
+  clock.advance(4'500'000);  // to 16.5 ms: deadline 16 passed -> tick 5 at 20
   const TickTiming t = s.wait_next();
   EXPECT_EQ(t.tick, 5u);
   EXPECT_EQ(t.missed_cycles, 1u);

@@ -44,8 +44,8 @@ int main(int argc, char** argv) {
   for (const auto& s : samples) lo = std::min(lo, s.second), hi = std::max(hi, s.second);
   auto at = [&](double f) { return samples[static_cast<std::size_t>(f * static_cast<double>(samples.size() - 1))]; };
   std::printf("stop: %s\ncycles: %llu  wall: %.1f s  rows written: %llu  dropped: %llu\n", r.stop_reason.c_str(),
-              static_cast<unsigned long long>(r.cycles), r.wall_time_s,
-              static_cast<unsigned long long>(r.rows_written), static_cast<unsigned long long>(r.rows_dropped));
+              static_cast<unsigned long long>(r.cycles), r.wall_time_s, static_cast<unsigned long long>(r.rows_written),
+              static_cast<unsigned long long>(r.rows_dropped));
   std::printf("fault ticks: %llu  module errors: %llu  limited steps: %llu\n",
               static_cast<unsigned long long>(r.fault_ticks), static_cast<unsigned long long>(r.module_errors),
               static_cast<unsigned long long>(r.limited_steps));

@@ -14,8 +14,9 @@ using mint::core::Watchdog;
 TEST(Watchdog, TripsOnceWhenAnArmedStageDoesNotReturn) {
   std::atomic<int> trips{0}, no_returns{0};
   std::string stage;
-  Watchdog w(1'000'000, 50'000'000, [&](const char* s, std::int64_t) { stage = s, ++trips; },
-             [&](const char*) { ++no_returns; });
+  Watchdog w(
+      1'000'000, 50'000'000, [&](const char* s, std::int64_t) { stage = s, ++trips; },
+      [&](const char*) { ++no_returns; });
   w.start();
   w.arm("perp.update", 5'000'000);
   // bounded wait for the trip (it should come after ~5 ms)
@@ -32,7 +33,8 @@ TEST(Watchdog, TripsOnceWhenAnArmedStageDoesNotReturn) {
 
 TEST(Watchdog, AStageThatReturnsWithinGraceIsNotAbandoned) {
   std::atomic<int> trips{0}, no_returns{0};
-  Watchdog w(1'000'000, 2'000'000'000, [&](const char*, std::int64_t) { ++trips; }, [&](const char*) { ++no_returns; });
+  Watchdog w(
+      1'000'000, 2'000'000'000, [&](const char*, std::int64_t) { ++trips; }, [&](const char*) { ++no_returns; });
   w.start();
   w.arm("robot.send", 2'000'000);
   for (int i = 0; i < 2000 && trips == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -44,7 +46,8 @@ TEST(Watchdog, AStageThatReturnsWithinGraceIsNotAbandoned) {
 
 TEST(Watchdog, DisarmedOrReArmedInTimeNeverTrips) {
   std::atomic<int> trips{0};
-  Watchdog w(1'000'000, 1'000'000, [&](const char*, std::int64_t) { ++trips; }, [](const char*) {});
+  Watchdog w(
+      1'000'000, 1'000'000, [&](const char*, std::int64_t) { ++trips; }, [](const char*) {});
   w.start();
   for (int i = 0; i < 50; ++i) {
     w.arm("tick", 1'000'000'000);  // a generous allowance, renewed

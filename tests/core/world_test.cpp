@@ -39,9 +39,12 @@ fs::path fresh_dir(const std::string& name) {
 // 700 mm along BASE z facing away (normal +z); the truth in a frame 550 mm along the flange's z.
 std::string config(const std::string& world_extra = "", const std::string& seed = "1") {
   return "mint: 1\n"
-         "cycle: { period_ms: 12, clock: offline, seed: " + seed + " }\n"
+         "cycle: { period_ms: 12, clock: offline, seed: " +
+         seed +
+         " }\n"
          "limits: { max_step_rotation_deg: 0.1, max_step_translation_mm: 1, max_total_rotation_deg: 10,\n"
-         "          max_total_translation_mm: 20, max_step_change_rotation_deg: 0.2, max_step_change_translation_mm: 2 }\n"
+         "          max_total_translation_mm: 20, max_step_change_rotation_deg: 0.2, max_step_change_translation_mm: 2 "
+         "}\n"
          "robot:\n"
          "  plugin: sim_kuka\n"
          "  params: { max_step_rotation_deg: 0.5, max_step_translation_mm: 8,\n"
@@ -53,7 +56,8 @@ std::string config(const std::string& world_extra = "", const std::string& seed 
          "  params:\n"
          "    plane: { xyz_mm: [0, 0, 700], abc_deg: [0, 0, 0] }\n"
          "    actuation_noise_deg: 0\n"
-         "    report_frames: { perp: { xyz_mm: [0, 0, 550] } }\n" + world_extra;
+         "    report_frames: { perp: { xyz_mm: [0, 0, 550] } }\n" +
+         world_extra;
 }
 
 core::RunResult run(core::Runtime& rt, const fs::path& dir, std::uint64_t cycles) {
@@ -132,10 +136,10 @@ TEST(RuntimeWorld, TheWorldEndsTheRunAtThePatternsEnd) {
   EXPECT_NEAR(summary["plugins"]["world"]["pattern_duration_s"].get<double>(), 0.06, 1e-12);
 
   // Without stop_at_pattern_end the run goes on, the last segment held.
-  core::Runtime on(core::parse_config(config("    pattern: " + (dir / "short.yaml").string() +
-                                             "\n    stop_at_pattern_end: false\n"),
-                                      "world.yaml"),
-                   loader());
+  core::Runtime on(
+      core::parse_config(config("    pattern: " + (dir / "short.yaml").string() + "\n    stop_at_pattern_end: false\n"),
+                         "world.yaml"),
+      loader());
   const core::RunResult r2 = run(on, dir / "run2", 20);
   EXPECT_EQ(r2.stop_reason, "completed");
   EXPECT_EQ(r2.cycles, 20u);
@@ -148,8 +152,8 @@ TEST(RuntimeWorld, DrawsTheActuationNoiseFromTheRobotsSeedStream) {
   const std::string pattern = std::string(MINT_SOURCE_DIR) + "/configs/patterns/paper_fig8.yaml";
   // The base config has actuation_noise_deg: 0; here the shipped 0.05.
   const std::string noisy = config("    pattern: " + pattern + "\n", "2017");
-  const std::string with_noise = noisy.substr(0, noisy.find("    actuation_noise_deg: 0")) + "    actuation_noise_deg: 0.05\n" +
-                                 noisy.substr(noisy.find("    report_frames"));
+  const std::string with_noise = noisy.substr(0, noisy.find("    actuation_noise_deg: 0")) +
+                                 "    actuation_noise_deg: 0.05\n" + noisy.substr(noisy.find("    report_frames"));
   core::Runtime noisy_rt(core::parse_config(with_noise, "world.yaml"), loader());
   const auto* sim = dynamic_cast<const sdk::SimWorld*>(noisy_rt.world());
   ASSERT_NE(sim, nullptr);

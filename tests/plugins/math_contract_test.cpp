@@ -1,9 +1,9 @@
 // Every in-tree estimator, filter and compensator through the SDK's contract kits.
+#include <mint/alloc_counter.hpp>
 #include <mint/sdk/geometry.hpp>
 #include <mint/testkit/compensator_contract.hpp>
 #include <mint/testkit/estimator_contract.hpp>
 #include <mint/testkit/filter_contract.hpp>
-#include <mint/alloc_counter.hpp>
 #include <support/plugin_fixture.hpp>
 
 #include <gtest/gtest.h>
@@ -78,8 +78,7 @@ TEST(CompensatorContract, UnitySaturation) {
   mint::testing::PluginHost host;
   auto c = host.make<sdk::Compensator>("unity_saturation", "{max_step_deg: 0.1}");
   testkit::expect_compensator_contract(*c, sdk::deg2rad(0.1), 0.05, count_allocations);
-  auto d = host.make<sdk::Compensator>("unity_saturation",
-                                       "{max_step_deg: 0.1, deadband_deg: [0.5, 1.5]}");
+  auto d = host.make<sdk::Compensator>("unity_saturation", "{max_step_deg: 0.1, deadband_deg: [0.5, 1.5]}");
   testkit::expect_compensator_contract(*d, sdk::deg2rad(0.1), sdk::deg2rad(2.0), count_allocations);
 }
 

@@ -61,7 +61,8 @@ TEST(CsvColumns, APartialLastLineIsDroppedNotAnError) {
 }
 
 TEST(CsvTable, CellsAreTrimmedCommentsSkippedAndPlacesKept) {
-  const auto t = parse_csv("# gauge blocks\nsensor, \"reference_mm\",reading_mm\n\nS1,60,60.1\n  S2 ,70,\nS1,80,NaN\n", "g.csv");
+  const auto t =
+      parse_csv("# gauge blocks\nsensor, \"reference_mm\",reading_mm\n\nS1,60,60.1\n  S2 ,70,\nS1,80,NaN\n", "g.csv");
   ASSERT_EQ(t.header, (std::vector<std::string>{"sensor", "reference_mm", "reading_mm"}));
   ASSERT_EQ(t.row_count(), 3u);
   EXPECT_EQ(t.line_numbers, (std::vector<int>{4, 5, 6}));
@@ -85,7 +86,8 @@ TEST(CsvTable, ErrorsNameFileLineColumnAndColumnName) {
             "g.csv:2:7: column 'reading_mm': expected a finite number, got '6o.1'");
   EXPECT_EQ(error_of([&] { t.column("distance"); }),
             "g.csv:1: no column 'distance' (columns: sensor, reference_mm, reading_mm)");
-  EXPECT_EQ(error_of([] { parse_csv("a,b\n1,2,3\n", "x.csv"); }), "x.csv:2:1: expected 2 fields (as the header), got 3");
+  EXPECT_EQ(error_of([] { parse_csv("a,b\n1,2,3\n", "x.csv"); }),
+            "x.csv:2:1: expected 2 fields (as the header), got 3");
   EXPECT_EQ(error_of([] { parse_csv("# only a comment\n", "x.csv"); }), "x.csv: empty file (no header row)");
   try {
     t.fail(0, 1, "must increase");

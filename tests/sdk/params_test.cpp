@@ -114,7 +114,8 @@ constexpr ParamSpec kWithDefaults[] = {
 }  // namespace
 
 TEST(Defaults, AnOmittedKeyReadsAsItsSchemaDefault) {
-  const Params p = mint::sdk::validate(Params::parse("gain: 0.25\n", "d.yaml"), kWithDefaults, std::size(kWithDefaults));
+  const Params p =
+      mint::sdk::validate(Params::parse("gain: 0.25\n", "d.yaml"), kWithDefaults, std::size(kWithDefaults));
   EXPECT_EQ(p.integer("delay_cycles"), 2);
   EXPECT_DOUBLE_EQ(p.number("gain"), 0.25);  // the configured value wins
   EXPECT_EQ(p.string("mode"), "host");
@@ -147,17 +148,18 @@ TEST(Defaults, AnInvalidDefaultIsRefusedWithItsPlace) {
             "a required key has a default ('1'): drop one of them");
   EXPECT_EQ(mint::sdk::default_problem(kWithDefaults[0]), "");
   // validate() refuses the plugin whatever the configuration says, located at its block.
-  EXPECT_EQ(error_of([] {
-              mint::sdk::validate(Params::parse("x: 1\n", "d.yaml").child_or_empty("params"), bad_range, 1);
-            }),
-            "d.yaml:1:1: params.delay_cycles: the plugin's schema is wrong (not this configuration): "
-            "default '200': value 200 out of range [0, 100]");
+  EXPECT_EQ(
+      error_of([] { mint::sdk::validate(Params::parse("x: 1\n", "d.yaml").child_or_empty("params"), bad_range, 1); }),
+      "d.yaml:1:1: params.delay_cycles: the plugin's schema is wrong (not this configuration): "
+      "default '200': value 200 out of range [0, 100]");
 }
 
 TEST(Params, ChoiceGivesTheIndexOrALocatedError) {
   const Params p = Params::parse("prediction: internal\nmodel: fast\n", "c.yaml");
   EXPECT_EQ(p.choice("prediction", {"host", "internal"}), 1u);
-  EXPECT_EQ(error_of([&] { p.choice("model", {"constant_velocity", "constant_position", "none"}); }),
+  EXPECT_EQ(error_of([&] {
+              p.choice("model", {"constant_velocity", "constant_position", "none"});
+            }),
             "c.yaml:2:8: model: expected constant_velocity, constant_position or none, got 'fast'");
   EXPECT_EQ(Params::parse("{}").with_schema(kWithDefaults).choice("mode", {"host", "internal"}), 0u);
 }

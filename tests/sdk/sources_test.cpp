@@ -22,8 +22,8 @@ namespace {
 struct ContextHolder {
   mint::testing::PluginHost host;
   sdk::Params params;
-  sdk::CreateContext ctx{"perp.S1", params, *host.logger, host.events, host.services,
-                         host.channels, host, host.cycle, 1};
+  sdk::CreateContext ctx{"perp.S1",  params, *host.logger, host.events, host.services, host.channels, host,
+                         host.cycle, 1};
 };
 
 std::unique_ptr<sdk::DistanceSource> source_from(ContextHolder& h, const std::string& yaml) {
@@ -43,9 +43,8 @@ std::string error_of(const std::string& yaml) {
 class ReplayFile : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("mint_sim_replay_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = std::filesystem::temp_directory_path() / ("mint_sim_replay_" + std::to_string(::getpid()) + "_" +
+                                                     ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::filesystem::create_directories(dir_);
     file_ = (dir_ / "run.csv").string();
     std::ofstream out(file_);
@@ -73,7 +72,8 @@ TEST(Sources, FixedIsAConstantModelInput) {
 
 TEST(Sources, KindsAndShapesAreChecked) {
   EXPECT_NE(error_of("fixd").find("a source given as a word must be 'sim'"), std::string::npos);
-  EXPECT_NE(error_of("{ kind: laser }").find("unknown source kind 'laser' (expected sim, fixed, replay, modbus_tcp or serial)"),
+  EXPECT_NE(error_of("{ kind: laser }")
+                .find("unknown source kind 'laser' (expected sim, fixed, replay, modbus_tcp or serial)"),
             std::string::npos);
   EXPECT_NE(error_of("{ kind: fixed }").find("distance_mm: missing required key"), std::string::npos);
   EXPECT_NE(error_of("{ kind: fixed, distance_mm: 1, file: x }").find("file: unknown key"), std::string::npos);
@@ -112,14 +112,14 @@ TEST_F(ReplayFile, ByTick) {
 }
 
 TEST_F(ReplayFile, ErrorsNameTheFileTheColumnAndTheRow) {
-  EXPECT_NE(error_of("{ kind: replay, file: " + file_ + ", column: perp.S9.raw_mm }")
-                .find("has no column 'perp.S9.raw_mm'"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of("{ kind: replay, file: " + file_ + ", column: perp.S9.raw_mm }").find("has no column 'perp.S9.raw_mm'"),
+      std::string::npos);
   EXPECT_NE(error_of("{ kind: replay, file: /nonexistent/run.csv, column: a }").find("cannot open replay file"),
             std::string::npos);
-  EXPECT_NE(error_of("{ kind: replay, file: " + file_ + ", column: perp.S1.raw_mm, index: row }")
-                .find("expected 'time'"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of("{ kind: replay, file: " + file_ + ", column: perp.S1.raw_mm, index: row }").find("expected 'time'"),
+      std::string::npos);
   std::ofstream(file_, std::ios::app) << "0.048,4,10,abc,93\n";
   const std::string bad = error_of("{ kind: replay, file: " + file_ + ", column: perp.S1.raw_mm }");
   EXPECT_NE(bad.find(file_ + ":6:12: "), std::string::npos) << bad;

@@ -37,9 +37,9 @@ TEST(StepScale, IsOneWithinAndTheSmallerRatioBeyond) {
   const sdk::StepLimit l{0.1, 2.0};
   EXPECT_EQ(sdk::step_scale(0.05, 1.0, l), 1.0);
   EXPECT_EQ(sdk::step_scale(0.1, 2.0, l), 1.0) << "on the limit is within";
-  EXPECT_DOUBLE_EQ(sdk::step_scale(0.4, 1.0, l), 0.25);          // rotation binds: 0.1 / 0.4
-  EXPECT_DOUBLE_EQ(sdk::step_scale(0.05, 8.0, l), 0.25);         // translation binds: 2 / 8
-  EXPECT_DOUBLE_EQ(sdk::step_scale(0.2, 10.0, l), 0.2);          // both over: min(0.5, 0.2)
+  EXPECT_DOUBLE_EQ(sdk::step_scale(0.4, 1.0, l), 0.25);   // rotation binds: 0.1 / 0.4
+  EXPECT_DOUBLE_EQ(sdk::step_scale(0.05, 8.0, l), 0.25);  // translation binds: 2 / 8
+  EXPECT_DOUBLE_EQ(sdk::step_scale(0.2, 10.0, l), 0.2);   // both over: min(0.5, 0.2)
 }
 
 TEST(LimitStep, RotationBoundScalesAngleAndTranslationByTheSameFactor) {

@@ -49,8 +49,8 @@ struct PluginHost : sdk::PluginFactory {
     if (info->kind != kind)
       throw std::runtime_error(file.string() + ": is a " + sdk::to_string(info->kind) + " plugin");
     kept_params.push_back(std::make_unique<sdk::Params>(sdk::validate(params, info->params, info->param_count)));
-    sdk::CreateContext ctx{instance,  *kept_params.back(), *logger, events, services,
-                           channels,  *this,               cycle,   cycle.seed};
+    sdk::CreateContext ctx{instance, *kept_params.back(), *logger, events, services, channels, *this,
+                           cycle,    cycle.seed};
     char error[1024] = {0};
     sdk::Plugin* p = info->create(ctx, error, sizeof error);
     if (!p) throw std::runtime_error(std::string(error));
@@ -61,13 +61,13 @@ struct PluginHost : sdk::PluginFactory {
   template <class T>
   sdk::Owned<T> make(const std::string& name, const std::string& yaml_params = "{}",
                      std::string_view instance = "under_test") {
-    return sdk::owned_cast<T>(create_from_file(built_plugin(T::kKind, name), T::kKind, instance,
-                                               sdk::Params::parse(yaml_params, "<test>")));
+    return sdk::owned_cast<T>(
+        create_from_file(built_plugin(T::kKind, name), T::kKind, instance, sdk::Params::parse(yaml_params, "<test>")));
   }
 
   // sdk::PluginFactory: sub-plugins from the same build tree.
-  sdk::Owned<sdk::Plugin> create(sdk::PluginKind kind, std::string_view plugin_name,
-                                 std::string_view instance_name, const sdk::Params& params) override {
+  sdk::Owned<sdk::Plugin> create(sdk::PluginKind kind, std::string_view plugin_name, std::string_view instance_name,
+                                 const sdk::Params& params) override {
     return create_from_file(built_plugin(kind, std::string(plugin_name)), kind, instance_name, params);
   }
 };

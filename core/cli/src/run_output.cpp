@@ -23,8 +23,7 @@ void print_run_result(const core::RunResult& r) {
   if (std::isfinite(r.jitter_p50_us))
     fmt::print("jitter: p50 {:.1f} us  p99 {:.1f} us  max {:.1f} us\n", r.jitter_p50_us, r.jitter_p99_us,
                r.jitter_max_us);
-  else
-    fmt::print("jitter: n/a (offline clock: simulated time)\n");
+  else fmt::print("jitter: n/a (offline clock: simulated time)\n");
   for (const auto& s : r.stages)
     fmt::print("  {:<28} p50 {:>8.2f} us  p99 {:>8.2f} us  max {:>9.2f} us\n", s.name, s.p50_us, s.p99_us, s.max_us);
   fmt::print("rows: {} written, {} dropped\n", r.rows_written, r.rows_dropped);

@@ -29,8 +29,7 @@ int reporting_errors(const std::function<int()>& body) {
   }
 }
 
-int with_runtime(const ConfigOptions& o, const SessionTweaks& tweaks,
-                 const std::function<int(core::Runtime&)>& body) {
+int with_runtime(const ConfigOptions& o, const SessionTweaks& tweaks, const std::function<int(core::Runtime&)>& body) {
   std::vector<core::Override> overrides;
   return reporting_errors([&]() -> int {
     for (const auto& s : o.sets) overrides.push_back(core::parse_override(s));

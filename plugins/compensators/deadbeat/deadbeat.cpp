@@ -28,8 +28,7 @@ class Deadbeat final : public sdk::Compensator {
        "applies too when smaller",
        0.0, 180.0},
       {"gain", sdk::ParamType::number, false, "1 (per cycle)", "1",
-       "fraction of the remaining predicted error commanded each cycle, in (0, 1]; 1 = deadbeat",
-       0.0, 1.0},
+       "fraction of the remaining predicted error commanded each cycle, in (0, 1]; 1 = deadbeat", 0.0, 1.0},
       {"max_accel_deg_per_s2", sdk::ParamType::number, false, "deg/s^2", "0",
        "largest change of the rotation rate; the increment ramps up and brakes so as to stop on "
        "the target; 0 = no limit",
@@ -54,8 +53,8 @@ class Deadbeat final : public sdk::Compensator {
  protected:
   sdk::Result on_compensate(const sdk::CompensatorInput& in, sdk::Vec3& increment) override {
     increment.setZero();
-    if (!pm::all_finite(in.error_rad) || !pm::all_finite(in.measured_error_rad) ||
-        !(in.period_s > 0.0) || !std::isfinite(in.period_s)) {
+    if (!pm::all_finite(in.error_rad) || !pm::all_finite(in.measured_error_rad) || !(in.period_s > 0.0) ||
+        !std::isfinite(in.period_s)) {
       remember(increment);
       return sdk::Result::invalid_input;
     }
@@ -67,14 +66,12 @@ class Deadbeat final : public sdk::Compensator {
       remember(increment);
       return sdk::Result::ok;
     }
-    sdk::Vec3 e = internal_prediction_ ? sdk::Vec3(in.measured_error_rad - in_flight(in.delay_cycles))
-                                       : in.error_rad;
+    sdk::Vec3 e = internal_prediction_ ? sdk::Vec3(in.measured_error_rad - in_flight(in.delay_cycles)) : in.error_rad;
     pm::apply_deadband_xy(in.measured_error_rad, deadband_rad_[0], deadband_rad_[1], e);
     const double remaining = e.norm();
     if (remaining > 0.0) {
       const sdk::Vec3 direction = e / remaining;
-      double step = std::min(gain_ * remaining,
-                             pm::effective_step_limit(max_step_rad_, in.max_step_rad));
+      double step = std::min(gain_ * remaining, pm::effective_step_limit(max_step_rad_, in.max_step_rad));
       if (max_accel_rad_per_s2_ > 0.0) {
         const double a = max_accel_rad_per_s2_ * in.period_s * in.period_s;  // rad per cycle^2
         const double rate_now = std::max(0.0, last_.dot(direction));

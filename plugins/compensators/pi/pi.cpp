@@ -18,11 +18,9 @@ class Pi final : public sdk::Compensator {
        "applies too when smaller",
        0.0, 180.0},
       {"kp", sdk::ParamType::number, true, "1 (per cycle)", nullptr,
-       "fraction of the predicted error commanded each cycle; stable in (0, 2), 1 = deadbeat", 0.0,
-       2.0},
+       "fraction of the predicted error commanded each cycle; stable in (0, 2), 1 = deadbeat", 0.0, 2.0},
       {"ki", sdk::ParamType::number, true, "1/s", nullptr,
-       "integral gain: increment += ki * integral of the predicted error over time (rad*s)", 0.0,
-       1e6},
+       "integral gain: increment += ki * integral of the predicted error over time (rad*s)", 0.0, 1e6},
       {"deadband_deg", sdk::ParamType::number_list, false, "deg", "[0, 0]",
        "[x, y] tolerance zone on the measured error per axis"},
   };
@@ -32,16 +30,15 @@ class Pi final : public sdk::Compensator {
         kp_(ctx.params.number("kp")),
         ki_(ctx.params.number("ki")),
         deadband_rad_(pm::read_deadband_rad(ctx.params)) {
-    if (!(kp_ < 2.0))
-      ctx.params.fail("kp", "must be below 2 (the loop on the predicted error is unstable beyond)");
+    if (!(kp_ < 2.0)) ctx.params.fail("kp", "must be below 2 (the loop on the predicted error is unstable beyond)");
   }
 
  protected:
   sdk::Result on_compensate(const sdk::CompensatorInput& in, sdk::Vec3& increment) override {
     increment.setZero();
     if (!in.measurement_valid) return sdk::Result::ok;  // hold the integral
-    if (!pm::all_finite(in.error_rad) || !pm::all_finite(in.measured_error_rad) ||
-        !(in.period_s > 0.0) || !std::isfinite(in.period_s))
+    if (!pm::all_finite(in.error_rad) || !pm::all_finite(in.measured_error_rad) || !(in.period_s > 0.0) ||
+        !std::isfinite(in.period_s))
       return sdk::Result::invalid_input;
     sdk::Vec3 e = in.error_rad;
     pm::apply_deadband_xy(in.measured_error_rad, deadband_rad_[0], deadband_rad_[1], e);
@@ -66,5 +63,4 @@ class Pi final : public sdk::Compensator {
 
 }  // namespace
 
-MINT_PLUGIN(Pi, "pi", "1.0.0",
-            "PI on the predicted error, saturated per cycle, anti-windup by conditional integration")
+MINT_PLUGIN(Pi, "pi", "1.0.0", "PI on the predicted error, saturated per cycle, anti-windup by conditional integration")

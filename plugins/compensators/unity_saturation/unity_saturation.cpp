@@ -34,11 +34,10 @@ class UnitySaturation final : public sdk::Compensator {
   sdk::Result on_compensate(const sdk::CompensatorInput& in, sdk::Vec3& increment) override {
     increment.setZero();
     if (!in.measurement_valid) return sdk::Result::ok;
-    if (!pm::all_finite(in.error_rad) || !pm::all_finite(in.measured_error_rad))
-      return sdk::Result::invalid_input;
+    if (!pm::all_finite(in.error_rad) || !pm::all_finite(in.measured_error_rad)) return sdk::Result::invalid_input;
     sdk::Vec3 u = in.error_rad;  // unit gain
-    pm::apply_deadband_xy(deadband_on_measured_ ? in.measured_error_rad : in.error_rad,
-                          deadband_rad_[0], deadband_rad_[1], u);
+    pm::apply_deadband_xy(deadband_on_measured_ ? in.measured_error_rad : in.error_rad, deadband_rad_[0],
+                          deadband_rad_[1], u);
     increment = pm::saturate_norm(u, pm::effective_step_limit(max_step_rad_, in.max_step_rad));
     return sdk::Result::ok;
   }

@@ -65,8 +65,7 @@ class PlaneFit final : public sdk::Estimator {
       return sdk::Result::degenerate;
     }
     const sdk::Vec3 n = fit.normal.dot(away_) < 0.0 ? sdk::Vec3(-fit.normal) : fit.normal;
-    if (!pm::frame_from_normal(n, spots[0], spots[1], frame) ||
-        !pm::beams_meet_plane(beams, n, min_cos_incidence_)) {
+    if (!pm::frame_from_normal(n, spots[0], spots[1], frame) || !pm::beams_meet_plane(beams, n, min_cos_incidence_)) {
       pm::write_invalid(out);
       return sdk::Result::degenerate;
     }
@@ -88,5 +87,4 @@ class PlaneFit final : public sdk::Estimator {
 
 }  // namespace
 
-MINT_PLUGIN(PlaneFit, "plane_fit", "1.0.0",
-            "least-squares plane through N >= 3 spots; quality = RMS residual in mm")
+MINT_PLUGIN(PlaneFit, "plane_fit", "1.0.0", "least-squares plane through N >= 3 spots; quality = RMS residual in mm")

@@ -1,5 +1,6 @@
 // The tangent estimator (paper Eq. 1, docs/conventions.md §Tilt angles): two angles from two
-// distance differences, for the orthogonal layout only (parallel beams along S's z, S2 offset along x, S3 offset along y).
+// distance differences, for the orthogonal layout only (parallel beams along S's z, S2 offset along x, S3 offset along
+// y).
 #include <mint/plane_math/beams.hpp>
 #include <mint/plane_math/estimate.hpp>
 #include <mint/plane_math/plane_frame.hpp>
@@ -24,11 +25,9 @@ class Tangent final : public sdk::Estimator {
  public:
   static constexpr sdk::ParamSpec kParams[] = {
       {"parallel_tolerance_deg", sdk::ParamType::number, false, "deg", "0.05",
-       "largest angle between a beam and S's +z for the layout to count as orthogonal",
-       0.0, 10.0},
+       "largest angle between a beam and S's +z for the layout to count as orthogonal", 0.0, 10.0},
       {"layout_tolerance_mm", sdk::ParamType::number, false, "mm", "0.05",
-       "largest sideways offset (S2 off S's x axis, S3 off S's y axis) accepted",
-       0.0, 100.0},
+       "largest sideways offset (S2 off S's x axis, S3 off S's y axis) accepted", 0.0, 100.0},
       {"max_incidence_deg", sdk::ParamType::number, false, "deg", "80",
        "largest angle between a beam and the plane normal accepted", 0.0, 89.9},
   };
@@ -51,8 +50,8 @@ class Tangent final : public sdk::Estimator {
       const double off_z = std::atan2(std::hypot(d.x(), d.y()), d.z());
       if (off_z > parallel_tolerance_rad_) {
         return refuse(why, "beam S" + std::to_string(i + 1) + " is " + deg(off_z) +
-                               " deg off S's +z (parallel_tolerance_deg " +
-                               deg(parallel_tolerance_rad_) + "): use vectorial for this layout");
+                               " deg off S's +z (parallel_tolerance_deg " + deg(parallel_tolerance_rad_) +
+                               "): use vectorial for this layout");
       }
     }
     const sdk::Vec3 s2 = beams[1].origin_mm - beams[0].origin_mm;
@@ -64,8 +63,7 @@ class Tangent final : public sdk::Estimator {
       return refuse(why, "S3 is " + mm(s3.x()) + " mm off S's y axis through S1 (layout_tolerance_mm " +
                              mm(layout_tolerance_mm_) + "): use vectorial for this layout");
     if (std::abs(s2.x()) < kMinLeverMm || std::abs(s3.y()) < kMinLeverMm)
-      return refuse(why, "levers L1 = " + mm(s2.x()) + " mm, L2 = " + mm(s3.y()) +
-                             " mm; both must be at least 1 mm");
+      return refuse(why, "levers L1 = " + mm(s2.x()) + " mm, L2 = " + mm(s3.y()) + " mm; both must be at least 1 mm");
     for (std::size_t i = 0; i < 3; ++i) beams_[i] = beams[i];
     lever_x_mm_ = s2.x();
     lever_y_mm_ = s3.y();

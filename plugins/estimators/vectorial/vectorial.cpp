@@ -19,8 +19,7 @@ class Vectorial final : public sdk::Estimator {
  public:
   static constexpr sdk::ParamSpec kParams[] = {
       {"max_condition", sdk::ParamType::number, false, "", "100",
-       "largest spot-triangle condition figure accepted (1 = equilateral, 1.155 = square module)",
-       1.0, 1e12},
+       "largest spot-triangle condition figure accepted (1 = equilateral, 1.155 = square module)", 1.0, 1e12},
       {"max_incidence_deg", sdk::ParamType::number, false, "deg", "80",
        "largest angle between a beam and the plane normal accepted", 0.0, 89.9},
   };
@@ -33,8 +32,8 @@ class Vectorial final : public sdk::Estimator {
   sdk::Result on_set_geometry(std::span<const sdk::Beam> beams, std::string* why) override {
     configured_ = false;
     if (beams.size() != 3) {
-      if (why) *why = "vectorial needs exactly 3 beams, got " + std::to_string(beams.size()) +
-                      " (use plane_fit for more)";
+      if (why)
+        *why = "vectorial needs exactly 3 beams, got " + std::to_string(beams.size()) + " (use plane_fit for more)";
       return sdk::Result::invalid_input;
     }
     if (!pm::beams_well_formed(beams, 3, why)) return sdk::Result::invalid_input;

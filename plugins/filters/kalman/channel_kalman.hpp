@@ -28,7 +28,7 @@ class ChannelKalman {
   void clear() { initialized_ = false; }
 
  private:
-  double x0_ = 0, x1_ = 0;            // distance (mm), rate (mm/s)
+  double x0_ = 0, x1_ = 0;              // distance (mm), rate (mm/s)
   double p00_ = 0, p01_ = 0, p11_ = 0;  // covariance
   bool initialized_ = false;
 };

@@ -22,8 +22,7 @@ Model parse_model(const sdk::Params& p) {
 double parse_sigma(const sdk::Params& p, Model model) {
   const char* mine = model == Model::constant_velocity ? "process_noise_mm_per_s2" : "process_noise_mm_per_s";
   const char* other = model == Model::constant_velocity ? "process_noise_mm_per_s" : "process_noise_mm_per_s2";
-  if (p.has(other))
-    p.fail(other, std::string("does not apply to this model; use ") + mine);
+  if (p.has(other)) p.fail(other, std::string("does not apply to this model; use ") + mine);
   return p.number(mine);
 }
 
@@ -42,8 +41,7 @@ class Kalman final : public sdk::Filter {
       {"initial_rate_sigma_mm_per_s", sdk::ParamType::number, false, "mm/s", "100",
        "constant_velocity: std of the rate when a channel starts", 0.0, 1e9},
       {"max_coast_cycles", sdk::ParamType::integer, false, "cycles", "0",
-       "invalid samples in a row for which the prediction is output as valid; 0 = never",
-       0, 1000},
+       "invalid samples in a row for which the prediction is output as valid; 0 = never", 0, 1000},
       {"reset_after_invalid_cycles", sdk::ParamType::integer, false, "cycles", "10",
        "invalid samples in a row after which a channel restarts from its next valid sample; "
        "must be >= max_coast_cycles",
@@ -60,8 +58,8 @@ class Kalman final : public sdk::Filter {
         max_coast_(static_cast<int>(ctx.params.integer("max_coast_cycles"))),
         reset_after_(static_cast<int>(ctx.params.integer("reset_after_invalid_cycles"))) {
     if (reset_after_ < max_coast_)
-      ctx.params.fail("reset_after_invalid_cycles", "must be at least max_coast_cycles (" +
-                                                        std::to_string(max_coast_) + ")");
+      ctx.params.fail("reset_after_invalid_cycles",
+                      "must be at least max_coast_cycles (" + std::to_string(max_coast_) + ")");
   }
 
  protected:
@@ -75,8 +73,7 @@ class Kalman final : public sdk::Filter {
     return sdk::Result::ok;
   }
 
-  sdk::Result on_update(std::span<const sdk::DistanceSample> in,
-                        std::span<sdk::DistanceSample> out) override {
+  sdk::Result on_update(std::span<const sdk::DistanceSample> in, std::span<sdk::DistanceSample> out) override {
     if (count_ == 0) {
       for (auto& o : out) o = invalid_sample(sdk::Validity::fault, 0);
       return sdk::Result::not_configured;
@@ -127,10 +124,8 @@ class Kalman final : public sdk::Filter {
     }
     if (usable) {
       c.invalid_run = 0;
-      if (c.kf.initialized())
-        c.kf.correct(s.distance_mm, r);
-      else
-        c.kf.initialize(s.distance_mm, r, model_ == Model::constant_velocity ? initial_rate_sigma_ : 0.0);
+      if (c.kf.initialized()) c.kf.correct(s.distance_mm, r);
+      else c.kf.initialize(s.distance_mm, r, model_ == Model::constant_velocity ? initial_rate_sigma_ : 0.0);
       o = sdk::DistanceSample{c.kf.distance_mm(), c.kf.variance_mm2(), s.stamp_ns, sdk::Validity::valid};
       return sdk::Result::ok;
     }
@@ -138,8 +133,7 @@ class Kalman final : public sdk::Filter {
     const sdk::Validity why = s.valid() ? sdk::Validity::fault : s.status;  // valid but NaN = fault
     if (c.kf.initialized() && c.invalid_run <= max_coast_)
       o = sdk::DistanceSample{c.kf.distance_mm(), c.kf.variance_mm2(), s.stamp_ns, sdk::Validity::valid};
-    else
-      o = invalid_sample(why, s.stamp_ns);
+    else o = invalid_sample(why, s.stamp_ns);
     if (c.invalid_run >= reset_after_) c.kf.clear();
     return sdk::Result::ok;
   }

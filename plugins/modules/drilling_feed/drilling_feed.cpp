@@ -21,7 +21,15 @@ namespace mint::drilling_feed {
 using sdk::ParamSpec;
 using sdk::ParamType;
 
-enum class Phase : std::uint8_t { waiting = 0, feeding = 1, dwelling = 2, retracting = 3, done = 4, held = 5, aborted = 6 };
+enum class Phase : std::uint8_t {
+  waiting = 0,
+  feeding = 1,
+  dwelling = 2,
+  retracting = 3,
+  done = 4,
+  held = 5,
+  aborted = 6
+};
 
 constexpr sdk::ModuleState module_state(Phase p) noexcept {
   switch (p) {
@@ -50,15 +58,22 @@ sdk::Pose read_mount(const sdk::Params& m) {
 class DrillingFeed final : public sdk::Module {
  public:
   static constexpr ParamSpec kParams[] = {
-      {"mount", ParamType::map, true, "", nullptr, "F_H_T: the tool frame in the flange frame {xyz_mm, abc_deg}; the feed is along its +z"},
-      {"perpendicularity", ParamType::string, true, "", nullptr, "instance name of the perpendicularity module; reads <name>.square"},
-      {"square_cycles", ParamType::integer, true, "cycles", nullptr, "square this many cycles in a row before the feed starts", 1, 1e6},
-      {"depth_mm", ParamType::number, true, "mm", nullptr, "feed travel along the tool axis from where the feed starts", 0.01, 200.0},
+      {"mount", ParamType::map, true, "", nullptr,
+       "F_H_T: the tool frame in the flange frame {xyz_mm, abc_deg}; the feed is along its +z"},
+      {"perpendicularity", ParamType::string, true, "", nullptr,
+       "instance name of the perpendicularity module; reads <name>.square"},
+      {"square_cycles", ParamType::integer, true, "cycles", nullptr,
+       "square this many cycles in a row before the feed starts", 1, 1e6},
+      {"depth_mm", ParamType::number, true, "mm", nullptr, "feed travel along the tool axis from where the feed starts",
+       0.01, 200.0},
       {"feed_speed_mm_s", ParamType::number, true, "mm/s", nullptr, "feed speed going in", 0.001, 200.0},
-      {"accel_mm_s2", ParamType::number, true, "mm/s^2", nullptr, "ramp: acceleration and braking of the feed", 0.01, 1e4},
-      {"retract_speed_mm_s", ParamType::number, false, "mm/s", nullptr, "speed coming out (absent: feed_speed_mm_s)", 0.001, 200.0},
+      {"accel_mm_s2", ParamType::number, true, "mm/s^2", nullptr, "ramp: acceleration and braking of the feed", 0.01,
+       1e4},
+      {"retract_speed_mm_s", ParamType::number, false, "mm/s", nullptr, "speed coming out (absent: feed_speed_mm_s)",
+       0.001, 200.0},
       {"dwell_s", ParamType::number, false, "s", "0", "time at depth before retracting", 0.0, 600.0},
-      {"on_square_lost", ParamType::string, false, "", "retract", "retract | hold: what to do if square is lost going in"},
+      {"on_square_lost", ParamType::string, false, "", "retract",
+       "retract | hold: what to do if square is lost going in"},
       {"stop_when_done", ParamType::boolean, false, "", "false", "ask the robot to end the motion once retracted"},
   };
 
@@ -86,8 +101,10 @@ class DrillingFeed final : public sdk::Module {
     ch_depth_ = ctx.channels.add(prefix + ".depth_mm");
     ch_speed_ = ctx.channels.add(prefix + ".speed_mm_s");
     ch_square_run_ = ctx.channels.add(prefix + ".square_run");
-    ctx.log.info("{}: feed {} mm at {} mm/s (ramp {} mm/s^2) after {} square cycles of {}, dwell {} s, on square lost: {}",
-                 prefix, depth_mm_, feed_.speed_mm_s, feed_.accel_mm_s2, square_cycles_, square_name, dwell_s_, p.string("on_square_lost"));
+    ctx.log.info(
+        "{}: feed {} mm at {} mm/s (ramp {} mm/s^2) after {} square cycles of {}, dwell {} s, on square lost: {}",
+        prefix, depth_mm_, feed_.speed_mm_s, feed_.accel_mm_s2, square_cycles_, square_name, dwell_s_,
+        p.string("on_square_lost"));
   }
 
   void report(sdk::ReportSink& sink) const override {
@@ -206,8 +223,7 @@ class DrillingFeed final : public sdk::Module {
         return s;
       }
       case Phase::done:
-      case Phase::aborted:
-        return 0.0;
+      case Phase::aborted: return 0.0;
     }
     return 0.0;
   }

@@ -18,7 +18,8 @@ double FeedProfile::step_toward(double goal_mm, const FeedLimits& lim, double dt
   const double dir = remaining > 0 ? 1.0 : -1.0;
   // The fastest speed from which we can still stop at the goal: v^2 = 2 a d, taken on the
   // distance left after this step so the discrete braking never overshoots.
-  const double stoppable = std::sqrt(std::max(0.0, 2.0 * lim.accel_mm_s2 * (std::abs(remaining) - std::abs(speed_mm_s_) * dt)));
+  const double stoppable =
+      std::sqrt(std::max(0.0, 2.0 * lim.accel_mm_s2 * (std::abs(remaining) - std::abs(speed_mm_s_) * dt)));
   const double target = dir * std::min(lim.speed_mm_s, stoppable);
   speed_mm_s_ += std::clamp(target - speed_mm_s_, -dv, dv);
   double step = speed_mm_s_ * dt;

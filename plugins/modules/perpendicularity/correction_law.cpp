@@ -28,9 +28,9 @@ sdk::Vec3 rotation_between(const sdk::Vec3& from, const sdk::Vec3& to) {
 TiltError tilt_error(const sdk::Pose& fist, const sdk::Pose& predicted, const sdk::Pose& flange_T_module,
                      const sdk::Vec3& spot_module_mm, const sdk::Vec3& normal_module) {
   TiltError e;
-  const sdk::Pose measured_module = fist * flange_T_module;     // B_H_S at the measurement
+  const sdk::Pose measured_module = fist * flange_T_module;  // B_H_S at the measurement
   const sdk::Pose predicted_module = predicted * flange_T_module;
-  e.spot_base_mm = measured_module * spot_module_mm;           // Eq. 7
+  e.spot_base_mm = measured_module * spot_module_mm;  // Eq. 7
   e.normal_base = measured_module.linear() * normal_module;
   e.from_measured_rad = rotation_between(sdk::Vec3::UnitZ(), normal_module.normalized());
   const sdk::Vec3 normal_in_predicted = predicted_module.linear().transpose() * e.normal_base;

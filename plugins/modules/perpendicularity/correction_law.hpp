@@ -32,8 +32,8 @@ TiltError tilt_error(const sdk::Pose& fist, const sdk::Pose& predicted, const sd
 // The flange increment, in the predicted flange frame, that turns the module by `rotation_rad`
 // (rotation vector in the predicted module frame) about `pivot_base_mm`:
 //   dF = P^-1 * Trans(A) * R * Trans(-A) * P.
-sdk::Pose pivot_increment(const sdk::Pose& predicted, const sdk::Pose& flange_T_module,
-                          const sdk::Vec3& rotation_rad, const sdk::Vec3& pivot_base_mm);
+sdk::Pose pivot_increment(const sdk::Pose& predicted, const sdk::Pose& flange_T_module, const sdk::Vec3& rotation_rad,
+                          const sdk::Vec3& pivot_base_mm);
 
 // F_H_P: the frame in which that increment is a pure rotation, in the same predicted flange
 // frame: origin at the pivot, axes of the module frame S. The increment's rotation vector there is

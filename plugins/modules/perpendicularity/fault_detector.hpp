@@ -13,22 +13,22 @@ namespace mint::perpendicularity {
 // The `<module>.fault` channel carries one of these (0 = none).
 enum class FaultCode : std::uint8_t {
   none = 0,
-  dropout = 1,        // no reading (sensor status no_signal)
-  not_finite = 2,     // a "valid" reading that is NaN or infinite
-  out_of_range = 3,   // outside the sensor's measuring range (by status or by value)
-  stuck = 4,          // the same value, bit for bit, for stuck_cycles cycles
-  jump = 5,           // changed faster than max_rate_mm_s since the previous reading
-  stale = 6,          // older than max_age (status stale, or an old stamp)
-  device = 7,         // the sensor reports a fault, returned an error or threw
-  filter = 8,         // the filter failed
-  estimator = 9,      // the estimator refused (degenerate geometry, bad input) or failed
-  compensator = 10,   // the compensator failed or gave a non-finite increment
+  dropout = 1,       // no reading (sensor status no_signal)
+  not_finite = 2,    // a "valid" reading that is NaN or infinite
+  out_of_range = 3,  // outside the sensor's measuring range (by status or by value)
+  stuck = 4,         // the same value, bit for bit, for stuck_cycles cycles
+  jump = 5,          // changed faster than max_rate_mm_s since the previous reading
+  stale = 6,         // older than max_age (status stale, or an old stamp)
+  device = 7,        // the sensor reports a fault, returned an error or threw
+  filter = 8,        // the filter failed
+  estimator = 9,     // the estimator refused (degenerate geometry, bad input) or failed
+  compensator = 10,  // the compensator failed or gave a non-finite increment
 };
 
 const char* to_string(FaultCode c) noexcept;
 
 struct DetectorSettings {
-  double range_near_mm = 0;    // the sensor's measuring range
+  double range_near_mm = 0;  // the sensor's measuring range
   double range_far_mm = 0;
   int stuck_cycles = 0;        // 0 = not checked
   double max_rate_mm_s = 0;    // 0 = not checked
@@ -49,7 +49,7 @@ class SensorFaultDetector {
   DetectorSettings s_{};
   double last_mm_ = sdk::kNaN;  // the previous finite reading (jump, stuck)
   sdk::TimeNs last_stamp_ns_ = 0;
-  int same_count_ = 0;          // readings equal to last_mm_ in a row, the first included
+  int same_count_ = 0;  // readings equal to last_mm_ in a row, the first included
 };
 
 // Holds a fault until `recover_cycles` clean cycles in a row have followed it.

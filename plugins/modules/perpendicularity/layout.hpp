@@ -10,11 +10,11 @@
 namespace mint::perpendicularity {
 
 struct SensorEntry {
-  std::string name;         // "S1"
-  std::string plugin;       // "leuze_odsl8"
+  std::string name;                                   // "S1"
+  std::string plugin;                                 // "leuze_odsl8"
   sdk::Pose module_T_sensor = sdk::Pose::Identity();  // S_H_Si; its z axis is the beam
-  sdk::Params params;       // the sensor plugin's `params:` block
-  sdk::Params entry;        // the whole entry (for locating errors)
+  sdk::Params params;                                 // the sensor plugin's `params:` block
+  sdk::Params entry;                                  // the whole entry (for locating errors)
   sdk::Beam beam() const { return {module_T_sensor.translation(), module_T_sensor.linear().col(2)}; }
 };
 

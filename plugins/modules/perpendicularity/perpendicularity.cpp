@@ -64,7 +64,8 @@ class Perpendicularity final : public sdk::Module {
  public:
   static constexpr ParamSpec kParams[] = {
       {"mount", ParamType::map, true, "", nullptr, "F_H_S: the module frame in the flange frame {xyz_mm, abc_deg}"},
-      {"sensors", ParamType::list, true, "", nullptr, "3..8 sensors {name, plugin, pose: {xyz_mm, abc_deg}, params}; S1 first"},
+      {"sensors", ParamType::list, true, "", nullptr,
+       "3..8 sensors {name, plugin, pose: {xyz_mm, abc_deg}, params}; S1 first"},
       {"filter", ParamType::map, false, "", nullptr, "distance filter {plugin, params}; none when absent"},
       {"estimator", ParamType::map, true, "", nullptr, "primary plane estimator {plugin, params}"},
       {"shadow_estimators", ParamType::list, false, "", nullptr, "estimators run on the same distances, recorded only"},
@@ -76,7 +77,8 @@ class Perpendicularity final : public sdk::Module {
       {"square_cycles", ParamType::integer, false, "cycles", "10", "cycles within tolerance before `square`", 1, 1e6},
       {"measurement_delay_ms", ParamType::number, false, "ms", nullptr,
        "how old the distances are when they arrive (Eq. 7 pairs them with FIST of that time); "
-       "default: the slowest sensor's declared response time", 0, 1000},
+       "default: the slowest sensor's declared response time",
+       0, 1000},
       {"fault_detection", ParamType::map, false, "", nullptr,
        "sensor-fault detection {stuck_cycles (0 = off), max_rate_mm_s (0 = off), max_age_ms, recover_cycles}; "
        "see docs/safety.md"},
@@ -168,10 +170,11 @@ class Perpendicularity final : public sdk::Module {
     for (int k = 0; k < 3; ++k) ch_spot_[k] = ch.add(prefix + ".spot_" + "xyz"[k] + "_mm");
     for (std::size_t i = 0; i < sensors_.size(); ++i)
       ch_filtered_.push_back(ch.add(prefix + "." + layout_.sensors[i].name + ".filtered_mm"));
-    ctx.log.info("{}: {} sensors, estimator + {} shadow(s), {} filter, pivot about {}, in-flight policy {}, "
-                 "measurement delay {} cycles",
-                 name_, sensors_.size(), shadows_.size(), filter_ ? "a" : "no", p.string("pivot"), p.string("inflight"),
-                 measurement_delay_cycles_);
+    ctx.log.info(
+        "{}: {} sensors, estimator + {} shadow(s), {} filter, pivot about {}, in-flight policy {}, "
+        "measurement delay {} cycles",
+        name_, sensors_.size(), shadows_.size(), filter_ ? "a" : "no", p.string("pivot"), p.string("inflight"),
+        measurement_delay_cycles_);
   }
 
   void report(sdk::ReportSink& sink) const override {
@@ -372,8 +375,8 @@ class Perpendicularity final : public sdk::Module {
     if (was == FaultCode::none && fault != FaultCode::none) {
       ++fault_onsets_;
       events_.post({ctx.now_ns, sdk::EventLevel::warn, name_.c_str(),
-                    "fault {} (sensor {}, 0 = none): zero correction until it clears",
-                    static_cast<double>(fault), static_cast<double>(t.fault_sensor)});
+                    "fault {} (sensor {}, 0 = none): zero correction until it clears", static_cast<double>(fault),
+                    static_cast<double>(t.fault_sensor)});
     } else if (was != FaultCode::none && fault == FaultCode::none) {
       events_.post({ctx.now_ns, sdk::EventLevel::info, name_.c_str(), "fault {} cleared after {} clean cycles",
                     static_cast<double>(was), static_cast<double>(recover_cycles_)});

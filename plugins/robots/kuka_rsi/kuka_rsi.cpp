@@ -22,8 +22,7 @@ namespace mint::kuka_rsi {
 namespace {
 
 std::int64_t steady_ns() noexcept {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
       .count();
 }
 
@@ -59,8 +58,7 @@ class KukaRsi final : public sdk::RobotInterface {
   }
 
   sdk::RobotLimits limits() const noexcept override {
-    return {settings_.max_step_translation_mm, settings_.max_step_rotation_rad,
-            settings_.transport_delay_cycles};
+    return {settings_.max_step_translation_mm, settings_.max_step_rotation_rad, settings_.transport_delay_cycles};
   }
   bool paces_cycle() const noexcept override { return true; }
 
@@ -92,8 +90,7 @@ class KukaRsi final : public sdk::RobotInterface {
       pending_ = false;
     }
     std::int64_t wait = timeout_ns > 0 ? timeout_ns : settings_.receive_timeout_ns;
-    if (settings_.receive_timeout_ns > 0 && settings_.receive_timeout_ns < wait)
-      wait = settings_.receive_timeout_ns;
+    if (settings_.receive_timeout_ns > 0 && settings_.receive_timeout_ns < wait) wait = settings_.receive_timeout_ns;
     if (wait <= 0) wait = 10 * period_ns_;
     std::int64_t deadline = steady_ns() + wait;
     // Once the controller has spoken, a long silence means it ended RSI (RSI_OFF, a fault).
@@ -148,8 +145,8 @@ class KukaRsi final : public sdk::RobotInterface {
     const bool moving = active_.load() && !stop_latched_.load() && !late_limit_reached_;
     if (moving) {
       sdk::Pose step = c.delta;
-      switch (sdk::limit_step(step, {settings_.max_step_rotation_rad, settings_.max_step_translation_mm,
-                                      sdk::kDownstreamTolerance})) {
+      switch (sdk::limit_step(
+          step, {settings_.max_step_rotation_rad, settings_.max_step_translation_mm, sdk::kDownstreamTolerance})) {
         case sdk::StepOutcome::within: break;
         case sdk::StepOutcome::scaled: ++stats_.scaled; break;
         case sdk::StepOutcome::refused:
@@ -265,15 +262,15 @@ class KukaRsi final : public sdk::RobotInterface {
       return false;
     }
     ++stats_.packets;
-    const rsi::RejectReason r =
-        d.full_size > rsi::kMaxPacketBytes
-            ? rsi::RejectReason::too_large
-            : rsi::parse_rob(std::string_view(rx_.data(), d.size), incoming_);
+    const rsi::RejectReason r = d.full_size > rsi::kMaxPacketBytes
+                                    ? rsi::RejectReason::too_large
+                                    : rsi::parse_rob(std::string_view(rx_.data(), d.size), incoming_);
     if (r != rsi::RejectReason::accepted) {
       ++stats_.rejected;
       ++stats_.by_reason[static_cast<std::size_t>(r)];
       channels_.set(ch_rejected_, static_cast<double>(stats_.rejected));
-      if (stats_.rejected == 1) post(sdk::EventLevel::warn, "first malformed RSI packet (reason code {})", static_cast<double>(r));
+      if (stats_.rejected == 1)
+        post(sdk::EventLevel::warn, "first malformed RSI packet (reason code {})", static_cast<double>(r));
       return false;
     }
     if (!incoming_.has_rist || !incoming_.has_rsol) {

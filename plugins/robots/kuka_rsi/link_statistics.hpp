@@ -11,29 +11,29 @@
 namespace mint::kuka_rsi {
 
 struct LinkStatistics {
-  std::uint64_t packets = 0;          // datagrams received from the controller's address
-  std::uint64_t accepted = 0;         // valid <Rob> packets taken as a cycle's state
-  std::uint64_t replies = 0;          // <Sen> replies sent
-  std::uint64_t zero_replies = 0;     // of which with a zero correction (inactive, stopped, refused)
-  std::uint64_t stop_replies = 0;     // of which with <Stop>1</Stop>
-  std::uint64_t rejected = 0;         // malformed packets (see by_reason)
+  std::uint64_t packets = 0;       // datagrams received from the controller's address
+  std::uint64_t accepted = 0;      // valid <Rob> packets taken as a cycle's state
+  std::uint64_t replies = 0;       // <Sen> replies sent
+  std::uint64_t zero_replies = 0;  // of which with a zero correction (inactive, stopped, refused)
+  std::uint64_t stop_replies = 0;  // of which with <Stop>1</Stop>
+  std::uint64_t rejected = 0;      // malformed packets (see by_reason)
   rsi::RejectCounts by_reason{};
-  std::uint64_t missing_pose = 0;     // valid packets without RIst or RSol (check the SEND list)
-  std::uint64_t foreign = 0;          // datagrams from other senders, dropped
-  std::uint64_t duplicates = 0;       // same IPOC again, dropped (never answered twice)
-  std::uint64_t stale = 0;            // older IPOC than one already taken (reordered), dropped
-  std::uint64_t superseded = 0;       // taken but a newer packet was already queued: not answered
-  std::uint64_t unanswered = 0;       // taken but send() was not called before the next receive()
-  std::uint64_t ipoc_gaps = 0;        // packets missing from the IPOC sequence (lost on the way)
-  std::uint64_t ipoc_restarts = 0;    // IPOC jumped far back: a new RSI session
-  std::uint64_t timeouts = 0;         // receive() calls that saw no packet in time
+  std::uint64_t missing_pose = 0;   // valid packets without RIst or RSol (check the SEND list)
+  std::uint64_t foreign = 0;        // datagrams from other senders, dropped
+  std::uint64_t duplicates = 0;     // same IPOC again, dropped (never answered twice)
+  std::uint64_t stale = 0;          // older IPOC than one already taken (reordered), dropped
+  std::uint64_t superseded = 0;     // taken but a newer packet was already queued: not answered
+  std::uint64_t unanswered = 0;     // taken but send() was not called before the next receive()
+  std::uint64_t ipoc_gaps = 0;      // packets missing from the IPOC sequence (lost on the way)
+  std::uint64_t ipoc_restarts = 0;  // IPOC jumped far back: a new RSI session
+  std::uint64_t timeouts = 0;       // receive() calls that saw no packet in time
   std::uint64_t socket_errors = 0;
-  std::uint64_t scaled = 0;           // corrections scaled down to the per-cycle limits
-  std::uint64_t refused = 0;          // corrections refused (NaN, not a rotation): zero sent
+  std::uint64_t scaled = 0;   // corrections scaled down to the per-cycle limits
+  std::uint64_t refused = 0;  // corrections refused (NaN, not a rotation): zero sent
   std::uint64_t send_without_packet = 0;
-  std::int64_t controller_late = 0;   // the controller's <Delay D>, last seen
-  std::uint64_t ipoc_step = 0;        // smallest IPOC step seen (12 or 4 on RSI 3, 1 on RSI 2)
-  std::uint64_t last_ipoc = 0;        // newest IPOC taken
+  std::int64_t controller_late = 0;     // the controller's <Delay D>, last seen
+  std::uint64_t ipoc_step = 0;          // smallest IPOC step seen (12 or 4 on RSI 3, 1 on RSI 2)
+  std::uint64_t last_ipoc = 0;          // newest IPOC taken
   rsi::LatencyHistogram reply_latency;  // receive -> send, ns
 
   void write(sdk::ReportSink& sink) const {

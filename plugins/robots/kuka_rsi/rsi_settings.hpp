@@ -12,7 +12,8 @@ namespace mint::kuka_rsi {
 
 inline constexpr sdk::ParamSpec kRsiParams[] = {
     {"listen", sdk::ParamType::string, true, "", nullptr,
-     "local UDP address the controller sends to: \"a.b.c.d:port\" or \"[v6]:port\" (IP_NUMBER/PORT of the ethernet XML)"},
+     "local UDP address the controller sends to: \"a.b.c.d:port\" or \"[v6]:port\" (IP_NUMBER/PORT of the ethernet "
+     "XML)"},
     {"sen_type", sdk::ParamType::string, false, "", "ImFree",
      "Type of the <Sen> reply, must equal SENTYPE in the controller's ethernet XML"},
     {"controller", sdk::ParamType::string, false, "", "auto",
@@ -25,13 +26,12 @@ inline constexpr sdk::ParamSpec kRsiParams[] = {
     {"max_step_translation_mm", sdk::ParamType::number, true, "mm", nullptr,
      "per-cycle limit of the translation of a correction (scaled down beyond)", 0.0, 50.0},
     {"late_limit", sdk::ParamType::integer, false, "", "100",
-     "the controller's Timeout: late replies (<Delay D>) at which RSI stops; mint stops sending motion there",
-     1.0, 1e9},
+     "the controller's Timeout: late replies (<Delay D>) at which RSI stops; mint stops sending motion there", 1.0,
+     1e9},
     {"transport_delay_cycles", sdk::ParamType::integer, false, "cycles", "2",
      "cycles between a correction and its effect in FIST, announced to modules (2: 24 ms at 12 ms, the paper's KR210)",
      0.0, 100.0},
-    {"decimals", sdk::ParamType::integer, false, "", "6",
-     "decimals written in RKorr (6: 1e-6 mm / deg)", 1.0, 9.0},
+    {"decimals", sdk::ParamType::integer, false, "", "6", "decimals written in RKorr (6: 1e-6 mm / deg)", 1.0, 9.0},
     {"end_after_silence_ms", sdk::ParamType::number, false, "ms", nullptr,
      "once packets came, this long without one means the controller ended RSI: the run stops (default: keep waiting)",
      1.0, 600'000.0},

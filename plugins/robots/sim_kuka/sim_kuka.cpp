@@ -45,8 +45,8 @@ class SimKuka final : public sdk::RobotInterface {
        "B_H_F at the start: { xyz_mm: [x, y, z], abc_deg: [a, b, c] }"},
       {"transport_delay_cycles", sdk::ParamType::integer, false, "cycles", "2",
        "cycles from send() to the increment's effect in FSOLL", 1, 100},
-      {"servo_lag_ms", sdk::ParamType::number, false, "ms", "0",
-       "first-order lag of FIST behind FSOLL; 0 = none", 0, 1e4},
+      {"servo_lag_ms", sdk::ParamType::number, false, "ms", "0", "first-order lag of FIST behind FSOLL; 0 = none", 0,
+       1e4},
       {"max_step_rotation_deg", sdk::ParamType::number, true, "deg", nullptr,
        "per-cycle limit of the increment's rotation angle; beyond it the increment is clipped", 0, 180},
       {"max_step_translation_mm", sdk::ParamType::number, true, "mm", nullptr,
@@ -59,38 +59,30 @@ class SimKuka final : public sdk::RobotInterface {
        "injected robot faults [{kind: invalid_state, error or throw, at_s, for_s}] (docs/safety.md)"},
   };
 
-  explicit SimKuka(const sdk::CreateContext& ctx)
-      : instance_(ctx.instance_name), channels_(ctx.channels) {
+  explicit SimKuka(const sdk::CreateContext& ctx) : instance_(ctx.instance_name), channels_(ctx.channels) {
     const sdk::Params& p = ctx.params;
     period_ns_ = ctx.cycle.period_ns > 0 ? ctx.cycle.period_ns : 12'000'000;
     delay_ = static_cast<int>(p.integer("transport_delay_cycles"));
     servo_lag_ms_ = p.number("servo_lag_ms");
     max_step_rot_rad_ = sdk::deg2rad(positive(p, "max_step_rotation_deg"));
     max_step_trans_mm_ = positive(p, "max_step_translation_mm");
-    if (p.has("max_total_rotation_deg"))
-      max_total_rot_rad_ = sdk::deg2rad(positive(p, "max_total_rotation_deg"));
-    if (p.has("max_total_translation_mm"))
-      max_total_trans_mm_ = positive(p, "max_total_translation_mm");
+    if (p.has("max_total_rotation_deg")) max_total_rot_rad_ = sdk::deg2rad(positive(p, "max_total_rotation_deg"));
+    if (p.has("max_total_translation_mm")) max_total_trans_mm_ = positive(p, "max_total_translation_mm");
     if (p.has("faults")) read_faults(p.child("faults"));
 
     start_flange_ = sdk::pose_from_params(p.child("start_flange"));
     fsoll_ = fist_ = activation_fsoll_ = start_flange_;
 
-
     pending_.push(Pending{});  // takes what is sent before the first receive()
 
-    auto add = [&](const char* signal) {
-      return ctx.channels.add(std::string(ctx.instance_name) + "." + signal);
-    };
+    auto add = [&](const char* signal) { return ctx.channels.add(std::string(ctx.instance_name) + "." + signal); };
     ch_.step_rotation = add("step_rotation_deg");
     ch_.step_clipped = add("step_clipped");
     ch_.clipped_steps = add("clipped_steps");
   }
 
   // --- RobotInterface
-  sdk::RobotLimits limits() const noexcept override {
-    return {max_step_trans_mm_, max_step_rot_rad_, delay_};
-  }
+  sdk::RobotLimits limits() const noexcept override { return {max_step_trans_mm_, max_step_rot_rad_, delay_}; }
 
   void report(sdk::ReportSink& sink) const override {
     sink.number("ticks", static_cast<double>(received_));
@@ -164,7 +156,8 @@ class SimKuka final : public sdk::RobotInterface {
       else if (k == "throw") w.kind = RobotFault::raise;
       else e.fail("kind", "expected invalid_state, error or throw, got '" + k + "'");
       w.start_ns = static_cast<TimeNs>(std::llround(e.number_in("at_s", 0.0, 1e7) * 1e9));
-      if (e.has("for_s")) w.end_ns = w.start_ns + static_cast<TimeNs>(std::llround(e.number_in("for_s", 0.0, 1e7) * 1e9));
+      if (e.has("for_s"))
+        w.end_ns = w.start_ns + static_cast<TimeNs>(std::llround(e.number_in("for_s", 0.0, 1e7) * 1e9));
       faults_.push_back(w);
     }
   }
@@ -221,8 +214,7 @@ class SimKuka final : public sdk::RobotInterface {
       const bool too_far_rot =
           max_total_rot_rad_ && sdk::rotation_angle_rad(from_activation.linear()) > *max_total_rot_rad_;
       const bool too_far_trans =
-          max_total_trans_mm_ &&
-          (next.translation() - activation_fsoll_.translation()).norm() > *max_total_trans_mm_;
+          max_total_trans_mm_ && (next.translation() - activation_fsoll_.translation()).norm() > *max_total_trans_mm_;
       if (too_far_rot || too_far_trans) {
         ++total_rejections_;
         return;
@@ -267,5 +259,6 @@ class SimKuka final : public sdk::RobotInterface {
 
 }  // namespace
 
-MINT_PLUGIN(SimKuka, "sim_kuka", "0.1.0",
-            "Simulated KUKA robot (RSI-style increments, transport delay, servo lag, limits); the plane is a world plugin's")
+MINT_PLUGIN(
+    SimKuka, "sim_kuka", "0.1.0",
+    "Simulated KUKA robot (RSI-style increments, transport delay, servo lag, limits); the plane is a world plugin's")

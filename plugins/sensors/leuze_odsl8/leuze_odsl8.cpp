@@ -33,5 +33,4 @@ class LeuzeOdsl8 final : public mint::sensor_model::DatasheetSensor {
 
 }  // namespace
 
-MINT_PLUGIN(LeuzeOdsl8, "leuze_odsl8", "0.1.0",
-            "Leuze ODSL 8 laser distance sensor (datasheet model, 4-20 mA)")
+MINT_PLUGIN(LeuzeOdsl8, "leuze_odsl8", "0.1.0", "Leuze ODSL 8 laser distance sensor (datasheet model, 4-20 mA)")

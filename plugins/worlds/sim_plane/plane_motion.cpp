@@ -30,9 +30,8 @@ sdk::Mat3 PlaneMotion::commanded_relative_at(sdk::TimeNs t) const noexcept {
 sdk::Pose PlaneMotion::pose_at(sdk::TimeNs t) const noexcept {
   if (!pattern_) return origin_;
   const PatternPhase ph = pattern_->phase_at(t);
-  const sdk::Mat3 rel = ph.from == ph.to
-                            ? actual_[ph.to]
-                            : slerp_rotation(actual_[ph.from], actual_[ph.to], ph.fraction);
+  const sdk::Mat3 rel =
+      ph.from == ph.to ? actual_[ph.to] : slerp_rotation(actual_[ph.from], actual_[ph.to], ph.fraction);
   sdk::Pose p = origin_;
   p.linear() = origin_.linear() * rel;
   return p;

@@ -21,8 +21,8 @@ namespace mint::sim {
 class PlaneMotion {
  public:
   // Without a pattern the plane stays at its origin pose, exactly (a fixed part, no robot).
-  PlaneMotion(const sdk::Pose& origin_in_base, std::optional<PlanePattern> pattern,
-              double actuation_noise_rad, std::uint64_t seed);
+  PlaneMotion(const sdk::Pose& origin_in_base, std::optional<PlanePattern> pattern, double actuation_noise_rad,
+              std::uint64_t seed);
 
   sdk::Pose pose_at(sdk::TimeNs t_ns) const noexcept;
   const sdk::Pose& origin() const noexcept { return origin_; }

@@ -11,27 +11,22 @@ namespace {
 
 sdk::TimeNs seconds_to_ns(double s) { return static_cast<sdk::TimeNs>(std::llround(s * 1e9)); }
 
-double seconds_at_least_zero(const sdk::Params& p, std::string_view key) {
-  return p.number_in(key, 0.0, 1e7);
-}
+double seconds_at_least_zero(const sdk::Params& p, std::string_view key) { return p.number_in(key, 0.0, 1e7); }
 
 }  // namespace
 
-PlanePattern PlanePattern::load(const std::string& path) {
-  return from_params(sdk::Params::load_file(path));
-}
+PlanePattern PlanePattern::load(const std::string& path) { return from_params(sdk::Params::load_file(path)); }
 
 PlanePattern PlanePattern::from_params(const sdk::Params& doc) {
   if (!doc.is_map()) doc.fail("", "a pattern file must be a map with 'pattern: 1' and 'segments'");
   doc.reject_unknown_keys({"pattern", "description", "hold_s", "transition_s", "segments"});
   const auto version = doc.integer("pattern");
   if (version != 1)
-    doc.fail("pattern", "unsupported pattern format version " + std::to_string(version) +
-                            " (this build reads version 1)");
+    doc.fail("pattern",
+             "unsupported pattern format version " + std::to_string(version) + " (this build reads version 1)");
   const bool has_default_hold = doc.has("hold_s");
   const double default_hold = has_default_hold ? seconds_at_least_zero(doc, "hold_s") : 0.0;
-  const double default_transition =
-      doc.has("transition_s") ? seconds_at_least_zero(doc, "transition_s") : 0.0;
+  const double default_transition = doc.has("transition_s") ? seconds_at_least_zero(doc, "transition_s") : 0.0;
 
   const std::vector<sdk::Params> list = doc.list("segments");
   if (list.empty()) doc.fail("segments", "a pattern needs at least one segment");
@@ -50,10 +45,9 @@ PlanePattern PlanePattern::from_params(const sdk::Params& doc) {
     if (!s.has("hold_s") && !has_default_hold)
       s.fail("", "segment has no hold_s and the pattern gives no default hold_s");
     seg.hold_ns = seconds_to_ns(s.has("hold_s") ? seconds_at_least_zero(s, "hold_s") : default_hold);
-    seg.transition_ns = i == 0 ? 0
-                               : seconds_to_ns(s.has("transition_s")
-                                                   ? seconds_at_least_zero(s, "transition_s")
-                                                   : default_transition);
+    seg.transition_ns =
+        i == 0 ? 0
+               : seconds_to_ns(s.has("transition_s") ? seconds_at_least_zero(s, "transition_s") : default_transition);
     seg.label = s.string_or("label", "");
     t += seg.transition_ns;
     p.hold_starts_.push_back(t);

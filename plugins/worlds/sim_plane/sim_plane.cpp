@@ -32,16 +32,15 @@ class SimPlane final : public sdk::World, public sdk::SimWorld {
       {"pattern", sdk::ParamType::string, false, "", nullptr,
        "pattern file (relative to the config): how the plane turns; without it the plane stays at its origin"},
       {"actuation_noise_deg", sdk::ParamType::number, false, "deg", "0.05",
-       "positioning error of the robot carrying the plane, uniform in +-this on A, B and C, drawn once per segment",
-       0, 10},
+       "positioning error of the robot carrying the plane, uniform in +-this on A, B and C, drawn once per segment", 0,
+       10},
       {"stop_at_pattern_end", sdk::ParamType::boolean, false, "", "true",
        "end the run at the pattern's end (advance() returns stopped; over RSI the controller is sent Stop)"},
       {"time", sdk::ParamType::string, false, "", "stamp",
        "the world's clock: stamp (the robot state's stamp since the first state: sim_kuka) or ipoc (IPOC counts "
        "since the first packet times ipoc_unit_ms: a controller over RSI)"},
       {"ipoc_unit_ms", sdk::ParamType::number, false, "ms", "1",
-       "with time: ipoc, the time one IPOC count stands for (1: RSI 3.x; RSI 2.x: the cycle period)",
-       0.001, 1000},
+       "with time: ipoc, the time one IPOC count stands for (1: RSI 3.x; RSI 2.x: the cycle period)", 0.001, 1000},
       {"report_frames", sdk::ParamType::map, false, "", nullptr,
        "frames fixed to the flange to write the truth in: { NAME: { xyz_mm, abc_deg } } (F_H_frame, e.g. a "
        "module's mount); channels NAME.true_rx_deg, NAME.true_ry_deg, NAME.{a,b,c}_deg"},
@@ -132,5 +131,6 @@ class SimPlane final : public sdk::World, public sdk::SimWorld {
 
 }  // namespace
 
-MINT_PLUGIN(SimPlane, "sim_plane", "0.1.0",
-            "Simulated target plane (origin pose, pattern file, actuation noise), advanced from the robot's reported pose")
+MINT_PLUGIN(
+    SimPlane, "sim_plane", "0.1.0",
+    "Simulated target plane (origin pose, pattern file, actuation noise), advanced from the robot's reported pose")

@@ -10,8 +10,8 @@
 namespace mint::sim {
 
 WorldBlock read_world_block(const sdk::Params& world, std::uint64_t seed) {
-  world.reject_unknown_keys({"plane", "pattern", "actuation_noise_deg", "stop_at_pattern_end", "time",
-                             "ipoc_unit_ms", "report_frames"});
+  world.reject_unknown_keys(
+      {"plane", "pattern", "actuation_noise_deg", "stop_at_pattern_end", "time", "ipoc_unit_ms", "report_frames"});
   const sdk::Pose origin = sdk::pose_from_params(world.child("plane"));
   std::optional<PlanePattern> pattern;
   if (world.has("pattern")) pattern = PlanePattern::load(world.file_path("pattern"));
@@ -20,7 +20,8 @@ WorldBlock read_world_block(const sdk::Params& world, std::uint64_t seed) {
   b.stop_at_pattern_end = world.boolean("stop_at_pattern_end");
   b.time = world.choice("time", {"stamp", "ipoc"}) == 0 ? TimeSource::stamp : TimeSource::ipoc;
   if (world.has("ipoc_unit_ms")) {
-    if (b.time != TimeSource::ipoc) world.fail("ipoc_unit_ms", "only the IPOC clock uses it: add time: ipoc or remove it");
+    if (b.time != TimeSource::ipoc)
+      world.fail("ipoc_unit_ms", "only the IPOC clock uses it: add time: ipoc or remove it");
   }
   b.ipoc_unit_ns = static_cast<std::int64_t>(world.number_in("ipoc_unit_ms", 0.001, 1000.0) * 1e6);
   if (world.has("report_frames")) {
@@ -69,8 +70,7 @@ FrameTruth frame_truth(const sdk::Pose& fist, const sdk::Pose& flange_T_frame, c
   return {sdk::rad2deg(tilt.rx_rad), sdk::rad2deg(tilt.ry_rad), k.a_deg, k.b_deg, k.c_deg};
 }
 
-WorldChannels::WorldChannels(sdk::Channels& channels, std::string_view instance,
-                             const std::vector<ReportFrame>& frames)
+WorldChannels::WorldChannels(sdk::Channels& channels, std::string_view instance, const std::vector<ReportFrame>& frames)
     : channels_(channels), frames_(frames) {
   const std::string prefix(instance);
   auto add = [&](const std::string& signal) { return channels.add(prefix + "." + signal); };

@@ -83,8 +83,8 @@ class WorldChannels {
  public:
   WorldChannels(sdk::Channels& channels, std::string_view instance, const std::vector<ReportFrame>& frames);
   // In the cycle: no allocation.
-  void publish(const PlaneMotion& motion, sdk::TimeNs now_ns, const sdk::Pose& plane,
-               const sdk::Pose& fist, const sdk::Pose& fsoll) noexcept;
+  void publish(const PlaneMotion& motion, sdk::TimeNs now_ns, const sdk::Pose& plane, const sdk::Pose& fist,
+               const sdk::Pose& fsoll) noexcept;
 
  private:
   struct FrameIds {

@@ -21,8 +21,10 @@ constexpr double kResponseTimeMs = 1.0;
 class AcmeLaser final : public DistanceSensor {
  public:
   static constexpr ParamSpec kParams[] = {
-      {"source", ParamType::any, true, "", nullptr, "raw distance: sim | {kind: fixed, distance_mm} | {kind: replay, file, column}"},
-      {"noise_std_mm", ParamType::number, false, "mm", "0.01", "repeatability, one standard deviation (the datasheet's)", 0.0, 10.0},
+      {"source", ParamType::any, true, "", nullptr,
+       "raw distance: sim | {kind: fixed, distance_mm} | {kind: replay, file, column}"},
+      {"noise_std_mm", ParamType::number, false, "mm", "0.01",
+       "repeatability, one standard deviation (the datasheet's)", 0.0, 10.0},
   };
 
   explicit AcmeLaser(const CreateContext& ctx)
@@ -72,9 +74,7 @@ class AcmeLaser final : public DistanceSensor {
     state_ ^= state_ >> 27;
     return (static_cast<double>((state_ * 2685821657736338717ull) >> 11) + 0.5) * 0x1.0p-53;
   }
-  double gaussian() noexcept {
-    return std::sqrt(-2.0 * std::log(uniform())) * std::cos(6.283185307179586 * uniform());
-  }
+  double gaussian() noexcept { return std::sqrt(-2.0 * std::log(uniform())) * std::cos(6.283185307179586 * uniform()); }
 
   std::unique_ptr<DistanceSource> source_;
   double noise_std_mm_;

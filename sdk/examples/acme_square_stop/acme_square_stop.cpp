@@ -13,7 +13,8 @@ using namespace mint::sdk;
 class SquareStop final : public Module {
  public:
   static constexpr ParamSpec kParams[] = {
-      {"watch", ParamType::string, true, "", nullptr, "instance name of the perpendicularity module (reads <watch>.square)"},
+      {"watch", ParamType::string, true, "", nullptr,
+       "instance name of the perpendicularity module (reads <watch>.square)"},
       {"cycles", ParamType::integer, true, "cycles", nullptr, "square this many cycles in a row, then stop", 1, 1e7},
   };
 
@@ -56,4 +57,5 @@ class SquareStop final : public Module {
 
 }  // namespace acme
 
-MINT_PLUGIN(acme::SquareStop, "acme_square_stop", "0.1.0", "Stops the run once a module has been square for N cycles (example module)")
+MINT_PLUGIN(acme::SquareStop, "acme_square_stop", "0.1.0",
+            "Stops the run once a module has been square for N cycles (example module)")

@@ -48,8 +48,8 @@ int main(int argc, char** argv) {
       else ++held;
       longest = std::max(longest, static_cast<long>((*square_run)[i]));
     }
-    std::printf("%s: %zu ticks: held %ld, acted %ld; longest square run %ld cycles\n", module.c_str(), run.rows(),
-                held, n_acted, longest);
+    std::printf("%s: %zu ticks: held %ld, acted %ld; longest square run %ld cycles\n", module.c_str(), run.rows(), held,
+                n_acted, longest);
   } catch (const mint::sdk::CsvError& e) {
     std::cerr << "mint acme-stats: error: " << e.what() << " (a run directory of `mint run`?)\n";
     return 1;

@@ -12,9 +12,9 @@ TEST(AcmeLaser, MeetsTheSensorContract) {
   mint::testkit::LocalHost host;
   int n = 0;
   mint::testkit::check_sensor_contract([&](double d) {
-    return host.make<mint::sdk::DistanceSensor>(
-        *mint_plugin_info(), "{source: {kind: fixed, distance_mm: " + std::to_string(d) + "}}",
-        "S" + std::to_string(n++));
+    return host.make<mint::sdk::DistanceSensor>(*mint_plugin_info(),
+                                                "{source: {kind: fixed, distance_mm: " + std::to_string(d) + "}}",
+                                                "S" + std::to_string(n++));
   });
 }
 

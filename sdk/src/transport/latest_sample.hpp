@@ -24,8 +24,8 @@ inline TimeNs steady_now_ns() noexcept {
 }
 
 struct Sample {
-  double value = kNaN;    // the signal (V, mA, counts) or the distance in mm
-  TimeNs stamp_ns = 0;    // steady clock, when the value was taken
+  double value = kNaN;      // the signal (V, mA, counts) or the distance in mm
+  TimeNs stamp_ns = 0;      // steady clock, when the value was taken
   std::uint64_t count = 0;  // values published so far (0: none yet)
 };
 
@@ -98,9 +98,7 @@ class CycleHandOff {
     }
     const TimeNs now = steady_now_ns();
     switch (freshness(s, now, max_age_ns_)) {
-      case Freshness::none:
-        ++empty_reads_;
-        return Result::no_data;
+      case Freshness::none: ++empty_reads_; return Result::no_data;
       case Freshness::stale:
         ++stale_reads_;
         out.stale = true;

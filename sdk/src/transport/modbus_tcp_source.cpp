@@ -34,9 +34,7 @@ struct ModbusConfig {
 };
 
 // Errors that leave the connection usable: the device answered, with a Modbus exception.
-bool is_exception_reply(int e) {
-  return e >= EMBXILFUN && e <= EMBXGTAR;
-}
+bool is_exception_reply(int e) { return e >= EMBXILFUN && e <= EMBXGTAR; }
 
 class ModbusTcpSource final : public DistanceSource {
  public:
@@ -150,9 +148,9 @@ TimeNs required_ms(const Params& p, const char* key, double min_ms, double max_m
 }
 
 std::unique_ptr<DistanceSource> make_modbus_tcp_source(const Params& p) {
-  p.reject_unknown_keys({"kind", "host", "port", "unit_id", "register", "register_type", "encoding",
-                         "word_order", "raw_range", "signal_range_V", "signal_range_mA",
-                         "signal_range_counts", "poll_ms", "timeout_ms", "max_age_ms"});
+  p.reject_unknown_keys({"kind", "host", "port", "unit_id", "register", "register_type", "encoding", "word_order",
+                         "raw_range", "signal_range_V", "signal_range_mA", "signal_range_counts", "poll_ms",
+                         "timeout_ms", "max_age_ms"});
   ModbusConfig c;
   c.host = p.string("host");
   if (c.host.empty()) p.fail("host", "expected a host name or IP address");
@@ -173,8 +171,9 @@ std::unique_ptr<DistanceSource> make_modbus_tcp_source(const Params& p) {
   c.encoding = *e;
   if (register_count(c.encoding) == 2) {
     if (!p.has("word_order"))
-      p.fail("word_order", "a 32-bit encoding needs word_order: high_first (ABCD) or low_first (CDAB); "
-                           "devices differ, so there is no default");
+      p.fail("word_order",
+             "a 32-bit encoding needs word_order: high_first (ABCD) or low_first (CDAB); "
+             "devices differ, so there is no default");
     const std::string wo = p.string("word_order");
     if (wo != "high_first" && wo != "low_first")
       p.fail("word_order", "expected 'high_first' or 'low_first', got '" + wo + "'");
@@ -191,22 +190,23 @@ std::unique_ptr<DistanceSource> make_modbus_tcp_source(const Params& p) {
   for (const char* u : units) {
     const std::string key = std::string("signal_range_") + u;
     if (!p.has(key)) continue;
-    if (signal_key)
-      p.fail(key, "give one signal range: " + std::string(signal_key) + " is already given");
+    if (signal_key) p.fail(key, "give one signal range: " + std::string(signal_key) + " is already given");
     signal_key = u == units[0] ? "signal_range_V" : u == units[1] ? "signal_range_mA" : "signal_range_counts";
     c.unit = u;
   }
   if (!signal_key)
-    p.fail("", "missing key 'signal_range_V', 'signal_range_mA' or 'signal_range_counts': the wire "
-               "signal the raw_range maps to, in the unit of the sensor's output");
+    p.fail("",
+           "missing key 'signal_range_V', 'signal_range_mA' or 'signal_range_counts': the wire "
+           "signal the raw_range maps to, in the unit of the sensor's output");
   const auto sig = range_of(p, signal_key);
   c.scale = LinearScale{raw[0], raw[1], sig[0], sig[1]};
 
   c.poll_ns = required_ms(p, "poll_ms", 0.1, 60'000);
   c.timeout_ns = required_ms(p, "timeout_ms", 1, 60'000);
   if (!p.has("max_age_ms"))
-    p.fail("max_age_ms", "missing key 'max_age_ms': how old a value may be before it is stale "
-                         "(no default: it is a safety limit)");
+    p.fail("max_age_ms",
+           "missing key 'max_age_ms': how old a value may be before it is stale "
+           "(no default: it is a safety limit)");
   c.max_age_ns = required_ms(p, "max_age_ms", 0.1, 60'000);
   if (c.max_age_ns <= c.poll_ns)
     p.fail("max_age_ms", "must exceed poll_ms, or every value would be stale before the next poll");

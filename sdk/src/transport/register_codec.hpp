@@ -28,9 +28,7 @@ inline std::optional<Encoding> parse_encoding(std::string_view s) noexcept {
   return std::nullopt;
 }
 
-constexpr int register_count(Encoding e) noexcept {
-  return (e == Encoding::u16 || e == Encoding::s16) ? 1 : 2;
-}
+constexpr int register_count(Encoding e) noexcept { return (e == Encoding::u16 || e == Encoding::s16) ? 1 : 2; }
 
 // The number the registers hold. `regs` has register_count(e) words, in address order.
 inline double decode_registers(const std::uint16_t* regs, Encoding e, WordOrder order) noexcept {

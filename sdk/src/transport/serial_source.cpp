@@ -35,8 +35,8 @@ struct BaudName {
   std::int64_t baud;
   speed_t speed;
 };
-constexpr BaudName kBauds[] = {{1200, B1200},     {2400, B2400},     {4800, B4800},   {9600, B9600},
-                               {19200, B19200},   {38400, B38400},   {57600, B57600}, {115200, B115200},
+constexpr BaudName kBauds[] = {{1200, B1200},     {2400, B2400},     {4800, B4800},    {9600, B9600},
+                               {19200, B19200},   {38400, B38400},   {57600, B57600},  {115200, B115200},
                                {230400, B230400}, {460800, B460800}, {921600, B921600}};
 
 // Raw 8-bit, no parity, no flow control, reads that never wait (the thread polls).
@@ -183,12 +183,12 @@ std::unique_ptr<DistanceSource> make_serial_source(const Params& p) {
   c.two_stop_bits = stop_bits == 2;
   const std::string proto = p.string("protocol");
   const auto sp = parse_serial_protocol(proto);
-  if (!sp)
-    p.fail("protocol", "expected ascii_mm, leuze_ascii_mm or leuze_ascii_0.1mm, got '" + proto + "'");
+  if (!sp) p.fail("protocol", "expected ascii_mm, leuze_ascii_mm or leuze_ascii_0.1mm, got '" + proto + "'");
   c.protocol = *sp;
   if (!p.has("max_age_ms"))
-    p.fail("max_age_ms", "missing key 'max_age_ms': how old a reading may be before it is stale "
-                         "(no default: it is a safety limit)");
+    p.fail("max_age_ms",
+           "missing key 'max_age_ms': how old a reading may be before it is stale "
+           "(no default: it is a safety limit)");
   c.max_age_ns = required_ms(p, "max_age_ms", 0.1, 60'000);
   return std::make_unique<SerialSource>(std::move(c));
 }

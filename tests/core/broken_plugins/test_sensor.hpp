@@ -40,13 +40,19 @@ inline void destroy_plugin(Plugin* p) { delete p; }
 }  // namespace mint_test
 
 // An info record with chosen (wrong) fields and a working FixedSensor factory.
-#define MINT_TEST_INFO(STRUCT_SIZE, ABI, KIND, NAME, BUILD_ID)                                  \
-  extern "C" __attribute__((visibility("default"))) const ::mint::sdk::PluginInfo*              \
-  mint_plugin_info() {                                                                          \
-    static const ::mint::sdk::PluginInfo info{                                                  \
-        STRUCT_SIZE, ABI, KIND, NAME, "0.0.1", "broken on purpose (loader tests)",              \
-        MINT_SDK_VERSION_STRING, BUILD_ID, mint_test::FixedSensor::kParams,                     \
-        std::size(mint_test::FixedSensor::kParams), &mint_test::create_fixed,                   \
-        &mint_test::destroy_plugin};                                                            \
-    return &info;                                                                               \
+#define MINT_TEST_INFO(STRUCT_SIZE, ABI, KIND, NAME, BUILD_ID)                                          \
+  extern "C" __attribute__((visibility("default"))) const ::mint::sdk::PluginInfo* mint_plugin_info() { \
+    static const ::mint::sdk::PluginInfo info{STRUCT_SIZE,                                              \
+                                              ABI,                                                      \
+                                              KIND,                                                     \
+                                              NAME,                                                     \
+                                              "0.0.1",                                                  \
+                                              "broken on purpose (loader tests)",                       \
+                                              MINT_SDK_VERSION_STRING,                                  \
+                                              BUILD_ID,                                                 \
+                                              mint_test::FixedSensor::kParams,                          \
+                                              std::size(mint_test::FixedSensor::kParams),               \
+                                              &mint_test::create_fixed,                                 \
+                                              &mint_test::destroy_plugin};                              \
+    return &info;                                                                                       \
   }

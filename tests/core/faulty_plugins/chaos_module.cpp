@@ -29,8 +29,8 @@ class ChaosModule final : public sdk::Module {
   void draw() {
     const int kind = std::uniform_int_distribution<int>(0, 9)(rng_);
     request_ = sdk::Pose::Identity();
-    if (kind == 9) return;  // exactly zero: a hold
-    const double rot_sigma = kind <= 5 ? 0.005 : 0.1;  // rad: ~0.3 deg or ~6 deg
+    if (kind == 9) return;                              // exactly zero: a hold
+    const double rot_sigma = kind <= 5 ? 0.005 : 0.1;   // rad: ~0.3 deg or ~6 deg
     const double trans_sigma = kind <= 5 ? 3.0 : 50.0;  // mm
     std::normal_distribution<double> r(0.0, rot_sigma), t(0.0, trans_sigma);
     const sdk::Vec3 w(r(rng_), r(rng_), r(rng_));

@@ -13,11 +13,14 @@
 
 namespace mint_fault_test {
 
-#define MINT_FAULT_TRIGGER_PARAMS                                                                           \
-  {"mode", mint::sdk::ParamType::string, false, "", "none", "none | throw | error | nan | overrun | stall | degenerate"}, \
-      {"at_call", mint::sdk::ParamType::integer, false, "", "0", "first faulty call (0-based)", 0, 1e9},               \
-      {"for_calls", mint::sdk::ParamType::integer, false, "", "1", "number of faulty calls", 0, 1e9},                  \
-      {"busy_ms", mint::sdk::ParamType::number, false, "ms", "5", "overrun: spin; stall: sleep", 0, 60000}
+#define MINT_FAULT_TRIGGER_PARAMS                                                                        \
+  {"mode", mint::sdk::ParamType::string,                                                                 \
+   false,  "",                                                                                           \
+   "none", "none | throw | error | nan | overrun | stall | degenerate"},                                 \
+      {"at_call", mint::sdk::ParamType::integer, false, "", "0", "first faulty call (0-based)", 0, 1e9}, \
+      {"for_calls", mint::sdk::ParamType::integer, false, "", "1", "number of faulty calls", 0, 1e9}, {  \
+    "busy_ms", mint::sdk::ParamType::number, false, "ms", "5", "overrun: spin; stall: sleep", 0, 60000   \
+  }
 
 class FaultTrigger {
  public:
@@ -45,7 +48,8 @@ class FaultTrigger {
     const Mode m = c >= at_ && c < at_ + for_ ? mode_ : Mode::none;
     if (m == Mode::raise) throw std::runtime_error("injected: plugin throws");
     if (m == Mode::overrun) {
-      const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(static_cast<long>(busy_ms_ * 1e3));
+      const auto until =
+          std::chrono::steady_clock::now() + std::chrono::microseconds(static_cast<long>(busy_ms_ * 1e3));
       while (std::chrono::steady_clock::now() < until) {
       }
     }

@@ -178,9 +178,10 @@ struct Loop {
 };
 
 void report(const char* what, const Loop& loop, double step) {
-  std::printf("%-58s overshoot %6.2f %%, rise (10-90 %%) %3d cycles, first motion at tick %d, "
-              "final error %.2e deg\n", what, loop.overshoot_pct(step), loop.rise_cycles(step),
-              loop.first_motion(), loop.final_error(step) / kDeg);
+  std::printf(
+      "%-58s overshoot %6.2f %%, rise (10-90 %%) %3d cycles, first motion at tick %d, "
+      "final error %.2e deg\n",
+      what, loop.overshoot_pct(step), loop.rise_cycles(step), loop.first_motion(), loop.final_error(step) / kDeg);
 }
 
 TEST_F(Compensators, DeadbeatReachesA1DegStepWithoutOvershootDespiteTheDelay) {

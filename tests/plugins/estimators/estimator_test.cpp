@@ -169,9 +169,8 @@ TEST_F(Estimators, TangentAgreesToFirstOrderAndPartsOnCoupledTilts) {
     EXPECT_LE(std::abs(diff), a * a * a / 2 * 1.01);  // third order: a*b^2/2 with b = a
     EXPECT_GE(std::abs(diff), previous);
     previous = std::abs(diff);
-    std::printf("  %5.2f deg: d_theta_rx = %.3e deg, d_theta_ry = %.3e deg, normal angle %.3e deg\n",
-                deg, diff / kDeg, (t.theta_ry_rad - v.theta_ry_rad) / kDeg,
-                std::acos(std::min(1.0, t.normal.dot(v.normal))) / kDeg);
+    std::printf("  %5.2f deg: d_theta_rx = %.3e deg, d_theta_ry = %.3e deg, normal angle %.3e deg\n", deg, diff / kDeg,
+                (t.theta_ry_rad - v.theta_ry_rad) / kDeg, std::acos(std::min(1.0, t.normal.dot(v.normal))) / kDeg);
   }
 }
 
@@ -244,9 +243,10 @@ TEST_F(Estimators, PlaneFitWithFourNoisySensorsMatchesLeastSquaresClosedForm) {
   }
   const double std_x = std::sqrt(sum_xx / n - (sum_x / n) * (sum_x / n));
   const double std_y = std::sqrt(sum_yy / n - (sum_y / n) * (sum_y / n));
-  std::printf("plane_fit 4 sensors, sigma %.3f mm: std theta_rx %.4e rad (closed form %.4e), "
-              "std theta_ry %.4e rad (%.4e), rms residual %.4e mm (%.4e)\n",
-              sigma, std_x, sigma / l2, std_y, sigma / l1, std::sqrt(sum_q2 / n), sigma / 2);
+  std::printf(
+      "plane_fit 4 sensors, sigma %.3f mm: std theta_rx %.4e rad (closed form %.4e), "
+      "std theta_ry %.4e rad (%.4e), rms residual %.4e mm (%.4e)\n",
+      sigma, std_x, sigma / l2, std_y, sigma / l1, std::sqrt(sum_q2 / n), sigma / 2);
   EXPECT_NEAR(std_x / (sigma / l2), 1.0, 0.05);
   EXPECT_NEAR(std_y / (sigma / l1), 1.0, 0.05);
   EXPECT_NEAR(sum_x / n, 0.0, 4 * std_x / std::sqrt(n));  // unbiased

@@ -41,15 +41,15 @@ TEST(SensorCalibration, CorrectedIsOffsetPlusGainTimesReading) {
 TEST(SensorCalibration, BadCalibrationIsAConfigError) {
   mint::testing::PluginHost host;
   try {
-    host.make<sdk::DistanceSensor>("wenglor_cp08",
-                                   "{ source: { kind: fixed, distance_mm: 80 }, calibration: { offset_mm: 0.1, gian: 1 } }",
-                                   "perp.S1");
+    host.make<sdk::DistanceSensor>(
+        "wenglor_cp08", "{ source: { kind: fixed, distance_mm: 80 }, calibration: { offset_mm: 0.1, gian: 1 } }",
+        "perp.S1");
     FAIL() << "a misspelt key must be refused";
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("gian"), std::string::npos) << e.what();
   }
   EXPECT_THROW(host.make<sdk::DistanceSensor>(
-                   "wenglor_cp08", "{ source: { kind: fixed, distance_mm: 80 }, calibration: { offset_mm: 0.1, gain: 3 } }",
-                   "perp.S1"),
+                   "wenglor_cp08",
+                   "{ source: { kind: fixed, distance_mm: 80 }, calibration: { offset_mm: 0.1, gain: 3 } }", "perp.S1"),
                std::exception);
 }

@@ -80,12 +80,10 @@ TEST(SensorPlugins, PresetFiguresAsDocumented) {
     double near, far, noise, response;
   };
   // The figures of the READMEs' tables (paper: S1/S3 Leuze 0.254 mm, S2 Banner 0.938 mm).
-  for (const Expect& e : {Expect{"banner_q50", "datasheet", 50, 400, 0.5, 10},
-                          Expect{"banner_q50", "paper", 50, 400, 0.938, 10},
-                          Expect{"leuze_odsl8", "datasheet", 20, 500, 0.25, 15},
-                          Expect{"leuze_odsl8", "paper", 20, 500, 0.254, 15},
-                          Expect{"wenglor_cp08", "datasheet", 50, 110, 0.005, 1},
-                          Expect{"wenglor_cp08", "paper", 50, 110, 0.005, 1}}) {
+  for (const Expect& e :
+       {Expect{"banner_q50", "datasheet", 50, 400, 0.5, 10}, Expect{"banner_q50", "paper", 50, 400, 0.938, 10},
+        Expect{"leuze_odsl8", "datasheet", 20, 500, 0.25, 15}, Expect{"leuze_odsl8", "paper", 20, 500, 0.254, 15},
+        Expect{"wenglor_cp08", "datasheet", 50, 110, 0.005, 1}, Expect{"wenglor_cp08", "paper", 50, 110, 0.005, 1}}) {
     SCOPED_TRACE(std::string(e.plugin) + " " + e.preset);
     auto s = host.make<sdk::DistanceSensor>(e.plugin, fixed(100, std::string(", preset: ") + e.preset),
                                             std::string(e.plugin) + "." + e.preset);
@@ -123,8 +121,9 @@ TEST(SensorPlugins, DatasheetPresetCarriesTheLinearityError) {
 TEST(SensorPlugins, OverridesReplaceSingleFigures) {
   mint::testing::PluginHost host;
   auto s = make(host, "banner_q50",
-                fixed(123.4567, ", noise_std_mm: 0, linearity_mm: 0, resolution_mm: 0, adc_bits: 0,"
-                                " range_near_mm: 100, range_far_mm: 200, response_time_ms: 0"));
+                fixed(123.4567,
+                      ", noise_std_mm: 0, linearity_mm: 0, resolution_mm: 0, adc_bits: 0,"
+                      " range_near_mm: 100, range_far_mm: 200, response_time_ms: 0"));
   EXPECT_EQ(s->spec().range_near_mm, 100.0);
   EXPECT_EQ(s->spec().range_far_mm, 200.0);
   EXPECT_EQ(s->spec().noise_std_mm, 0.0);
@@ -200,8 +199,9 @@ TEST(SensorPlugins, SameSeedBitIdenticalOtherSeedDifferent) {
 }
 
 TEST(SensorPlugins, ParameterErrorsAreClear) {
-  EXPECT_NE(creation_error("banner_q50", fixed(100, ", output: digital")).find("offers voltage, current, got 'digital'"),
-            std::string::npos);
+  EXPECT_NE(
+      creation_error("banner_q50", fixed(100, ", output: digital")).find("offers voltage, current, got 'digital'"),
+      std::string::npos);
   EXPECT_NE(creation_error("leuze_odsl8", fixed(100, ", preset: papper")).find("expected 'datasheet' or 'paper'"),
             std::string::npos);
   EXPECT_NE(creation_error("leuze_odsl8", "{ preset: paper }").find("source: missing required key"), std::string::npos);
@@ -265,9 +265,7 @@ TEST(SensorPlugins, AllMeetTheSensorContract) {
     testkit::SensorContractOptions opt;
     opt.allocations = testkit::alloc_counter_probe();
     testkit::check_sensor_contract(
-        [&](double d) {
-          return host.make<sdk::DistanceSensor>(plugin, fixed(d), "contract" + std::to_string(n++));
-        },
+        [&](double d) { return host.make<sdk::DistanceSensor>(plugin, fixed(d), "contract" + std::to_string(n++)); },
         opt);
   }
 }

@@ -14,8 +14,8 @@ namespace mint::testing {
 struct SourceContext {
   PluginHost host;
   sdk::Params params;
-  sdk::CreateContext ctx{"perp.S1", params, *host.logger, host.events, host.services,
-                         host.channels, host, host.cycle, 1};
+  sdk::CreateContext ctx{"perp.S1",  params, *host.logger, host.events, host.services, host.channels, host,
+                         host.cycle, 1};
 };
 
 // Polls `done` every millisecond for at most `limit`; true when it came true. The limit only

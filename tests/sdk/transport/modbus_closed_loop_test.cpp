@@ -61,8 +61,9 @@ std::uint16_t counts(const Channel& c, double signal) {
 }
 
 std::string source_yaml(int port, int reg, bool current) {
-  return "{ kind: modbus_tcp, host: 127.0.0.1, port: " + std::to_string(port) + ", unit_id: 1, register: " +
-         std::to_string(reg) + ", register_type: input, encoding: s16, raw_range: [0, 32767], " +
+  return "{ kind: modbus_tcp, host: 127.0.0.1, port: " + std::to_string(port) +
+         ", unit_id: 1, register: " + std::to_string(reg) +
+         ", register_type: input, encoding: s16, raw_range: [0, 32767], " +
          (current ? "signal_range_mA: [0, 24]" : "signal_range_V: [0, 10]") +
          ", poll_ms: 0.5, timeout_ms: 200, max_age_ms: 500 }";
 }
@@ -208,8 +209,10 @@ TEST(ModbusClosedLoop, PrototypeCorrectsAOneDegreeStepFromModbusReadings) {
     ++compared;
     worst_tilt_deg = std::max({worst_tilt_deg, std::abs(rx - cf[0]), std::abs(ry - cf[1])});
   }
-  std::printf("modbus closed loop: %zu of %zu ticks valid, worst reading error %.4f mm, worst estimate "
-              "vs closed form %.4f deg\n", valid, t.rows.size(), worst_mm, worst_tilt_deg);
+  std::printf(
+      "modbus closed loop: %zu of %zu ticks valid, worst reading error %.4f mm, worst estimate "
+      "vs closed form %.4f deg\n",
+      valid, t.rows.size(), worst_mm, worst_tilt_deg);
   EXPECT_GE(valid, t.rows.size() - 5) << "only the first ticks, while the sources connect, may lack a reading";
   EXPECT_LT(worst_mm, 0.03);
   EXPECT_GT(compared, t.rows.size() / 2);
@@ -240,8 +243,9 @@ TEST(ModbusClosedLoop, AFixedTiltedPlaneIsEstimatedAsItsClosedFormAndSquaredUp) 
   core::RunOptions o;
   o.stop_after.duration_s = 3.0;
   const auto r = run_through_modbus(
-      {{"world.params", "{ plane: { xyz_mm: [1200, 0, 700], abc_deg: [0, 2, 1] }, "
-                              "actuation_noise_deg: 0, stop_at_pattern_end: false, report_frames: { perp: { xyz_mm: [0, 0, 550] } } }"}},
+      {{"world.params",
+        "{ plane: { xyz_mm: [1200, 0, 700], abc_deg: [0, 2, 1] }, "
+        "actuation_noise_deg: 0, stop_at_pattern_end: false, report_frames: { perp: { xyz_mm: [0, 0, 550] } } }"}},
       "tilted_plane", o);
   const Table& t = r.table;
   EXPECT_EQ(r.feed.sync_failures, 0u);
@@ -259,8 +263,8 @@ TEST(ModbusClosedLoop, AFixedTiltedPlaneIsEstimatedAsItsClosedFormAndSquaredUp) 
   const double rx = t.num(first, "perp.raw_theta_rx_deg"), ry = t.num(first, "perp.raw_theta_ry_deg");
   const double true_rx = t.num(first, "world.perp.true_rx_deg"), true_ry = t.num(first, "world.perp.true_ry_deg");
   const auto cf = closed_form_tilt_deg(r.feed.truth[first]);
-  std::printf("tilted plane: estimated (%.4f, %.4f) deg, closed form (%.4f, %.4f), true (%.4f, %.4f) deg\n", rx,
-              ry, cf[0], cf[1], true_rx, true_ry);
+  std::printf("tilted plane: estimated (%.4f, %.4f) deg, closed form (%.4f, %.4f), true (%.4f, %.4f) deg\n", rx, ry,
+              cf[0], cf[1], true_rx, true_ry);
   EXPECT_GT(std::hypot(true_rx, true_ry), 1.5) << "the module starts visibly tilted";
   EXPECT_NEAR(rx, cf[0], 0.02);
   EXPECT_NEAR(ry, cf[1], 0.02);

@@ -27,8 +27,9 @@ std::uint16_t counts_V(double V) { return static_cast<std::uint16_t>(std::lround
 
 std::string modbus_yaml(int port, int reg, const std::string& extra = "",
                         const std::string& range = "signal_range_mA: [0, 24]") {
-  return "{ kind: modbus_tcp, host: 127.0.0.1, port: " + std::to_string(port) + ", unit_id: 1, register: " +
-         std::to_string(reg) + ", register_type: input, encoding: s16, raw_range: [0, 32767], " + range +
+  return "{ kind: modbus_tcp, host: 127.0.0.1, port: " + std::to_string(port) +
+         ", unit_id: 1, register: " + std::to_string(reg) +
+         ", register_type: input, encoding: s16, raw_range: [0, 32767], " + range +
          ", poll_ms: 1, timeout_ms: 200, max_age_ms: 40" + extra + " }";
 }
 
@@ -91,9 +92,8 @@ TEST(ModbusSource, HoldingRegistersWithAFloatInEitherWordOrder) {
     server.set_holding(reg, w[0]);
     server.set_holding(reg + 1, w[1]);
     mint::testing::SourceContext c;
-    auto s = make(c, "{ kind: modbus_tcp, host: 127.0.0.1, port: " + std::to_string(server.port()) +
-                         ", register: " + std::to_string(reg) +
-                         ", register_type: holding, encoding: f32, word_order: " + name +
+    auto s = make(c, "{ kind: modbus_tcp, host: 127.0.0.1, port: " + std::to_string(server.port()) + ", register: " +
+                         std::to_string(reg) + ", register_type: holding, encoding: f32, word_order: " + name +
                          ", raw_range: [0, 10], signal_range_V: [0, 10], poll_ms: 1, timeout_ms: 50, "
                          "max_age_ms: 40 }");
     s->start();
@@ -180,8 +180,9 @@ TEST(ModbusSource, ReadDoesNotAllocate) {
 }
 
 TEST(ModbusSource, ConfigErrorsNameTheFileLineAndKey) {
-  const std::string base = "kind: modbus_tcp\nhost: 127.0.0.1\nregister: 0\nregister_type: input\nencoding: s16\n"
-                           "raw_range: [0, 32767]\nsignal_range_mA: [0, 24]\npoll_ms: 2\ntimeout_ms: 20\n";
+  const std::string base =
+      "kind: modbus_tcp\nhost: 127.0.0.1\nregister: 0\nregister_type: input\nencoding: s16\n"
+      "raw_range: [0, 32767]\nsignal_range_mA: [0, 24]\npoll_ms: 2\ntimeout_ms: 20\n";
   EXPECT_EQ(error_of(base + "max_age_ms: 30\n"), "");
   {
     const auto e = error_of(base);

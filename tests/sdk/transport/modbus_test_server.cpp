@@ -19,8 +19,7 @@ modbus_t* as_ctx(void* p) { return static_cast<modbus_t*>(p); }
 modbus_mapping_t* as_map(void* p) { return static_cast<modbus_mapping_t*>(p); }
 }  // namespace
 
-ModbusTestServer::ModbusTestServer(int registers, double lifetime_s, int port)
-    : port_(port), lifetime_s_(lifetime_s) {
+ModbusTestServer::ModbusTestServer(int registers, double lifetime_s, int port) : port_(port), lifetime_s_(lifetime_s) {
   mapping_ = modbus_mapping_new(0, 0, registers, registers);
   if (!mapping_) throw std::runtime_error("modbus_mapping_new failed");
   listen_socket();

@@ -27,8 +27,8 @@ class ModbusTestServer {
   void set_inputs(int address, const std::uint16_t* values, int count);
 
   void pause(bool paused) noexcept { paused_ = paused; }  // requests are read and dropped
-  void kill();    // closes every socket: connections reset, connects refused
-  void revive();  // listens again on the same port
+  void kill();                                            // closes every socket: connections reset, connects refused
+  void revive();                                          // listens again on the same port
 
   std::uint64_t requests() const noexcept { return requests_.load(); }
   std::uint64_t replies() const noexcept { return replies_.load(); }

@@ -67,8 +67,8 @@ class FakeDevice {
 };
 
 std::string serial_yaml(const std::string& device, const std::string& protocol, const std::string& extra = "") {
-  return "{ kind: serial, device: " + device + ", baud: 115200, protocol: " + protocol + ", max_age_ms: 40" +
-         extra + " }";
+  return "{ kind: serial, device: " + device + ", baud: 115200, protocol: " + protocol + ", max_age_ms: 40" + extra +
+         " }";
 }
 
 std::unique_ptr<sdk::DistanceSource> make(mint::testing::SourceContext& c, const std::string& yaml) {
@@ -179,8 +179,9 @@ TEST(SerialSensor, TheSensorsRangeCheckAndCalibrationApplyToASerialReading) {
   FakeDevice dev;
   mint::testing::PluginHost host;
   auto sensor = host.make<sdk::DistanceSensor>(
-      "leuze_odsl8", "{ source: " + serial_yaml(dev.port(), "leuze_ascii_mm") +
-                         ", calibration: { offset_mm: -1.0, gain: 1.0 } }", "perp.S1");
+      "leuze_odsl8",
+      "{ source: " + serial_yaml(dev.port(), "leuze_ascii_mm") + ", calibration: { offset_mm: -1.0, gain: 1.0 } }",
+      "perp.S1");
   ASSERT_TRUE(sensor);
   sensor->mount({"S1", sdk::Pose::Identity(), sdk::Pose::Identity()});
   ASSERT_EQ(sensor->activate(), Result::ok);

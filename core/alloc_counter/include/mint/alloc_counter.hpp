@@ -14,9 +14,9 @@ namespace mint::testing {
 
 class AllocCounter {
  public:
-  static void start() noexcept;               // resets this thread's counts and starts counting
-  static void stop() noexcept;                // stops counting (the counts stay)
-  static std::uint64_t count() noexcept;      // allocations by this thread between start and stop
+  static void start() noexcept;                   // resets this thread's counts and starts counting
+  static void stop() noexcept;                    // stops counting (the counts stay)
+  static std::uint64_t count() noexcept;          // allocations by this thread between start and stop
   static std::uint64_t deallocations() noexcept;  // frees by this thread between start and stop
   static bool active() noexcept;
 };

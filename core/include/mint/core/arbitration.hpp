@@ -29,7 +29,7 @@ void check_claims(std::span<const PluginEntry> modules, std::span<const sdk::Dof
 
 // What was removed from one increment.
 struct Masked {
-  sdk::DofSet removed;     // components above the threshold that were outside the claims
+  sdk::DofSet removed;        // components above the threshold that were outside the claims
   double translation_mm = 0;  // norm of the removed translation (pivot frame)
   double rotation_rad = 0;    // norm of the removed rotation-vector components (pivot frame)
 };

@@ -25,16 +25,16 @@ const char* to_string(FaultPolicy p) noexcept;
 struct PluginEntry {
   std::string instance;  // unique in the run; prefix of the plugin's channels
   std::string plugin;
-  sdk::Params params;    // the `params:` block (an empty map when absent)
-  sdk::Params entry;     // the whole entry, for locating errors
+  sdk::Params params;  // the `params:` block (an empty map when absent)
+  sdk::Params entry;   // the whole entry, for locating errors
   FaultPolicy on_fault = FaultPolicy::hold;
-  std::int64_t budget_ns = 0;  // the longest update() may take; 0 = not checked
+  std::int64_t budget_ns = 0;         // the longest update() may take; 0 = not checked
   std::optional<sdk::DofSet> claims;  // `claims:` of a module entry; absent = the module's own
 };
 
 struct RealtimeConfig {
-  int priority = 0;        // SCHED_FIFO priority, 0 = leave the scheduler alone
-  int cpu = -1;            // CPU to pin the cycle thread to, -1 = any
+  int priority = 0;  // SCHED_FIFO priority, 0 = leave the scheduler alone
+  int cpu = -1;      // CPU to pin the cycle thread to, -1 = any
   bool lock_memory = false;
 };
 
@@ -77,7 +77,7 @@ struct RunConfig {
 
 // One `--set key.path=value` override; the value is parsed as YAML (a scalar, [list] or {map}).
 struct Override {
-  std::string path;   // e.g. modules[0].params.estimator.plugin
+  std::string path;  // e.g. modules[0].params.estimator.plugin
   std::string value;
 };
 Override parse_override(const std::string& text);  // throws sdk::ConfigError on "key" without '='

@@ -16,12 +16,11 @@ class CorrectionLimiter {
   // Scales an over-large increment down and refuses (sets to identity) one that is not finite or
   // not rigid, by the one clipping rule (mint/sdk/step_limit.hpp, docs/architecture.md: rotation
   // and translation by the same factor, which keeps a pivot about a point to first order), and
-  // refuses an increment that would take the accumulated correction outside the total limits. Increments that move back toward the
-  // start are always allowed.
-  // Then the rate limit: the change from the previous sent increment (rotation vector and
-  // translation, each against its own limit) is scaled down so the increment moves toward the
-  // request by at most the allowed change. A hold (exactly the identity, asked by the modules or
-  // forced by a fault) is never rate limited: stopping the correction is always allowed.
+  // refuses an increment that would take the accumulated correction outside the total limits. Increments that move back
+  // toward the start are always allowed. Then the rate limit: the change from the previous sent increment (rotation
+  // vector and translation, each against its own limit) is scaled down so the increment moves toward the request by at
+  // most the allowed change. A hold (exactly the identity, asked by the modules or forced by a fault) is never rate
+  // limited: stopping the correction is always allowed.
   LimitOutcome apply(sdk::Pose& increment) const noexcept;
 
   // Records an increment as sent (accumulates the total correction; the next rate limit is

@@ -20,7 +20,9 @@
 #include <string_view>
 #include <vector>
 
-namespace boost::dll { class shared_library; }
+namespace boost::dll {
+class shared_library;
+}
 
 namespace mint::core {
 
@@ -50,8 +52,7 @@ class PluginLoader {
   // <dir of /proc/self/exe>/MINT_PLUGIN_RELATIVE_DIR (for a package's command in
   // <libdir>/mint/tools/<package>/: <libdir>/mint/plugins), then each entry of $MINT_PLUGIN_PATH
   // (':'-separated, empty entries ignored), then `extra`; exact duplicates are dropped.
-  static std::vector<std::filesystem::path> default_search_path(
-      const std::vector<std::filesystem::path>& extra = {});
+  static std::vector<std::filesystem::path> default_search_path(const std::vector<std::filesystem::path>& extra = {});
 
   const std::vector<std::filesystem::path>& search_path() const;
 
@@ -71,7 +72,8 @@ class PluginLoader {
 
   // Validates ctx.params against the plugin's schema (sdk::ConfigError propagates), then calls
   // the factory with the params carrying the schema (absent keys read as its defaults; when
-  // ctx.params has no schema attached, the object's deleter keeps the attached copy). A factory failure throws LoadError
+  // ctx.params has no schema attached, the object's deleter keeps the attached copy). A factory failure throws
+  // LoadError
   //   "<file>: plugin '<name>' failed to create: <its message>".
   // The returned object's deleter holds the library: it stays loaded while the object lives,
   // even after this loader is gone.

@@ -18,8 +18,8 @@ class PluginHost final : public sdk::PluginFactory {
   PluginHost(PluginLoader& loader, sdk::CycleInfo cycle, std::shared_ptr<spdlog::logger> log);
 
   // Creates a plugin; a loader problem becomes a ConfigError located at `params`.
-  sdk::Owned<sdk::Plugin> create(sdk::PluginKind kind, std::string_view plugin_name,
-                                 std::string_view instance_name, const sdk::Params& params) override;
+  sdk::Owned<sdk::Plugin> create(sdk::PluginKind kind, std::string_view plugin_name, std::string_view instance_name,
+                                 const sdk::Params& params) override;
   using sdk::PluginFactory::create;
   // The same, with the instance's seed (CreateContext::seed) drawn from the stream of another
   // name: instance_seed(run seed, seed_stream). The world draws from the robot's stream.

@@ -38,8 +38,7 @@ class Recorder {
   // Opens (truncates) the file, throwing std::runtime_error naming it on failure; writes the
   // header row (columns exactly as given; the caller puts "time_s" first); starts the writer.
   // Throws std::invalid_argument if `columns` is empty or queue_rows is 0.
-  Recorder(const std::filesystem::path& csv_file, std::vector<std::string> columns,
-           std::size_t queue_rows = 16384);
+  Recorder(const std::filesystem::path& csv_file, std::vector<std::string> columns, std::size_t queue_rows = 16384);
   ~Recorder();  // close(), errors ignored (see error())
   Recorder(const Recorder&) = delete;
   Recorder& operator=(const Recorder&) = delete;
@@ -65,9 +64,7 @@ class Recorder {
   const std::vector<std::string>& columns() const noexcept { return columns_; }
 
   // Tests only: while paused the writer takes nothing from the ring (a stalled consumer).
-  void pause_writer_for_testing(bool paused) noexcept {
-    paused_.store(paused, std::memory_order_release);
-  }
+  void pause_writer_for_testing(bool paused) noexcept { paused_.store(paused, std::memory_order_release); }
 
   // One row as it appears in the file, without the line end (exposed for tests and tools).
   static void append_row(std::string& out, const double* row, std::size_t width);
@@ -110,7 +107,7 @@ class Recorder {
   std::atomic<bool> accepting_{true};  // push() side: false after close() began
   std::atomic<bool> stopping_{false};  // writer side: drain and exit
   std::atomic<bool> paused_{false};
-  mutable std::mutex mutex_;           // writer wake-up and error_; never taken by push()
+  mutable std::mutex mutex_;  // writer wake-up and error_; never taken by push()
   std::condition_variable wake_;
   std::string error_;
   bool closed_ = false;

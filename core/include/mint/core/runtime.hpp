@@ -81,8 +81,8 @@ struct RunResult {
   std::uint64_t events_dropped = 0;
   std::uint64_t limited_steps = 0;  // ticks where the core's limits clipped the correction
   std::uint64_t robot_errors = 0;
-  std::uint64_t robot_timeouts = 0;  // clock: robot: receives that timed out (ticks skipped)
-  std::uint64_t world_errors = 0;    // failed world advance() results (threw included)
+  std::uint64_t robot_timeouts = 0;   // clock: robot: receives that timed out (ticks skipped)
+  std::uint64_t world_errors = 0;     // failed world advance() results (threw included)
   std::uint64_t module_errors = 0;    // failed update() results (threw included)
   std::uint64_t module_overruns = 0;  // update() longer than its budget
   std::uint64_t fault_ticks = 0;      // ticks with core.fault != 0 (a zero correction was sent)

@@ -11,11 +11,11 @@
 namespace mint::core {
 
 struct TickTiming {
-  std::uint64_t tick = 0;            // index on the deadline grid (skipped ticks leave gaps)
-  sdk::TimeNs deadline_ns = 0;       // start + tick * period
-  sdk::TimeNs woke_ns = 0;           // clock time when the wait returned
-  sdk::TimeNs lateness_ns = 0;       // woke - deadline (wake-up latency)
-  std::uint64_t missed_cycles = 0;   // deadlines skipped just before this tick
+  std::uint64_t tick = 0;           // index on the deadline grid (skipped ticks leave gaps)
+  sdk::TimeNs deadline_ns = 0;      // start + tick * period
+  sdk::TimeNs woke_ns = 0;          // clock time when the wait returned
+  sdk::TimeNs lateness_ns = 0;      // woke - deadline (wake-up latency)
+  std::uint64_t missed_cycles = 0;  // deadlines skipped just before this tick
 };
 
 class PeriodicScheduler {
@@ -28,7 +28,7 @@ class PeriodicScheduler {
   // Sleeps until the next due tick and says how it went.
   TickTiming wait_next() noexcept;
 
-  std::uint64_t overruns() const noexcept { return overruns_; }          // waits that skipped
+  std::uint64_t overruns() const noexcept { return overruns_; }            // waits that skipped
   std::uint64_t missed_cycles() const noexcept { return missed_cycles_; }  // deadlines skipped
   sdk::TimeNs period_ns() const noexcept { return period_ns_; }
   sdk::TimeNs start_ns() const noexcept { return start_ns_; }

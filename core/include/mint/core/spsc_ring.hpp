@@ -19,8 +19,7 @@ namespace mint::core {
 class SpscRing {
  public:
   // Room for `capacity_rows` rows of `width` doubles. Throws std::invalid_argument if either is 0.
-  SpscRing(std::size_t capacity_rows, std::size_t width)
-      : slots_(capacity_rows + 1), width_(width) {
+  SpscRing(std::size_t capacity_rows, std::size_t width) : slots_(capacity_rows + 1), width_(width) {
     if (capacity_rows == 0 || width == 0)
       throw std::invalid_argument("SpscRing needs at least one row of at least one value");
     data_ = std::make_unique<double[]>(slots_ * width_);
@@ -54,7 +53,7 @@ class SpscRing {
   }
 
   std::size_t capacity() const noexcept { return slots_ - 1; }  // rows
-  std::size_t width() const noexcept { return width_; }          // doubles per row
+  std::size_t width() const noexcept { return width_; }         // doubles per row
   // Rows queued now; exact only when neither side is active (for tests and reports).
   std::size_t size_approx() const noexcept {
     const std::size_t head = head_.load(std::memory_order_acquire);

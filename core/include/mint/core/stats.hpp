@@ -20,9 +20,9 @@ class LatencyStats {
   void add(double v) noexcept;  // NaN is ignored (not a measurement)
 
   struct Summary {
-    std::uint64_t count = 0;  // values added (NaN excluded)
+    std::uint64_t count = 0;                // values added (NaN excluded)
     double min, mean, p50, p99, p999, max;  // NaN when count == 0
-    std::uint64_t sampled = 0;  // values the percentiles were computed from (min(count, capacity))
+    std::uint64_t sampled = 0;              // values the percentiles were computed from (min(count, capacity))
   };
   Summary summary() const;  // sorts a copy: call off the cycle
   void reset() noexcept;

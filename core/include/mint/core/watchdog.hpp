@@ -57,9 +57,9 @@ class Watchdog {
   std::atomic<std::uint64_t> arm_count_{0};   // tells a new stage from the one that tripped
   std::atomic<bool> tripped_{false};
   std::atomic<const char*> tripped_stage_{nullptr};
-  int cycle_tid_ = 0;                // the cycle thread (its /proc state)
-  clockid_t cycle_cpu_clock_{};      // its CPU-time clock
-  std::mutex mutex_;  // only for the watchdog's sleep: the cycle thread never takes it
+  int cycle_tid_ = 0;            // the cycle thread (its /proc state)
+  clockid_t cycle_cpu_clock_{};  // its CPU-time clock
+  std::mutex mutex_;             // only for the watchdog's sleep: the cycle thread never takes it
   std::condition_variable wake_;
   bool running_ = false;
   std::thread thread_;

@@ -15,13 +15,11 @@ void tell(std::string* why, std::string text) {
 
 bool beams_well_formed(std::span<const sdk::Beam> beams, std::size_t min_beams, std::string* why) {
   if (beams.size() < min_beams) {
-    tell(why, "needs at least " + std::to_string(min_beams) + " beams, got " +
-                  std::to_string(beams.size()));
+    tell(why, "needs at least " + std::to_string(min_beams) + " beams, got " + std::to_string(beams.size()));
     return false;
   }
   if (beams.size() > sdk::kMaxSensors) {
-    tell(why, "at most " + std::to_string(sdk::kMaxSensors) + " beams, got " +
-                  std::to_string(beams.size()));
+    tell(why, "at most " + std::to_string(sdk::kMaxSensors) + " beams, got " + std::to_string(beams.size()));
     return false;
   }
   for (std::size_t i = 0; i < beams.size(); ++i) {
@@ -32,8 +30,7 @@ bool beams_well_formed(std::span<const sdk::Beam> beams, std::size_t min_beams, 
     }
     if (std::abs(b.direction.norm() - 1.0) > kUnitTolerance) {
       tell(why, "beam " + std::to_string(i) + " (S" + std::to_string(i + 1) +
-                    ") direction is not a unit vector (norm " + std::to_string(b.direction.norm()) +
-                    ")");
+                    ") direction is not a unit vector (norm " + std::to_string(b.direction.norm()) + ")");
       return false;
     }
   }

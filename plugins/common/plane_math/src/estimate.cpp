@@ -4,8 +4,7 @@
 
 namespace mint::plane_math {
 
-void write_estimate(const sdk::Vec3& origin_mm, const sdk::Mat3& R, double quality,
-                    sdk::PlaneEstimate& out) {
+void write_estimate(const sdk::Vec3& origin_mm, const sdk::Mat3& R, double quality, sdk::PlaneEstimate& out) {
   out.origin_mm = origin_mm;
   out.R = R;
   out.normal = R.col(2);

@@ -13,14 +13,12 @@ double triangle_condition(const sdk::Vec3& a, const sdk::Vec3& b, const sdk::Vec
   return sum_sq / (2.0 * std::sqrt(3.0) * twice_area);
 }
 
-bool frame_from_three_points(const sdk::Vec3& a, const sdk::Vec3& b, const sdk::Vec3& c,
-                             const sdk::Vec3& away, PlaneFrame& out) {
+bool frame_from_three_points(const sdk::Vec3& a, const sdk::Vec3& b, const sdk::Vec3& c, const sdk::Vec3& away,
+                             PlaneFrame& out) {
   const sdk::Vec3 ab = b - a, ac = c - a;
   const sdk::Vec3 cross = ab.cross(ac);
   const double len_ab = ab.norm(), len_cross = cross.norm();
-  if (!std::isfinite(len_cross) || !(len_ab > 0.0) ||
-      !(len_cross > 1e-12 * len_ab * ac.norm()))
-    return false;
+  if (!std::isfinite(len_cross) || !(len_ab > 0.0) || !(len_cross > 1e-12 * len_ab * ac.norm())) return false;
   const sdk::Vec3 x = ab / len_ab;
   sdk::Vec3 z = cross / len_cross;
   // With S2 on S's +x and S3 on +y the cross product already points along the beams; for other

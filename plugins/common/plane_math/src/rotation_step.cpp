@@ -16,8 +16,7 @@ sdk::Vec3 saturate_norm(const sdk::Vec3& v, double max_norm) {
   return norm > max_norm ? sdk::Vec3(v * (max_norm / norm)) : v;
 }
 
-void apply_deadband_xy(const sdk::Vec3& tested, double deadband_x_rad, double deadband_y_rad,
-                       sdk::Vec3& increment) {
+void apply_deadband_xy(const sdk::Vec3& tested, double deadband_x_rad, double deadband_y_rad, sdk::Vec3& increment) {
   if (deadband_x_rad > 0.0 && std::abs(tested.x()) <= deadband_x_rad) increment.x() = 0.0;
   if (deadband_y_rad > 0.0 && std::abs(tested.y()) <= deadband_y_rad) increment.y() = 0.0;
 }
@@ -30,8 +29,7 @@ double read_max_step_rad(const sdk::Params& params) {
 
 std::array<double, 2> read_deadband_rad(const sdk::Params& params) {
   const auto deg = params.numbers<2>("deadband_deg");
-  if (!(deg[0] >= 0.0) || !(deg[1] >= 0.0))
-    params.fail("deadband_deg", "both tolerances must be >= 0 degrees");
+  if (!(deg[0] >= 0.0) || !(deg[1] >= 0.0)) params.fail("deadband_deg", "both tolerances must be >= 0 degrees");
   return {sdk::deg2rad(deg[0]), sdk::deg2rad(deg[1])};
 }
 

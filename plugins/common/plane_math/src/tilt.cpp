@@ -9,8 +9,7 @@ Tilt tilt_from_normal(const sdk::Vec3& n) {
 }
 
 sdk::Mat3 rotation_from_tilt(const Tilt& t) {
-  return (Eigen::AngleAxisd(t.ry_rad, sdk::Vec3::UnitY()) *
-          Eigen::AngleAxisd(t.rx_rad, sdk::Vec3::UnitX()))
+  return (Eigen::AngleAxisd(t.ry_rad, sdk::Vec3::UnitY()) * Eigen::AngleAxisd(t.rx_rad, sdk::Vec3::UnitX()))
       .toRotationMatrix();
 }
 

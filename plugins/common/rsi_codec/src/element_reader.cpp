@@ -2,8 +2,7 @@
 
 namespace mint::rsi::detail {
 
-RejectReason finish_empty_element(XmlScanner& scanner, const XmlToken& start,
-                                  XmlToken& t) noexcept {
+RejectReason finish_empty_element(XmlScanner& scanner, const XmlToken& start, XmlToken& t) noexcept {
   if (start.self_closing) return RejectReason::accepted;
   while (true) {
     if (const auto r = scanner.next(t); r != RejectReason::accepted) return r;
@@ -13,8 +12,7 @@ RejectReason finish_empty_element(XmlScanner& scanner, const XmlToken& start,
         if (!is_blank(t.text)) return RejectReason::nested_garbage;
         break;
       case TokenKind::start_tag: return RejectReason::nested_garbage;
-      case TokenKind::end_tag:
-        return t.name == start.name ? RejectReason::accepted : RejectReason::mismatched_tag;
+      case TokenKind::end_tag: return t.name == start.name ? RejectReason::accepted : RejectReason::mismatched_tag;
     }
   }
 }
@@ -37,14 +35,12 @@ RejectReason read_text_element(XmlScanner& scanner, const XmlToken& start, std::
         }
         break;
       case TokenKind::start_tag: return RejectReason::nested_garbage;
-      case TokenKind::end_tag:
-        return t.name == start.name ? RejectReason::accepted : RejectReason::mismatched_tag;
+      case TokenKind::end_tag: return t.name == start.name ? RejectReason::accepted : RejectReason::mismatched_tag;
     }
   }
 }
 
-RejectReason skip_element(XmlScanner& scanner, const XmlToken& start, int depth,
-                          XmlToken& t) noexcept {
+RejectReason skip_element(XmlScanner& scanner, const XmlToken& start, int depth, XmlToken& t) noexcept {
   if (depth > kMaxDepth) return RejectReason::too_deep;
   if (start.self_closing) return RejectReason::accepted;
   // Names of the open elements of this subtree, to check that each end tag matches.

@@ -38,16 +38,14 @@ constexpr int axis_index(std::string_view n) noexcept {
 }
 
 // The element must hold nothing but whitespace; consumes through its end tag.
-RejectReason finish_empty_element(XmlScanner& scanner, const XmlToken& start,
-                                  XmlToken& scratch) noexcept;
+RejectReason finish_empty_element(XmlScanner& scanner, const XmlToken& start, XmlToken& scratch) noexcept;
 
 // Reads the element's text (no child elements allowed); consumes through its end tag.
 RejectReason read_text_element(XmlScanner& scanner, const XmlToken& start, std::string_view& text,
                                XmlToken& scratch) noexcept;
 
 // Skips an element we do not know, with its whole subtree; `depth` is its own depth.
-RejectReason skip_element(XmlScanner& scanner, const XmlToken& start, int depth,
-                          XmlToken& scratch) noexcept;
+RejectReason skip_element(XmlScanner& scanner, const XmlToken& start, int depth, XmlToken& scratch) noexcept;
 
 // Reads the root's Type (or TYPE) attribute. `required`: missing is bad_type.
 RejectReason read_type_attribute(const XmlToken& root, TypeName& type, bool required) noexcept;
@@ -56,8 +54,8 @@ RejectReason read_type_attribute(const XmlToken& root, TypeName& type, bool requ
 // to `on_child(start_token, scanner, scratch)` (which returns accepted after consuming the child, or
 // RejectReason::count_ to have it skipped as unknown), the root's end, nothing after it.
 template <class OnChild>
-RejectReason walk_packet(std::string_view bytes, std::string_view root_name, TypeName& type,
-                         bool type_required, OnChild&& on_child) noexcept;
+RejectReason walk_packet(std::string_view bytes, std::string_view root_name, TypeName& type, bool type_required,
+                         OnChild&& on_child) noexcept;
 
 }  // namespace mint::rsi::detail
 

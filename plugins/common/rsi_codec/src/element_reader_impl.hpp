@@ -16,8 +16,7 @@ RejectReason read_value_attributes(XmlScanner& scanner, const XmlToken& start, I
     const std::uint32_t bit = 1u << i;
     if (seen & bit) return RejectReason::duplicate_attribute;
     seen |= bit;
-    if (const auto r = parse_real(attr.value(), values[static_cast<std::size_t>(i)]);
-        r != RejectReason::accepted)
+    if (const auto r = parse_real(attr.value(), values[static_cast<std::size_t>(i)]); r != RejectReason::accepted)
       return r;
   }
   if (seen != (1u << N) - 1u) return RejectReason::missing_attribute;
@@ -25,8 +24,8 @@ RejectReason read_value_attributes(XmlScanner& scanner, const XmlToken& start, I
 }
 
 template <class OnChild>
-RejectReason walk_packet(std::string_view bytes, std::string_view root_name, TypeName& type,
-                         bool type_required, OnChild&& on_child) noexcept {
+RejectReason walk_packet(std::string_view bytes, std::string_view root_name, TypeName& type, bool type_required,
+                         OnChild&& on_child) noexcept {
   if (bytes.size() > kMaxPacketBytes) return RejectReason::too_large;
   XmlScanner scanner(bytes);
   XmlToken token;    // the root, then each child's start tag
@@ -44,8 +43,7 @@ RejectReason walk_packet(std::string_view bytes, std::string_view root_name, Typ
   }
   if (token.kind != TokenKind::start_tag) return RejectReason::malformed_xml;
   if (token.name != root_name) return RejectReason::wrong_root;
-  if (const auto r = read_type_attribute(token, type, type_required); r != RejectReason::accepted)
-    return r;
+  if (const auto r = read_type_attribute(token, type, type_required); r != RejectReason::accepted) return r;
 
   if (!token.self_closing) {
     while (true) {
@@ -61,8 +59,7 @@ RejectReason walk_packet(std::string_view bytes, std::string_view root_name, Typ
       }
       const RejectReason r = on_child(static_cast<const XmlToken&>(token), scanner, scratch);
       if (r == RejectReason::count_) {
-        if (const auto s = skip_element(scanner, token, 2, scratch); s != RejectReason::accepted)
-          return s;
+        if (const auto s = skip_element(scanner, token, 2, scratch); s != RejectReason::accepted) return s;
       } else if (r != RejectReason::accepted) {
         return r;
       }
@@ -71,8 +68,7 @@ RejectReason walk_packet(std::string_view bytes, std::string_view root_name, Typ
 
   // After the root: only whitespace (and trailing NULs some senders append).
   while (true) {
-    if (const auto r = scanner.next(token); r != RejectReason::accepted)
-      return RejectReason::trailing_data;
+    if (const auto r = scanner.next(token); r != RejectReason::accepted) return RejectReason::trailing_data;
     if (token.kind == TokenKind::end_of_input) return RejectReason::accepted;
     if (token.kind != TokenKind::text) return RejectReason::trailing_data;
     for (char c : token.text)

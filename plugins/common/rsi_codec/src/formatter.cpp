@@ -11,8 +11,7 @@ namespace {
 
 class PacketWriter {
  public:
-  explicit PacketWriter(std::span<char> out) noexcept
-      : p_(out.data()), end_(out.data() + out.size()) {}
+  explicit PacketWriter(std::span<char> out) noexcept : p_(out.data()), end_(out.data() + out.size()) {}
 
   void text(std::string_view s) noexcept {
     if (!ok_ || static_cast<std::size_t>(end_ - p_) < s.size()) {
@@ -50,8 +49,7 @@ class PacketWriter {
     }
     p_ = end;
   }
-  void attributes(const std::array<std::string_view, 6>& names, const std::array<double, 6>& v,
-                  int decimals) noexcept {
+  void attributes(const std::array<std::string_view, 6>& names, const std::array<double, 6>& v, int decimals) noexcept {
     for (std::size_t i = 0; i < 6; ++i) {
       text(" ");
       text(names[i]);
@@ -60,9 +58,7 @@ class PacketWriter {
       text("\"");
     }
   }
-  std::size_t finish(std::span<char> out) const noexcept {
-    return ok_ ? static_cast<std::size_t>(p_ - out.data()) : 0;
-  }
+  std::size_t finish(std::span<char> out) const noexcept { return ok_ ? static_cast<std::size_t>(p_ - out.data()) : 0; }
   void fail() noexcept { ok_ = false; }
 
  private:
@@ -77,8 +73,7 @@ constexpr std::array<std::string_view, 6> kAxisNames{"A1", "A2", "A3", "A4", "A5
 // A Type goes between quotes unescaped: refuse characters that would break the markup.
 bool safe_type(std::string_view s) noexcept {
   for (char c : s)
-    if (c == '"' || c == '<' || c == '>' || c == '&' || c == '\'' || static_cast<unsigned char>(c) < 0x20)
-      return false;
+    if (c == '"' || c == '<' || c == '>' || c == '&' || c == '\'' || static_cast<unsigned char>(c) < 0x20) return false;
   return true;
 }
 
@@ -112,8 +107,7 @@ std::size_t format_rob(const RobFrame& f, std::span<char> out, FormatPrecision p
     w.text("\"");
   }
   w.text(">");
-  const auto element = [&](bool present, std::string_view name, const auto& names, const auto& v,
-                           int decimals) {
+  const auto element = [&](bool present, std::string_view name, const auto& names, const auto& v, int decimals) {
     if (!present) return;
     w.text("<");
     w.text(name);

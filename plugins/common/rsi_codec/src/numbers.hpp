@@ -63,8 +63,7 @@ inline RejectReason parse_real(std::string_view text, double& value) noexcept {
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v, std::chars_format::general);
   if (ec == std::errc::result_out_of_range) {
     // Overflow is "too large"; underflow (1e-400) is not a value any controller writes.
-    const bool negative_exponent = s.find("e-") != std::string_view::npos ||
-                                   s.find("E-") != std::string_view::npos;
+    const bool negative_exponent = s.find("e-") != std::string_view::npos || s.find("E-") != std::string_view::npos;
     return negative_exponent ? RejectReason::bad_number : RejectReason::number_too_large;
   }
   if (ec != std::errc{} || end != s.data() + s.size()) return RejectReason::bad_number;
@@ -75,8 +74,7 @@ inline RejectReason parse_real(std::string_view text, double& value) noexcept {
 }
 
 // An unsigned decimal integer with optional surrounding space; `fail` is the reason to give.
-inline RejectReason parse_unsigned(std::string_view text, std::uint64_t& value,
-                                   RejectReason fail) noexcept {
+inline RejectReason parse_unsigned(std::string_view text, std::uint64_t& value, RejectReason fail) noexcept {
   const std::string_view s = trim(text);
   if (s.empty() || s.front() < '0' || s.front() > '9') return fail;
   std::uint64_t v = 0;

@@ -6,20 +6,18 @@
 namespace mint::rsi {
 namespace {
 
-
 using detail::XmlScanner;
 using detail::XmlToken;
 
 template <class IndexOf>
-RejectReason read_once(bool& seen, XmlScanner& s, const XmlToken& t, IndexOf index_of,
-                       std::array<double, 6>& values, XmlToken& scratch) noexcept {
+RejectReason read_once(bool& seen, XmlScanner& s, const XmlToken& t, IndexOf index_of, std::array<double, 6>& values,
+                       XmlToken& scratch) noexcept {
   if (seen) return RejectReason::duplicate_element;
   seen = true;
   return detail::read_value_attributes(s, t, index_of, values, scratch);
 }
 
-RejectReason read_delay(RobFrame& out, XmlScanner& s, const XmlToken& t,
-                        XmlToken& scratch) noexcept {
+RejectReason read_delay(RobFrame& out, XmlScanner& s, const XmlToken& t, XmlToken& scratch) noexcept {
   if (out.has_delay) return RejectReason::duplicate_element;
   out.has_delay = true;
   for (std::size_t a = 0; a < t.attribute_count; ++a) {
@@ -60,8 +58,7 @@ RejectReason parse_rob(std::string_view bytes, RobFrame& out) noexcept {
               if (has_ipoc) return RejectReason::duplicate_element;
               has_ipoc = true;
               std::string_view text;
-              if (const auto e = detail::read_text_element(s, t, text, scratch); e != RejectReason::accepted)
-                return e;
+              if (const auto e = detail::read_text_element(s, t, text, scratch); e != RejectReason::accepted) return e;
               return detail::parse_unsigned(text, out.ipoc, RejectReason::bad_ipoc);
             }
             break;

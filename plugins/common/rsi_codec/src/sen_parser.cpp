@@ -6,7 +6,6 @@
 namespace mint::rsi {
 namespace {
 
-
 using detail::XmlScanner;
 using detail::XmlToken;
 
@@ -40,16 +39,14 @@ RejectReason parse_sen(std::string_view bytes, SenFrame& out) noexcept {
           if (out.has_stop) return RejectReason::duplicate_element;
           out.has_stop = true;
           std::string_view text;
-          if (const auto e = detail::read_text_element(s, t, text, scratch); e != RejectReason::accepted)
-            return e;
+          if (const auto e = detail::read_text_element(s, t, text, scratch); e != RejectReason::accepted) return e;
           return read_flag(text, out.stop);
         }
         if (n == "IPOC") {
           if (has_ipoc) return RejectReason::duplicate_element;
           has_ipoc = true;
           std::string_view text;
-          if (const auto e = detail::read_text_element(s, t, text, scratch); e != RejectReason::accepted)
-            return e;
+          if (const auto e = detail::read_text_element(s, t, text, scratch); e != RejectReason::accepted) return e;
           return detail::parse_unsigned(text, out.ipoc, RejectReason::bad_ipoc);
         }
         return RejectReason::count_;

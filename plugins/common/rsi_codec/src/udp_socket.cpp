@@ -15,8 +15,7 @@ namespace mint::rsi {
 namespace {
 
 std::int64_t now_ns() noexcept {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
       .count();
 }
 
@@ -25,8 +24,7 @@ std::int64_t now_ns() noexcept {
 UdpSocket::UdpSocket(const UdpEndpoint& local) {
   fd_ = ::socket(local.family(), SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
   if (fd_ < 0)
-    throw std::runtime_error("cannot open a UDP socket for " + local.to_string() + ": " +
-                             std::strerror(errno));
+    throw std::runtime_error("cannot open a UDP socket for " + local.to_string() + ": " + std::strerror(errno));
   if (::bind(fd_, reinterpret_cast<const sockaddr*>(&local.storage), local.length) != 0) {
     const int e = errno;
     close();
@@ -58,8 +56,7 @@ UdpEndpoint UdpSocket::local_endpoint() const {
   return e;
 }
 
-UdpSocket::Status UdpSocket::receive(std::span<char> buffer, std::int64_t timeout_ns,
-                                     Datagram& out) noexcept {
+UdpSocket::Status UdpSocket::receive(std::span<char> buffer, std::int64_t timeout_ns, Datagram& out) noexcept {
   const std::int64_t deadline = now_ns() + (timeout_ns > 0 ? timeout_ns : 0);
   while (true) {
     out.from.length = sizeof out.from.storage;
@@ -92,8 +89,8 @@ UdpSocket::Status UdpSocket::receive(std::span<char> buffer, std::int64_t timeou
 
 bool UdpSocket::send_to(std::span<const char> bytes, const UdpEndpoint& to) noexcept {
   while (true) {
-    const ssize_t n = ::sendto(fd_, bytes.data(), bytes.size(), 0,
-                               reinterpret_cast<const sockaddr*>(&to.storage), to.length);
+    const ssize_t n =
+        ::sendto(fd_, bytes.data(), bytes.size(), 0, reinterpret_cast<const sockaddr*>(&to.storage), to.length);
     if (n >= 0) return true;
     if (errno == EINTR) continue;
     last_errno_ = errno;

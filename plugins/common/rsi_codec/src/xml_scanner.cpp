@@ -140,8 +140,8 @@ RejectReason XmlScanner::read_tag(XmlToken& t) noexcept {
     const auto value_size = static_cast<std::uint32_t>(p_ - value_begin);
     ++p_;
     if (t.attribute_count < kMaxAttributes)
-      t.attributes[t.attribute_count++] = {name.data(), value_begin,
-                                           static_cast<std::uint32_t>(name.size()), value_size};
+      t.attributes[t.attribute_count++] = {name.data(), value_begin, static_cast<std::uint32_t>(name.size()),
+                                           value_size};
   }
 }
 

@@ -36,9 +36,7 @@ struct XmlToken {
   std::array<XmlAttribute, kMaxAttributes> attributes;  // the first attribute_count are valid
 };
 
-constexpr bool is_xml_space(char c) noexcept {
-  return c == ' ' || c == '\t' || c == '\n' || c == '\r';
-}
+constexpr bool is_xml_space(char c) noexcept { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 
 constexpr bool is_blank(std::string_view s) noexcept {
   for (char c : s)
@@ -54,8 +52,7 @@ constexpr std::string_view trim(std::string_view s) noexcept {
 
 class XmlScanner {
  public:
-  explicit XmlScanner(std::string_view input) noexcept
-      : p_(input.data()), end_(input.data() + input.size()) {}
+  explicit XmlScanner(std::string_view input) noexcept : p_(input.data()), end_(input.data() + input.size()) {}
 
   // Reads the next token into `t`. Returns accepted, or why the bytes are not XML.
   RejectReason next(XmlToken& t) noexcept;

@@ -29,10 +29,10 @@ OutputStage current_4_20_ne43(int adc_bits) {
   s.unit = "mA";
   s.signal_at_near = 4.0;
   s.signal_at_far = 20.0;
-  s.physical_min = 3.8;   // NE 43: the measuring signal saturates at 3.8 and 20.5 mA
+  s.physical_min = 3.8;  // NE 43: the measuring signal saturates at 3.8 and 20.5 mA
   s.physical_max = 20.5;
   s.below_level = 3.8;
-  s.above_level = 21.0;   // NE 43 "failure high": used for "no target / beyond the range"
+  s.above_level = 21.0;  // NE 43 "failure high": used for "no target / beyond the range"
   s.below_threshold = 3.9;
   s.above_threshold = 20.45;
   s.lsb = adc_bits > 0 ? 24.0 / std::ldexp(1.0, adc_bits) : 0.0;
@@ -65,10 +65,10 @@ void require(bool ok, const std::string& what) {
 
 DatasheetModel::DatasheetModel(const Figures& f, const OutputStage& o, std::uint64_t seed)
     : figures_(f), output_(o), rng_(seed) {
-  require(std::isfinite(f.range_near_mm) && std::isfinite(f.range_far_mm) &&
-              f.range_near_mm >= 0.0 && f.range_near_mm < f.range_far_mm,
-          "measuring range: need 0 <= range_near_mm < range_far_mm, got " +
-              std::to_string(f.range_near_mm) + " .. " + std::to_string(f.range_far_mm));
+  require(std::isfinite(f.range_near_mm) && std::isfinite(f.range_far_mm) && f.range_near_mm >= 0.0 &&
+              f.range_near_mm < f.range_far_mm,
+          "measuring range: need 0 <= range_near_mm < range_far_mm, got " + std::to_string(f.range_near_mm) + " .. " +
+              std::to_string(f.range_far_mm));
   require(f.resolution_mm >= 0.0, "resolution_mm must be >= 0");
   require(f.noise_std_mm >= 0.0, "noise_std_mm must be >= 0");
   require(f.linearity_mm >= 0.0, "linearity_mm must be >= 0");
@@ -99,8 +99,8 @@ double DatasheetModel::quantise(double value, double step) const noexcept {
 }
 
 double DatasheetModel::output_lsb_mm() const noexcept {
-  return output_.lsb * std::abs((figures_.range_far_mm - figures_.range_near_mm) /
-                                (output_.signal_at_far - output_.signal_at_near));
+  return output_.lsb *
+         std::abs((figures_.range_far_mm - figures_.range_near_mm) / (output_.signal_at_far - output_.signal_at_near));
 }
 
 double DatasheetModel::variance_mm2() const noexcept {
@@ -153,8 +153,7 @@ ModelReading DatasheetModel::step(double true_mm, sdk::TimeNs dt_ns) noexcept {
     double measured = filtered_mm_ + linearity_error_mm(filtered_mm_);
     if (figures_.noise_std_mm > 0.0) measured += figures_.noise_std_mm * normal_(rng_);
     if (figures_.resolution_mm > 0.0)
-      measured = figures_.range_near_mm +
-                 quantise(measured - figures_.range_near_mm, figures_.resolution_mm);
+      measured = figures_.range_near_mm + quantise(measured - figures_.range_near_mm, figures_.resolution_mm);
     signal = signal_from_mm(measured);
     signal = std::fmin(std::fmax(signal, output_.physical_min), output_.physical_max);
   }

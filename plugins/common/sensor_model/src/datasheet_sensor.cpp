@@ -25,8 +25,8 @@ Figures choose_figures(const sdk::Params& p, const DeviceDescription& d, std::st
   f.response_time_ms = p.number_or("response_time_ms", f.response_time_ms);
   if (!(f.range_near_mm < f.range_far_mm))
     p.fail(p.has("range_far_mm") ? "range_far_mm" : "range_near_mm",
-           "the measuring range needs range_near_mm < range_far_mm (got " +
-               std::to_string(f.range_near_mm) + " and " + std::to_string(f.range_far_mm) + ")");
+           "the measuring range needs range_near_mm < range_far_mm (got " + std::to_string(f.range_near_mm) + " and " +
+               std::to_string(f.range_far_mm) + ")");
   return f;
 }
 
@@ -56,9 +56,7 @@ OutputStage choose_output(const sdk::Params& p, const DeviceDescription& d, cons
   return voltage_0_10(d.rail_tolerance_v, bits);
 }
 
-std::string channel_name(std::string_view instance, const char* signal) {
-  return std::string(instance) + "." + signal;
-}
+std::string channel_name(std::string_view instance, const char* signal) { return std::string(instance) + "." + signal; }
 
 }  // namespace
 
@@ -76,10 +74,10 @@ DatasheetSensor::DatasheetSensor(const sdk::CreateContext& ctx, const DeviceDesc
   source_ = sdk::make_source(p.child("source"), ctx);
   // A wire signal must be in the unit of the output this sensor is configured with.
   if (const std::string unit = source_->signal_unit(); !unit.empty() && unit != out.unit)
-    p.child("source").fail("signal_range_" + unit,
-                           "the source delivers " + unit + " but this " + device.model +
-                               " is configured with output: " + to_string(out.kind) + " (" + out.unit +
-                               "); give signal_range_" + out.unit + " or change output");
+    p.child("source").fail("signal_range_" + unit, "the source delivers " + unit + " but this " + device.model +
+                                                       " is configured with output: " + to_string(out.kind) + " (" +
+                                                       out.unit + "); give signal_range_" + out.unit +
+                                                       " or change output");
   if (p.has("calibration")) {
     const sdk::Params c = p.child("calibration");
     c.reject_unknown_keys({"offset_mm", "gain"});

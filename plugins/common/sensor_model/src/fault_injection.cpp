@@ -15,10 +15,12 @@ struct KindName {
   InjectedFault kind;
 };
 constexpr KindName kKinds[] = {
-    {"dropout", InjectedFault::dropout}, {"nan", InjectedFault::nan},       {"inf", InjectedFault::inf},
-    {"out_of_range", InjectedFault::out_of_range}, {"stuck", InjectedFault::stuck}, {"jump", InjectedFault::jump},
-    {"stale", InjectedFault::stale},     {"error", InjectedFault::error},   {"throw", InjectedFault::raise},
-    {"overrun", InjectedFault::overrun}, {"stall", InjectedFault::stall},
+    {"dropout", InjectedFault::dropout}, {"nan", InjectedFault::nan},
+    {"inf", InjectedFault::inf},         {"out_of_range", InjectedFault::out_of_range},
+    {"stuck", InjectedFault::stuck},     {"jump", InjectedFault::jump},
+    {"stale", InjectedFault::stale},     {"error", InjectedFault::error},
+    {"throw", InjectedFault::raise},     {"overrun", InjectedFault::overrun},
+    {"stall", InjectedFault::stall},
 };
 
 sdk::TimeNs seconds_to_ns(double s) { return static_cast<sdk::TimeNs>(std::llround(s * 1e9)); }

@@ -51,22 +51,19 @@ void write_text(const std::string& path, const std::string& text) {
 // Runs a subcommand body, mapping exceptions onto the shared exit codes.
 template <class F>
 int guarded(F&& body) {
-  return reporting_errors([&]() -> int {
-    return body();
-  });
+  return reporting_errors([&]() -> int { return body(); });
 }
 
 // The configuration's perpendicularity module as calibration input.
 struct ModuleGeometry {
   std::vector<std::string> names;
-  std::vector<sdk::Beam> flange_beams;        // F_H_Si: origin, z
-  std::vector<sdk::Pose> module_T_sensor;     // S_H_Si
+  std::vector<sdk::Beam> flange_beams;     // F_H_Si: origin, z
+  std::vector<sdk::Pose> module_T_sensor;  // S_H_Si
   sdk::Pose flange_T_module = sdk::Pose::Identity();
   std::vector<sdk::SensorSpec> specs;
 };
 
-ModuleGeometry geometry_of(const std::string& config, const std::vector<std::string>& sets,
-                           const std::string& module) {
+ModuleGeometry geometry_of(const std::string& config, const std::vector<std::string>& sets, const std::string& module) {
   std::vector<core::Override> overrides;
   for (const auto& s : sets) overrides.push_back(core::parse_override(s));
   PerpTools tools(config, overrides, module);
@@ -95,8 +92,8 @@ int run_offsets(const OffsetsArgs& a) {
     bool warned = false;
     for (const auto& f : fits) {
       fmt::print("{:<8} {:>8} {:>5} {:>12.5f} {:>12.7f} {:>12.5f} {:>12.7f} {:>12.5f} {:>14.5f}\n", f.sensor,
-                 f.readings, f.references, f.reading_at_zero_mm, f.slope, f.offset_mm, f.gain,
-                 f.residual_rms_mm, f.repeatability_mm);
+                 f.readings, f.references, f.reading_at_zero_mm, f.slope, f.offset_mm, f.gain, f.residual_rms_mm,
+                 f.repeatability_mm);
       if (f.nonlinear_warning) {
         warned = true;
         fmt::print(std::cerr,
@@ -132,17 +129,19 @@ int run_poses(const PosesArgs& a) {
     const auto readings = cal::read_plate_csv(a.file, g.names);
 
     const auto report = cal::check_pose_set(g.names, readings, g.flange_T_module.linear(), cal::PoseSetLimits{});
-    fmt::print("pose set: {} readings, {} orientations, tilt spread {:.2f} / {:.2f} deg (1 sigma), stand-off "
-               "spread", readings.size(), report.orientations, report.tilt_spread_major_deg,
-               report.tilt_spread_minor_deg);
+    fmt::print(
+        "pose set: {} readings, {} orientations, tilt spread {:.2f} / {:.2f} deg (1 sigma), stand-off "
+        "spread",
+        readings.size(), report.orientations, report.tilt_spread_major_deg, report.tilt_spread_minor_deg);
     for (std::size_t i = 0; i < g.names.size(); ++i)
       fmt::print(" {} {:.2f} mm", g.names[i], report.standoff_spread_mm[i]);
     fmt::print("\n");
     if (!report.ok()) {
       for (const auto& p : report.problems) fmt::print(std::cerr, "mint: pose set: {}\n", p);
       if (!a.skip_checks) {
-        fmt::print(std::cerr, "mint: error: the pose set cannot calibrate the beams (see above; "
-                              "--skip-checks fits anyway)\n");
+        fmt::print(std::cerr,
+                   "mint: error: the pose set cannot calibrate the beams (see above; "
+                   "--skip-checks fits anyway)\n");
         return kExitFailure;
       }
     }
@@ -163,41 +162,50 @@ int run_poses(const PosesArgs& a) {
       fit = cal::fit_sensor_poses(g.names, g.flange_beams, readings, o);
     } catch (const cal::PoseSetError& e) {
       fmt::print(std::cerr, "mint: error: {}\n", e.what());
-      fmt::print(std::cerr, "mint: advice: present the plate at 5 x 5 tilts of up to +-15 deg about the module's "
-                            "x and y axes, at three stand-offs (near, middle, far), and slide the module "
-                            "across the plate by +-50 mm (docs/calibration.md)\n");
+      fmt::print(std::cerr,
+                 "mint: advice: present the plate at 5 x 5 tilts of up to +-15 deg about the module's "
+                 "x and y axes, at three stand-offs (near, middle, far), and slide the module "
+                 "across the plate by +-50 mm (docs/calibration.md)\n");
       return kExitFailure;
     }
 
-    fmt::print("fit: {} readings, {} unknowns, {} iterations, residual {:.5f} mm RMS (sigma used {:.5f} mm), "
-               "relative singular value {:.1e}\n", fit.readings, fit.parameters, fit.iterations,
-               fit.residual_rms_mm, fit.sigma_mm, fit.relative_singular_min);
+    fmt::print(
+        "fit: {} readings, {} unknowns, {} iterations, residual {:.5f} mm RMS (sigma used {:.5f} mm), "
+        "relative singular value {:.1e}\n",
+        fit.readings, fit.parameters, fit.iterations, fit.residual_rms_mm, fit.sigma_mm, fit.relative_singular_min);
     fmt::print("plate (BASE): normal [{:.7f}, {:.7f}, {:.7f}], n.p = {:.4f} mm\n", fit.plate.normal.x(),
                fit.plate.normal.y(), fit.plate.normal.z(), fit.plate.offset_mm);
-    fmt::print("{:<6} {:>8} {:>10} {:>10} {:>6} | change from nominal: {:>9} {:>9} {:>9} | 1 sigma: {:>9} {:>9} {:>9}\n",
-               "sensor", "readings", "rms_mm", "max_mm", "line", "dir_deg", "lat_mm", "zero_mm", "dir_deg",
-               "lat_mm", "zero_mm");
+    fmt::print(
+        "{:<6} {:>8} {:>10} {:>10} {:>6} | change from nominal: {:>9} {:>9} {:>9} | 1 sigma: {:>9} {:>9} {:>9}\n",
+        "sensor", "readings", "rms_mm", "max_mm", "line", "dir_deg", "lat_mm", "zero_mm", "dir_deg", "lat_mm",
+        "zero_mm");
     bool too_uncertain = false;
     for (std::size_t i = 0; i < g.names.size(); ++i) {
       const auto& s = fit.sensors[i];
-      fmt::print("{:<6} {:>8} {:>10.5f} {:>10.5f} {:>6} |                      {:>9.4f} {:>9.4f} {:>9.4f} |          "
-                 "{:>9.5f} {:>9.5f} {:>9}\n",
-                 g.names[i], s.readings, s.residual_rms_mm, s.max_abs_residual_mm, s.worst_line,
-                 s.direction_change_deg, s.lateral_change_mm, s.zero_change_mm, s.direction_std_deg,
-                 s.lateral_std_mm, s.zero_fixed ? std::string("fixed") : fmt::format("{:.5f}", s.zero_std_mm));
+      fmt::print(
+          "{:<6} {:>8} {:>10.5f} {:>10.5f} {:>6} |                      {:>9.4f} {:>9.4f} {:>9.4f} |          "
+          "{:>9.5f} {:>9.5f} {:>9}\n",
+          g.names[i], s.readings, s.residual_rms_mm, s.max_abs_residual_mm, s.worst_line, s.direction_change_deg,
+          s.lateral_change_mm, s.zero_change_mm, s.direction_std_deg, s.lateral_std_mm,
+          s.zero_fixed ? std::string("fixed") : fmt::format("{:.5f}", s.zero_std_mm));
       if (s.direction_std_deg > a.max_std_deg || s.lateral_std_mm > a.max_std_mm || s.zero_std_mm > a.max_std_mm)
         too_uncertain = true;
       if (s.max_abs_residual_mm > 5.0 * fit.sigma_mm)
-        fmt::print(std::cerr, "mint: warning: {}: a residual of {:.4f} mm (line {}) is more than 5 sigma: a "
-                              "misread or a pose recorded at the wrong time?\n",
+        fmt::print(std::cerr,
+                   "mint: warning: {}: a residual of {:.4f} mm (line {}) is more than 5 sigma: a "
+                   "misread or a pose recorded at the wrong time?\n",
                    g.names[i], s.max_abs_residual_mm, s.worst_line);
     }
-    fmt::print("implied accuracy of the plane estimate (1 sigma, square plate at the mean stand-off): "
-               "{:.5f} deg about x, {:.5f} deg about y\n", fit.tilt_rx_std_deg, fit.tilt_ry_std_deg);
+    fmt::print(
+        "implied accuracy of the plane estimate (1 sigma, square plate at the mean stand-off): "
+        "{:.5f} deg about x, {:.5f} deg about y\n",
+        fit.tilt_rx_std_deg, fit.tilt_ry_std_deg);
     if (too_uncertain) {
-      fmt::print(std::cerr, "mint: error: the predicted uncertainty exceeds --max-std-deg {} / --max-std-mm {}: "
-                            "add poses (larger tilts, a wider stand-off spread, more readings per pose); no "
-                            "snippet written\n", a.max_std_deg, a.max_std_mm);
+      fmt::print(std::cerr,
+                 "mint: error: the predicted uncertainty exceeds --max-std-deg {} / --max-std-mm {}: "
+                 "add poses (larger tilts, a wider stand-off spread, more readings per pose); no "
+                 "snippet written\n",
+                 a.max_std_deg, a.max_std_mm);
       return kExitFailure;
     }
     const std::string yaml = cal::poses_yaml(g.names, g.flange_T_module, g.module_T_sensor, fit, a.file);
@@ -263,8 +271,8 @@ int run_sim_poses(const SimPosesArgs& a) {
     sim.seed = a.seed;
     const auto data = cal::simulate_plate_readings(sim);
     write_text(a.out, cal::plate_csv(data.readings, g.names));
-    fmt::print("wrote {}: {} poses, {} readings (noise {:.4f} mm 1 sigma, stand-off {:.1f} mm)\n", a.out,
-               data.poses, data.readings.size(), sim.noise_std_mm, sim.standoff_mm);
+    fmt::print("wrote {}: {} poses, {} readings (noise {:.4f} mm 1 sigma, stand-off {:.1f} mm)\n", a.out, data.poses,
+               data.readings.size(), sim.noise_std_mm, sim.standoff_mm);
     if (!a.truth.empty()) {
       cal::PoseFit truth;
       truth.readings = data.readings.size();
@@ -321,28 +329,35 @@ int run_sim_offsets(const SimOffsetsArgs& a) {
 }  // namespace
 
 void add_calibrate_command(CLI::App& app, Action& action) {
-  auto* cal_cmd = app.add_subcommand("calibrate", "calibrate sensors: offsets and gains (gauge blocks), beam poses (flat plate)");
+  auto* cal_cmd =
+      app.add_subcommand("calibrate", "calibrate sensors: offsets and gains (gauge blocks), beam poses (flat plate)");
   cal_cmd->require_subcommand(1);
 
   {
     auto a = std::make_shared<OffsetsArgs>();
-    auto* cmd = cal_cmd->add_subcommand("offsets", "offset and gain per sensor from a CSV of sensor,reference_mm,reading_mm");
+    auto* cmd =
+        cal_cmd->add_subcommand("offsets", "offset and gain per sensor from a CSV of sensor,reference_mm,reading_mm");
     cmd->add_option("file", a->file, "gauge-block readings (CSV)")->required()->check(CLI::ExistingFile);
     cmd->add_option("--out", a->out, "write the YAML snippet here (default: print it)");
     cmd->callback([&action, a] { action = [a] { return run_offsets(*a); }; });
   }
   {
     auto a = std::make_shared<PosesArgs>();
-    auto* cmd = cal_cmd->add_subcommand("poses", "sensor beam poses from readings on a flat plate at known flange poses");
+    auto* cmd =
+        cal_cmd->add_subcommand("poses", "sensor beam poses from readings on a flat plate at known flange poses");
     cmd->add_option("file", a->file, "plate readings (CSV: x_mm,y_mm,z_mm,a_deg,b_deg,c_deg,sensor,reading_mm)")
-        ->required()->check(CLI::ExistingFile);
+        ->required()
+        ->check(CLI::ExistingFile);
     cmd->add_option("--config", a->config, "configuration with the nominal layout (the fit's start)")
-        ->required()->check(CLI::ExistingFile);
+        ->required()
+        ->check(CLI::ExistingFile);
     cmd->add_option("--set", a->sets, "override a configuration value: key.path=value (repeatable)");
     cmd->add_option("--module", a->module, "module instance (default: the first perpendicularity module)");
     cmd->add_option("--out", a->out, "write the YAML snippet here (default: print it)");
-    cmd->add_option("--zeros", a->zeros, "gauge of the beams' zeros: first (S1 nominal, others fitted) | nominal (all nominal)");
-    cmd->add_option("--noise-mm", a->noise_mm, "reading noise (1 sigma) for the uncertainties (default: the sensors' spec)");
+    cmd->add_option("--zeros", a->zeros,
+                    "gauge of the beams' zeros: first (S1 nominal, others fitted) | nominal (all nominal)");
+    cmd->add_option("--noise-mm", a->noise_mm,
+                    "reading noise (1 sigma) for the uncertainties (default: the sensors' spec)");
     cmd->add_option("--max-std-deg", a->max_std_deg, "refuse when a beam direction's 1 sigma exceeds this");
     cmd->add_option("--max-std-mm", a->max_std_mm, "refuse when a beam origin's 1 sigma exceeds this");
     cmd->add_flag("--skip-checks", a->skip_checks, "fit even when the pose-set checks fail");
@@ -350,8 +365,11 @@ void add_calibrate_command(CLI::App& app, Action& action) {
   }
   {
     auto a = std::make_shared<SimPosesArgs>();
-    auto* cmd = cal_cmd->add_subcommand("simulate-poses", "write simulated plate readings for a configuration's module");
-    cmd->add_option("--config", a->config, "configuration with the nominal layout")->required()->check(CLI::ExistingFile);
+    auto* cmd =
+        cal_cmd->add_subcommand("simulate-poses", "write simulated plate readings for a configuration's module");
+    cmd->add_option("--config", a->config, "configuration with the nominal layout")
+        ->required()
+        ->check(CLI::ExistingFile);
     cmd->add_option("--set", a->sets, "override a configuration value: key.path=value (repeatable)");
     cmd->add_option("--module", a->module, "module instance (default: the first perpendicularity module)");
     cmd->add_option("--out", a->out, "CSV to write")->required();
@@ -366,7 +384,8 @@ void add_calibrate_command(CLI::App& app, Action& action) {
     cmd->add_option("--repeats", a->repeats, "readings per sensor at each pose");
     cmd->add_option("--noise-mm", a->noise_mm, "reading noise, 1 sigma (default: the sensors' spec)");
     cmd->add_option("--robot-noise-mm", a->robot_noise_mm, "error of the reported FIST position, 1 sigma per axis");
-    cmd->add_option("--robot-noise-deg", a->robot_noise_deg, "error of the reported FIST orientation, 1 sigma per axis");
+    cmd->add_option("--robot-noise-deg", a->robot_noise_deg,
+                    "error of the reported FIST orientation, 1 sigma per axis");
     cmd->add_option("--perturb-mm", a->lateral_mm, "true beam origins off nominal across the beam");
     cmd->add_option("--perturb-zero-mm", a->zero_mm, "true zeros off nominal along the beam (not S1)");
     cmd->add_option("--perturb-deg", a->angle_deg, "true beam directions off nominal");

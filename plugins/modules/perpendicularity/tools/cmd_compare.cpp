@@ -80,7 +80,7 @@ std::vector<Variant> variants_of(const CompareArgs& a) {
 
 // Starts `mint-experiment` for one variant, its stdout and stderr into OUT/<name>.log.
 pid_t start_variant(const std::string& program, const Variant& v, const CompareArgs& a) {
-  std::vector<std::string> args{program, v.config, "--out", (std::filesystem::path(a.out) / v.name).string(),
+  std::vector<std::string> args{program,   v.config,       "--out", (std::filesystem::path(a.out) / v.name).string(),
                                 "--quiet", "--no-progress"};
   for (const auto& s : v.sets) {
     args.push_back("--set");

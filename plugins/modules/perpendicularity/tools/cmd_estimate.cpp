@@ -47,8 +47,8 @@ int run_estimate(const EstimateArgs& a) {
     const auto d = parse_distances(a.distances);
     const auto& sensors = tools.layout.sensors;
     if (d.size() != sensors.size())
-      throw std::runtime_error(fmt::format("--distances: {} values for {} sensors ({})", d.size(), sensors.size(),
-                                           tools.module->instance));
+      throw std::runtime_error(
+          fmt::format("--distances: {} values for {} sensors ({})", d.size(), sensors.size(), tools.module->instance));
     for (std::size_t i = 0; i < d.size(); ++i) {
       const auto& spec = tools.specs[i];
       if (d[i] < spec.range_near_mm || d[i] > spec.range_far_mm) {
@@ -60,7 +60,8 @@ int run_estimate(const EstimateArgs& a) {
     auto est = tools.make_estimator(a.estimator);
     sdk::PlaneEstimate e;
     const sdk::Result r = est->estimate(d, e);
-    const std::string name = a.estimator.empty() ? tools.module->params.child("estimator").string("plugin") : a.estimator;
+    const std::string name =
+        a.estimator.empty() ? tools.module->params.child("estimator").string("plugin") : a.estimator;
     if (sdk::failed(r) || !e.valid) {
       fmt::print(std::cerr, "mint: error: {}: no plane from these distances ({}{})\n", name, sdk::to_string(r),
                  r == sdk::Result::degenerate ? ": the spots are collinear or a beam does not meet the plane" : "");

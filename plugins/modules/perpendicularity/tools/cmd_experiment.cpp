@@ -60,10 +60,15 @@ std::string config_of_run(const ExperimentArgs& a) {
   if (!a.cfg.config.empty()) return a.cfg.config;
   const std::filesystem::path summary = std::filesystem::path(a.analyse_only) / "summary.json";
   std::ifstream in(summary);
-  if (!in) throw std::runtime_error(summary.string() + ": not found; name the run's configuration: mint experiment CONFIG --analyse-only " + a.analyse_only);
+  if (!in)
+    throw std::runtime_error(summary.string() +
+                             ": not found; name the run's configuration: mint experiment CONFIG --analyse-only " +
+                             a.analyse_only);
   const auto j = nlohmann::json::parse(in, nullptr, false);
   if (j.is_discarded() || !j.contains("config") || !j["config"].is_string())
-    throw std::runtime_error(summary.string() + ": no \"config\" entry; name the run's configuration: mint experiment CONFIG --analyse-only " + a.analyse_only);
+    throw std::runtime_error(
+        summary.string() +
+        ": no \"config\" entry; name the run's configuration: mint experiment CONFIG --analyse-only " + a.analyse_only);
   return j["config"].get<std::string>();
 }
 
@@ -118,8 +123,8 @@ int run_experiment(const ExperimentArgs& a) {
     const auto r = rt.run(opt);
     bar.finish();
     if (!a.quiet) print_run_result(r);
-    const int rc = experiment::write_experiment_outputs(a.out, experiment::perpendicularity_columns(perp->instance, world_of(rt.config())),
-                                                        tolerances_of(*perp));
+    const int rc = experiment::write_experiment_outputs(
+        a.out, experiment::perpendicularity_columns(perp->instance, world_of(rt.config())), tolerances_of(*perp));
     if (rc != 0) return kExitFailure;
     fmt::print("wrote {}/metrics.json, {}/report.md and plots in {}/plots\n", a.out, a.out, a.out);
     return r.rows_dropped == 0 ? kExitOk : kExitFailure;
@@ -130,7 +135,8 @@ int run_experiment(const ExperimentArgs& a) {
 
 void add_experiment_command(CLI::App& app, Action& action) {
   auto a = std::make_shared<ExperimentArgs>();
-  auto* cmd = app.add_subcommand("experiment", "run the paper's experiment offline: run.csv, metrics.json, plots, report.md");
+  auto* cmd =
+      app.add_subcommand("experiment", "run the paper's experiment offline: run.csv, metrics.json, plots, report.md");
   cmd->add_option("config", a->cfg.config, "configuration file (YAML); with --analyse-only: default summary.json's")
       ->check(CLI::ExistingFile);
   cmd->add_option("--set", a->cfg.sets, "override a configuration value: key.path=value (repeatable)")
@@ -140,7 +146,8 @@ void add_experiment_command(CLI::App& app, Action& action) {
       ->type_name("DIR")
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--out", a->out, "output directory");
-  cmd->add_option("--duration", a->duration, "stop early (default: the end of the pattern)")->check(duration_validator());
+  cmd->add_option("--duration", a->duration, "stop early (default: the end of the pattern)")
+      ->check(duration_validator());
   cmd->add_flag("--quiet", a->quiet, "no log lines");
   cmd->add_flag("--no-progress", a->no_progress, "no progress bar");
   cmd->callback([&action, a] { action = [a] { return run_experiment(*a); }; });

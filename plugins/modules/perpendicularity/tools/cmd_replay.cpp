@@ -60,8 +60,9 @@ int run_replay(const ReplayArgs& a) {
     const auto* rec_rx = table.find(prefix + "theta_rx_deg");
     const auto* rec_ry = table.find(prefix + "theta_ry_deg");
 
-    const std::filesystem::path out =
-        a.out.empty() ? std::filesystem::path(a.csv).parent_path() / ("replay_" + est_name + ".csv") : std::filesystem::path(a.out);
+    const std::filesystem::path out = a.out.empty()
+                                          ? std::filesystem::path(a.csv).parent_path() / ("replay_" + est_name + ".csv")
+                                          : std::filesystem::path(a.out);
     std::ofstream o(out);
     if (!o) throw std::runtime_error("cannot write " + out.string());
     o << "time_s," << est_name << ".theta_rx_deg," << est_name << ".theta_ry_deg," << est_name << ".quality\n";

@@ -29,9 +29,9 @@ PerpTools::PerpTools(const std::string& config_file, const std::vector<core::Ove
     }
   }
   if (!module)
-    throw sdk::ConfigError(config.file, 0, 0, "modules",
-                           module_name.empty() ? "no module with plugin: perpendicularity"
-                                               : "no module named '" + module_name + "'");
+    throw sdk::ConfigError(
+        config.file, 0, 0, "modules",
+        module_name.empty() ? "no module with plugin: perpendicularity" : "no module named '" + module_name + "'");
   layout = perpendicularity::read_layout(module->params);
   for (const auto& s : layout.sensors) {
     // The same sensor, fed by a fixed source: its declared figures do not depend on the source.

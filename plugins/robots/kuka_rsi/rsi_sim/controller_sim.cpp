@@ -14,14 +14,11 @@ namespace mint::rsi_sim {
 namespace {
 
 std::int64_t steady_ns() noexcept {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
       .count();
 }
 
-sdk::Pose pose_of(const std::array<double, 6>& v) {
-  return sdk::pose_from_kuka({v[0], v[1], v[2], v[3], v[4], v[5]});
-}
+sdk::Pose pose_of(const std::array<double, 6>& v) { return sdk::pose_from_kuka({v[0], v[1], v[2], v[3], v[4], v[5]}); }
 
 rsi::CartesianValues values_of(const sdk::Pose& p) {
   const sdk::KukaPose k = sdk::kuka_from_pose(p);
@@ -38,15 +35,13 @@ rsi::UdpEndpoint loopback_any_port(const rsi::UdpEndpoint& like) {
 
 ControllerSim::ControllerSim(const SimOptions& options, std::shared_ptr<PoseSource> source)
     : o_(options),
-      source_(source ? std::move(source)
-                     : std::make_shared<HoldPose>(pose_of(options.start_pose), options.axes_deg)),
+      source_(source ? std::move(source) : std::make_shared<HoldPose>(pose_of(options.start_pose), options.axes_deg)),
       socket_(options.bind.valid() ? options.bind : loopback_any_port(options.target)),
       faults_(options.faults, options.seed),
       integrator_(options.delay_cycles, options.setpoint_delay_cycles,
                   options.servo_lag_ms > 0 ? 1.0 - std::exp(-options.period_ms / options.servo_lag_ms) : 1.0),
       period_ns_(static_cast<std::int64_t>(options.period_ms) * 1'000'000),
-      window_ns_(options.reply_window_ms > 0 ? static_cast<std::int64_t>(options.reply_window_ms * 1e6)
-                                             : period_ns_),
+      window_ns_(options.reply_window_ms > 0 ? static_cast<std::int64_t>(options.reply_window_ms * 1e6) : period_ns_),
       ipoc_step_(options.ipoc_step ? options.ipoc_step : static_cast<std::uint64_t>(options.period_ms)) {
   if (!o_.target.valid()) throw std::runtime_error("no target address");
   if (o_.period_ms <= 0) throw std::runtime_error("period must be positive");
@@ -70,11 +65,26 @@ SimSummary ControllerSim::run(const std::atomic<bool>* stop_flag) {
       accepted_ = sdk::Pose::Identity();
       have_current_ = false;
     }
-    if (static_cast<std::int64_t>(s_.late) >= o_.late_limit) { s_.stop_reason = "late_limit"; break; }
-    if (stop_requested_) { s_.stop_reason = "stop"; break; }
-    if (correction_limit_) { s_.stop_reason = "correction_limit"; break; }
-    if (stop_flag && stop_flag->load()) { s_.stop_reason = "signal"; break; }
-    if (o_.cycles > 0 && k >= o_.cycles) { s_.stop_reason = "cycles"; break; }
+    if (static_cast<std::int64_t>(s_.late) >= o_.late_limit) {
+      s_.stop_reason = "late_limit";
+      break;
+    }
+    if (stop_requested_) {
+      s_.stop_reason = "stop";
+      break;
+    }
+    if (correction_limit_) {
+      s_.stop_reason = "correction_limit";
+      break;
+    }
+    if (stop_flag && stop_flag->load()) {
+      s_.stop_reason = "signal";
+      break;
+    }
+    if (o_.cycles > 0 && k >= o_.cycles) {
+      s_.stop_reason = "cycles";
+      break;
+    }
     if (o_.duration_s > 0 && static_cast<double>(steady_ns() - t0) >= o_.duration_s * 1e9) {
       s_.stop_reason = "duration";
       break;

@@ -12,7 +12,8 @@ CorrectionIntegrator::CorrectionIntegrator(int delay_cycles, int setpoint_delay_
   if (setpoint_delay_cycles < 1) throw std::invalid_argument("setpoint_delay_cycles must be at least 1");
   if (!(servo_alpha > 0.0 && servo_alpha <= 1.0)) throw std::invalid_argument("servo_alpha must be in (0, 1]");
   if (static_cast<std::size_t>(std::max(delay_cycles, setpoint_delay_cycles)) >= sdk::kMaxInFlightCycles)
-    throw std::invalid_argument("delays of at most " + std::to_string(sdk::kMaxInFlightCycles - 1) + " cycles are kept");
+    throw std::invalid_argument("delays of at most " + std::to_string(sdk::kMaxInFlightCycles - 1) +
+                                " cycles are kept");
 }
 
 void CorrectionIntegrator::commit_cycle(const sdk::Pose& increment) noexcept {

@@ -33,35 +33,63 @@ int main(int argc, char** argv) {
   CLI::App app{"mint-rsi-sim: a KUKA RSI controller over UDP (for loopback tests and demos)"};
   app.add_option("--target", target, "address:port the PC listens on (kuka_rsi `listen`)")->capture_default_str();
   app.add_option("--bind", bind, "the simulator's own address:port (default 127.0.0.1:0)");
-  app.add_option("--period-ms", o.period_ms, "cycle: 12 (#IPO) or 4 (#IPO_FAST)")->check(CLI::IsMember({4, 12}))->capture_default_str();
+  app.add_option("--period-ms", o.period_ms, "cycle: 12 (#IPO) or 4 (#IPO_FAST)")
+      ->check(CLI::IsMember({4, 12}))
+      ->capture_default_str();
   app.add_option("--ipoc-start", o.ipoc_start, "first IPOC")->capture_default_str();
-  app.add_option("--ipoc-step", o.ipoc_step, "IPOC increment per cycle (0: the period in ms as RSI 3.x; 1: RSI 2.x)")->capture_default_str();
+  app.add_option("--ipoc-step", o.ipoc_step, "IPOC increment per cycle (0: the period in ms as RSI 3.x; 1: RSI 2.x)")
+      ->capture_default_str();
   app.add_option("--cycles", o.cycles, "stop after N cycles (0: no limit)")->capture_default_str();
-  app.add_option("--duration", o.duration_s, "stop after this many seconds (0: no limit)")->check(CLI::NonNegativeNumber);
-  app.add_option("--delay-cycles", o.delay_cycles, "cycles until an accepted correction shows in RIst")->check(CLI::Range(1, 100))->capture_default_str();
-  app.add_option("--setpoint-delay-cycles", o.setpoint_delay_cycles, "cycles until an accepted correction shows in RSol (1: the next packet)")->check(CLI::Range(1, 100))->capture_default_str();
-  app.add_option("--servo-lag-ms", o.servo_lag_ms, "first-order lag of RIst behind the delayed setpoint (0: none)")->check(CLI::NonNegativeNumber)->capture_default_str();
-  app.add_option("--late-limit", o.late_limit, "late replies at which RSI stops (the Ethernet object's Timeout)")->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_option("--reply-window-ms", o.reply_window_ms, "a reply is on time within this after its packet (0: the period)")->check(CLI::NonNegativeNumber);
+  app.add_option("--duration", o.duration_s, "stop after this many seconds (0: no limit)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--delay-cycles", o.delay_cycles, "cycles until an accepted correction shows in RIst")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  app.add_option("--setpoint-delay-cycles", o.setpoint_delay_cycles,
+                 "cycles until an accepted correction shows in RSol (1: the next packet)")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  app.add_option("--servo-lag-ms", o.servo_lag_ms, "first-order lag of RIst behind the delayed setpoint (0: none)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--late-limit", o.late_limit, "late replies at which RSI stops (the Ethernet object's Timeout)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--reply-window-ms", o.reply_window_ms,
+                 "a reply is on time within this after its packet (0: the period)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--sen-type", o.sen_type, "Type the <Sen> replies must carry (SENTYPE)")->capture_default_str();
-  app.add_option("--max-step-translation-mm", o.max_step_translation_mm, "per-cycle correction limit")->check(CLI::NonNegativeNumber)->capture_default_str();
-  app.add_option("--max-step-rotation-deg", o.max_step_rotation_deg, "per-cycle correction limit")->check(CLI::NonNegativeNumber)->capture_default_str();
-  app.add_option("--on-limit", limit_action, "a correction over the per-cycle limit: clamp or stop")->check(CLI::IsMember({"clamp", "stop"}))->capture_default_str();
-  app.add_option("--max-total-translation-mm", o.max_total_translation_mm, "total correction limit: stop beyond")->capture_default_str();
-  app.add_option("--max-total-rotation-deg", o.max_total_rotation_deg, "total correction limit: stop beyond")->capture_default_str();
+  app.add_option("--max-step-translation-mm", o.max_step_translation_mm, "per-cycle correction limit")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--max-step-rotation-deg", o.max_step_rotation_deg, "per-cycle correction limit")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--on-limit", limit_action, "a correction over the per-cycle limit: clamp or stop")
+      ->check(CLI::IsMember({"clamp", "stop"}))
+      ->capture_default_str();
+  app.add_option("--max-total-translation-mm", o.max_total_translation_mm, "total correction limit: stop beyond")
+      ->capture_default_str();
+  app.add_option("--max-total-rotation-deg", o.max_total_rotation_deg, "total correction limit: stop beyond")
+      ->capture_default_str();
   app.add_option("--start-pose", start_pose, "X Y Z A B C (mm, deg) the program holds")->expected(6);
   app.add_option("--axes", axes, "A1..A6 (deg) reported in AIPos/ASPos")->expected(6);
-  app.add_option("--decimals", o.decimals, "decimals in RIst/RSol/AIPos/ASPos")->check(CLI::Range(1, 9))->capture_default_str();
+  app.add_option("--decimals", o.decimals, "decimals in RIst/RSol/AIPos/ASPos")
+      ->check(CLI::Range(1, 9))
+      ->capture_default_str();
   app.add_option("--seed", o.seed, "seed of the fault decisions")->capture_default_str();
   auto& f = o.faults;
   app.add_option("--drop", f.drop_percent, "% of <Rob> packets lost")->check(CLI::Range(0.0, 100.0));
   app.add_option("--drop-replies", f.drop_reply_percent, "% of replies lost")->check(CLI::Range(0.0, 100.0));
   app.add_option("--duplicate", f.duplicate_percent, "% of <Rob> packets sent twice")->check(CLI::Range(0.0, 100.0));
-  app.add_option("--reorder", f.reorder_percent, "% of <Rob> packets sent after the next one")->check(CLI::Range(0.0, 100.0));
+  app.add_option("--reorder", f.reorder_percent, "% of <Rob> packets sent after the next one")
+      ->check(CLI::Range(0.0, 100.0));
   app.add_option("--delay", f.delay_percent, "% of <Rob> packets sent --delay-ms late")->check(CLI::Range(0.0, 100.0));
   app.add_option("--delay-ms", f.delay_ms, "lateness of delayed packets")->check(CLI::NonNegativeNumber);
-  app.add_option("--garbage", f.garbage_percent, "% of cycles followed by a malformed datagram")->check(CLI::Range(0.0, 100.0));
-  app.add_option("--second-sender", f.second_sender_percent, "% of cycles with a <Rob> from a second sender")->check(CLI::Range(0.0, 100.0));
+  app.add_option("--garbage", f.garbage_percent, "% of cycles followed by a malformed datagram")
+      ->check(CLI::Range(0.0, 100.0));
+  app.add_option("--second-sender", f.second_sender_percent, "% of cycles with a <Rob> from a second sender")
+      ->check(CLI::Range(0.0, 100.0));
   app.add_option("--json", json_file, "also write the summary to this file");
   CLI11_PARSE(app, argc, argv);
 
@@ -74,8 +102,8 @@ int main(int argc, char** argv) {
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     mint::rsi_sim::ControllerSim sim(o);
-    std::cerr << "mint-rsi-sim: " << sim.local_endpoint().to_string() << " -> " << o.target.to_string()
-              << ", " << o.period_ms << " ms\n";
+    std::cerr << "mint-rsi-sim: " << sim.local_endpoint().to_string() << " -> " << o.target.to_string() << ", "
+              << o.period_ms << " ms\n";
     const auto summary = sim.run(&g_stop);
     const std::string json = summary.to_json();
     std::cout << json;

@@ -11,13 +11,13 @@ namespace mint::rsi_sim {
 enum class LimitAction { clamp, stop };
 
 struct FaultOptions {
-  double drop_percent = 0;         // <Rob> packets not sent (lost controller -> PC)
-  double drop_reply_percent = 0;   // replies ignored as if lost (PC -> controller)
-  double duplicate_percent = 0;    // <Rob> packets sent twice
-  double reorder_percent = 0;      // <Rob> packet held back and sent after the next one
-  double delay_percent = 0;        // <Rob> packet sent `delay_ms` after its deadline
+  double drop_percent = 0;        // <Rob> packets not sent (lost controller -> PC)
+  double drop_reply_percent = 0;  // replies ignored as if lost (PC -> controller)
+  double duplicate_percent = 0;   // <Rob> packets sent twice
+  double reorder_percent = 0;     // <Rob> packet held back and sent after the next one
+  double delay_percent = 0;       // <Rob> packet sent `delay_ms` after its deadline
   double delay_ms = 0;
-  double garbage_percent = 0;      // a malformed datagram sent after the packet
+  double garbage_percent = 0;        // a malformed datagram sent after the packet
   double second_sender_percent = 0;  // a valid-looking <Rob> from another port
 };
 
@@ -42,7 +42,7 @@ struct SimOptions {
   double max_total_rotation_deg = 10;
   std::array<double, 6> start_pose{1000, 0, 1200, 0, 0, 180};  // X Y Z A B C (mm, deg): tool down
   std::array<double, 6> axes_deg{0, -90, 90, 0, 45, 0};
-  int decimals = 4;                      // decimals written in RIst/RSol/AIPos/ASPos
+  int decimals = 4;  // decimals written in RIst/RSol/AIPos/ASPos
   std::uint64_t seed = 1;
   FaultOptions faults;
 };

@@ -19,9 +19,9 @@ std::string number(double v) {
 
 std::string pose_json(const sdk::Pose& p) {
   const sdk::KukaPose k = sdk::kuka_from_pose(p);
-  return "{\"x_mm\": " + number(k.x_mm) + ", \"y_mm\": " + number(k.y_mm) + ", \"z_mm\": " +
-         number(k.z_mm) + ", \"a_deg\": " + number(k.a_deg) + ", \"b_deg\": " + number(k.b_deg) +
-         ", \"c_deg\": " + number(k.c_deg) + "}";
+  return "{\"x_mm\": " + number(k.x_mm) + ", \"y_mm\": " + number(k.y_mm) + ", \"z_mm\": " + number(k.z_mm) +
+         ", \"a_deg\": " + number(k.a_deg) + ", \"b_deg\": " + number(k.b_deg) + ", \"c_deg\": " + number(k.c_deg) +
+         "}";
 }
 
 }  // namespace
@@ -51,7 +51,8 @@ std::string SimSummary::to_json() const {
   bool first = true;
   for (std::size_t i = 1; i < rsi::kRejectReasonCount; ++i) {
     if (malformed_by_reason[i] == 0) continue;
-    o << (first ? "" : ", ") << "\"" << to_string(static_cast<rsi::RejectReason>(i)) << "\": " << malformed_by_reason[i];
+    o << (first ? "" : ", ") << "\"" << to_string(static_cast<rsi::RejectReason>(i))
+      << "\": " << malformed_by_reason[i];
     first = false;
   }
   o << "},\n";

@@ -21,7 +21,8 @@
 #define MINT_CXXABI_ID_ "cxxabi-other"
 #endif
 
-#define MINT_SDK_BUILD_ID                                                                  \
-  MINT_COMPILER_ID_ ";" MINT_CXXABI_ID_ ";eigen-" MINT_STR_(EIGEN_WORLD_VERSION) "." MINT_STR_( \
-      EIGEN_MAJOR_VERSION) ";eigen-align-" MINT_STR_(EIGEN_MAX_STATIC_ALIGN_BYTES) ";spdlog-" \
-      MINT_STR_(SPDLOG_VER_MAJOR) "." MINT_STR_(SPDLOG_VER_MINOR)
+#define MINT_SDK_BUILD_ID                                                                                \
+  MINT_COMPILER_ID_                                                                                      \
+  ";" MINT_CXXABI_ID_                                                                                    \
+  ";eigen-" MINT_STR_(EIGEN_WORLD_VERSION) "." MINT_STR_(EIGEN_MAJOR_VERSION) ";eigen-align-" MINT_STR_( \
+      EIGEN_MAX_STATIC_ALIGN_BYTES) ";spdlog-" MINT_STR_(SPDLOG_VER_MAJOR) "." MINT_STR_(SPDLOG_VER_MINOR)

@@ -14,9 +14,9 @@ struct CompensatorInput {
   // (what a controller that models the delay itself, e.g. a Smith predictor, wants).
   Vec3 measured_error_rad = Vec3::Zero();
   double period_s = 0.012;
-  double max_step_rad = 0.0;     // the robot's per-cycle rotation limit (0 = none announced)
-  int delay_cycles = 0;          // the robot's transport delay
-  bool measurement_valid = true; // false: hold (the module will command zero anyway)
+  double max_step_rad = 0.0;      // the robot's per-cycle rotation limit (0 = none announced)
+  int delay_cycles = 0;           // the robot's transport delay
+  bool measurement_valid = true;  // false: hold (the module will command zero anyway)
 };
 
 class Compensator : public Plugin {
@@ -33,7 +33,10 @@ class Compensator : public Plugin {
     }
   }
   void reset() noexcept {
-    try { on_reset(); } catch (...) {}
+    try {
+      on_reset();
+    } catch (...) {
+    }
   }
 
  protected:

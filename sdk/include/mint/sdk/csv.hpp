@@ -36,10 +36,10 @@ class CsvError : public std::runtime_error {
 struct CsvTable {
   std::string file;
   std::vector<std::string> header;
-  std::vector<int> header_columns;              // 1-based column of each name in the header line
-  std::vector<std::vector<std::string>> rows;   // each as long as the header
-  std::vector<int> line_numbers;                // the file line of each row
-  std::vector<std::vector<int>> cell_columns;   // the 1-based column where each cell starts
+  std::vector<int> header_columns;             // 1-based column of each name in the header line
+  std::vector<std::vector<std::string>> rows;  // each as long as the header
+  std::vector<int> line_numbers;               // the file line of each row
+  std::vector<std::vector<int>> cell_columns;  // the 1-based column where each cell starts
 
   std::size_t row_count() const noexcept { return rows.size(); }
   // The index of column `name` (case-sensitive), or header.size() when there is none.

@@ -16,7 +16,11 @@ class Estimator : public Plugin {
   // Returns degenerate/invalid_input if the layout cannot be used by this estimator; `why` gets
   // a readable reason (may be null).
   Result set_geometry(std::span<const Beam> beams_in_module, std::string* why = nullptr) noexcept {
-    try { return on_set_geometry(beams_in_module, why); } catch (...) { return Result::plugin_threw; }
+    try {
+      return on_set_geometry(beams_in_module, why);
+    } catch (...) {
+      return Result::plugin_threw;
+    }
   }
   // One distance per beam; all must be finite. Never allocates.
   Result estimate(std::span<const double> distances_mm, PlaneEstimate& out) noexcept {

@@ -15,7 +15,11 @@ class Filter : public Plugin {
 
   // Fixes the number of channels and the cycle period before activate().
   Result prepare(std::size_t channels, double period_s) noexcept {
-    try { return on_prepare(channels, period_s); } catch (...) { return Result::plugin_threw; }
+    try {
+      return on_prepare(channels, period_s);
+    } catch (...) {
+      return Result::plugin_threw;
+    }
   }
   // in and out have the prepared size; out may alias nothing in in.
   Result update(std::span<const DistanceSample> in, std::span<DistanceSample> out) noexcept {
@@ -27,7 +31,10 @@ class Filter : public Plugin {
     }
   }
   void reset() noexcept {
-    try { on_reset(); } catch (...) {}
+    try {
+      on_reset();
+    } catch (...) {
+    }
   }
 
  protected:

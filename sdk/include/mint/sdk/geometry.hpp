@@ -60,8 +60,6 @@ inline Pose rigid(const Pose& p) {
 }
 
 // The rotation angle of a rotation matrix, in [0, pi].
-inline double rotation_angle_rad(const Mat3& R) {
-  return Eigen::AngleAxisd(R).angle();
-}
+inline double rotation_angle_rad(const Mat3& R) { return Eigen::AngleAxisd(R).angle(); }
 
 }  // namespace mint::sdk

@@ -70,7 +70,7 @@ class DofSet {
 };
 
 struct ModuleOutput {
-  Correction correction{};          // this module's flange-frame increment for this tick
+  Correction correction{};  // this module's flange-frame increment for this tick
   ModuleState state = ModuleState::idle;
   // F_H_P: the module's pivot frame in the flange frame the increment is expressed in. The
   // module's claims name the increment's components in this frame (origin and axes): the

@@ -34,7 +34,9 @@ class ConfigError : public std::runtime_error {
   int line_, column_;
 };
 
-namespace detail { struct ParamsNode; }
+namespace detail {
+struct ParamsNode;
+}
 
 // Declared parameters of a plugin (its schema), written as a static table by the plugin.
 enum class ParamType : std::uint8_t { number, integer, boolean, string, number_list, map, list, any };
@@ -65,7 +67,7 @@ class Params {
   bool is_map() const;
   bool is_list() const;
   bool is_scalar() const;
-  bool is_null() const;  // absent or explicit null
+  bool is_null() const;      // absent or explicit null
   std::size_t size() const;  // entries of a map or list
   bool has(std::string_view key) const;
   std::vector<std::string> keys() const;  // in file order
@@ -86,8 +88,8 @@ class Params {
   template <std::size_t N>
   std::array<double, N> numbers(std::string_view key) const {
     const auto v = numbers(key);
-    if (v.size() != N) fail(key, "expected a list of " + std::to_string(N) + " numbers, got " +
-                                     std::to_string(v.size()));
+    if (v.size() != N)
+      fail(key, "expected a list of " + std::to_string(N) + " numbers, got " + std::to_string(v.size()));
     std::array<double, N> out{};
     for (std::size_t i = 0; i < N; ++i) out[i] = v[i];
     return out;
@@ -107,9 +109,9 @@ class Params {
   std::string string_or(std::string_view key, std::string fallback) const;
 
   // Children
-  Params child(std::string_view key) const;  // required map (or any node)
-  Params child_or_empty(std::string_view key) const;  // an empty map when absent
-  Params at(std::size_t index) const;          // element of a list
+  Params child(std::string_view key) const;              // required map (or any node)
+  Params child_or_empty(std::string_view key) const;     // an empty map when absent
+  Params at(std::size_t index) const;                    // element of a list
   std::vector<Params> list(std::string_view key) const;  // required list
 
   // This node as a scalar (for list elements)

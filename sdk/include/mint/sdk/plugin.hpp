@@ -23,7 +23,9 @@
 #include <mint/sdk/services.hpp>
 #include <mint/sdk/version.hpp>
 
-namespace spdlog { class logger; }
+namespace spdlog {
+class logger;
+}
 
 namespace mint::sdk {
 
@@ -78,9 +80,9 @@ struct CreateContext {
   EventSink& events;               // logging from the cycle
   Services& services;
   Channels& channels;
-  PluginFactory& factory;          // to create sub-plugins (a module creates its sensors)
+  PluginFactory& factory;  // to create sub-plugins (a module creates its sensors)
   const CycleInfo& cycle;
-  std::uint64_t seed;              // this instance's seed (run seed mixed with instance name)
+  std::uint64_t seed;  // this instance's seed (run seed mixed with instance name)
 };
 
 class Plugin {
@@ -92,10 +94,18 @@ class Plugin {
   Plugin& operator=(const Plugin&) = delete;
 
   Result activate() noexcept {
-    try { return on_activate(); } catch (...) { return Result::plugin_threw; }
+    try {
+      return on_activate();
+    } catch (...) {
+      return Result::plugin_threw;
+    }
   }
   Result deactivate() noexcept {
-    try { return on_deactivate(); } catch (...) { return Result::plugin_threw; }
+    try {
+      return on_deactivate();
+    } catch (...) {
+      return Result::plugin_threw;
+    }
   }
   // Called once after the run, off the cycle.
   virtual void report(ReportSink& /*sink*/) const {}
@@ -108,8 +118,8 @@ class Plugin {
 // Owning handle for an object a plugin library made: its deleter calls the library's destroy
 // function and holds the library open until the object is gone.
 struct PluginDeleter {
-  std::shared_ptr<void> library;          // keeps the shared library loaded
-  void (*destroy)(Plugin*) = nullptr;     // code in the plugin's library
+  std::shared_ptr<void> library;       // keeps the shared library loaded
+  void (*destroy)(Plugin*) = nullptr;  // code in the plugin's library
   void operator()(Plugin* p) const noexcept {
     if (p && destroy) destroy(p);
   }
@@ -132,26 +142,25 @@ Owned<T> owned_cast(Owned<Plugin>&& p) noexcept {
 class PluginFactory {
  public:
   virtual ~PluginFactory() = default;
-  virtual Owned<Plugin> create(PluginKind kind, std::string_view plugin_name,
-                               std::string_view instance_name, const Params& params) = 0;
+  virtual Owned<Plugin> create(PluginKind kind, std::string_view plugin_name, std::string_view instance_name,
+                               const Params& params) = 0;
   template <class T>
-  Owned<T> create(std::string_view plugin_name, std::string_view instance_name,
-                  const Params& params) {
+  Owned<T> create(std::string_view plugin_name, std::string_view instance_name, const Params& params) {
     return owned_cast<T>(create(T::kKind, plugin_name, instance_name, params));
   }
 };
 
 // The record every plugin library exports (plain data, checked before any C++ object crosses).
 struct PluginInfo {
-  std::uint32_t struct_size;   // sizeof(PluginInfo) as the plugin saw it
-  std::uint32_t abi_version;   // kAbiVersion as the plugin saw it
+  std::uint32_t struct_size;  // sizeof(PluginInfo) as the plugin saw it
+  std::uint32_t abi_version;  // kAbiVersion as the plugin saw it
   PluginKind kind;
-  const char* name;            // the name configs use, e.g. "leuze_odsl8"
-  const char* version;         // the plugin's own SemVer
-  const char* summary;         // one line
-  const char* sdk_version;     // the SDK the plugin was built against
-  const char* build_id;        // compiler, Eigen, Boost, spdlog settings (see build_id())
-  const ParamSpec* params;     // the parameter schema
+  const char* name;         // the name configs use, e.g. "leuze_odsl8"
+  const char* version;      // the plugin's own SemVer
+  const char* summary;      // one line
+  const char* sdk_version;  // the SDK the plugin was built against
+  const char* build_id;     // compiler, Eigen, Boost, spdlog settings (see build_id())
+  const ParamSpec* params;  // the parameter schema
   std::size_t param_count;
   // Creates the object; on failure returns nullptr and writes a message into `error`.
   Plugin* (*create)(const CreateContext& ctx, char* error, std::size_t error_size);
@@ -175,34 +184,32 @@ void write_error(char* buffer, std::size_t size, std::string_view message) noexc
 // constructor CLASS(const mint::sdk::CreateContext&). Its parameters are declared as
 //   static constexpr mint::sdk::ParamSpec kParams[] = {...};
 // (a class with no parameters inherits the kind's empty table).
-#define MINT_PLUGIN(CLASS, NAME, VERSION, SUMMARY)                                              \
-  extern "C" __attribute__((visibility("default"))) const ::mint::sdk::PluginInfo*              \
-  mint_plugin_info() {                                                                          \
-    static const ::mint::sdk::PluginInfo info{                                                  \
-        sizeof(::mint::sdk::PluginInfo),                                                        \
-        ::mint::sdk::kAbiVersion,                                                               \
-        CLASS::kKind,                                                                           \
-        NAME,                                                                                   \
-        VERSION,                                                                                \
-        SUMMARY,                                                                                \
-        MINT_SDK_VERSION_STRING,                                                                \
-        MINT_SDK_BUILD_ID,                                                                      \
-        ::mint::sdk::detail::param_table<CLASS>(),                                              \
-        ::mint::sdk::detail::param_count<CLASS>(),                                              \
-        [](const ::mint::sdk::CreateContext& ctx, char* error,                                  \
-           std::size_t error_size) -> ::mint::sdk::Plugin* {                                    \
-          try {                                                                                 \
-            return new CLASS(ctx);                                                              \
-          } catch (const std::exception& e) {                                                   \
-            ::mint::sdk::detail::write_error(error, error_size, e.what());                      \
-          } catch (...) {                                                                       \
-            ::mint::sdk::detail::write_error(error, error_size, "unknown exception");           \
-          }                                                                                     \
-          return nullptr;                                                                       \
-        },                                                                                      \
-        [](::mint::sdk::Plugin* p) { delete p; },                                               \
-    };                                                                                          \
-    return &info;                                                                               \
+#define MINT_PLUGIN(CLASS, NAME, VERSION, SUMMARY)                                                               \
+  extern "C" __attribute__((visibility("default"))) const ::mint::sdk::PluginInfo* mint_plugin_info() {          \
+    static const ::mint::sdk::PluginInfo info{                                                                   \
+        sizeof(::mint::sdk::PluginInfo),                                                                         \
+        ::mint::sdk::kAbiVersion,                                                                                \
+        CLASS::kKind,                                                                                            \
+        NAME,                                                                                                    \
+        VERSION,                                                                                                 \
+        SUMMARY,                                                                                                 \
+        MINT_SDK_VERSION_STRING,                                                                                 \
+        MINT_SDK_BUILD_ID,                                                                                       \
+        ::mint::sdk::detail::param_table<CLASS>(),                                                               \
+        ::mint::sdk::detail::param_count<CLASS>(),                                                               \
+        [](const ::mint::sdk::CreateContext& ctx, char* error, std::size_t error_size) -> ::mint::sdk::Plugin* { \
+          try {                                                                                                  \
+            return new CLASS(ctx);                                                                               \
+          } catch (const std::exception& e) {                                                                    \
+            ::mint::sdk::detail::write_error(error, error_size, e.what());                                       \
+          } catch (...) {                                                                                        \
+            ::mint::sdk::detail::write_error(error, error_size, "unknown exception");                            \
+          }                                                                                                      \
+          return nullptr;                                                                                        \
+        },                                                                                                       \
+        [](::mint::sdk::Plugin* p) { delete p; },                                                                \
+    };                                                                                                           \
+    return &info;                                                                                                \
   }
 
 namespace mint::sdk::detail {

@@ -24,12 +24,20 @@ class RobotInterface : public Plugin {
   }
   // Sends this cycle's increment (already merged and limited by the core).
   Result send(const Correction& c) noexcept {
-    try { return on_send(c); } catch (...) { return Result::plugin_threw; }
+    try {
+      return on_send(c);
+    } catch (...) {
+      return Result::plugin_threw;
+    }
   }
   // Ends the motion safely (RSI: zero correction with Stop). May be called from the watchdog
   // thread: it must be safe to call concurrently with nothing else of this robot running.
   Result stop() noexcept {
-    try { return on_stop(); } catch (...) { return Result::plugin_threw; }
+    try {
+      return on_stop();
+    } catch (...) {
+      return Result::plugin_threw;
+    }
   }
   virtual RobotLimits limits() const noexcept = 0;
   // True when receive() waits for the controller (clock: robot).

@@ -43,18 +43,18 @@ constexpr const char* to_string(SourceKind k) noexcept {
 }
 
 struct SourceReading {
-  double distance_mm = kNaN;  // the distance kinds; NaN: no target / no reading
-  bool is_model_input = true; // kind == true_distance (kept for plugins written before `kind`)
+  double distance_mm = kNaN;   // the distance kinds; NaN: no target / no reading
+  bool is_model_input = true;  // kind == true_distance (kept for plugins written before `kind`)
   SourceKind kind = SourceKind::true_distance;
-  bool stale = false;         // a transport's newest value is older than its max_age_ms
-  double signal = kNaN;       // kind == signal: in the unit of DistanceSource::signal_unit()
-  TimeNs age_ns = 0;          // how old the value is (transports); 0 for sim, fixed, replay
+  bool stale = false;    // a transport's newest value is older than its max_age_ms
+  double signal = kNaN;  // kind == signal: in the unit of DistanceSource::signal_unit()
+  TimeNs age_ns = 0;     // how old the value is (transports); 0 for sim, fixed, replay
 };
 
 class DistanceSource {
  public:
   virtual ~DistanceSource() = default;
-  virtual Result mount(const SensorMount& m) = 0;        // before activate
+  virtual Result mount(const SensorMount& m) = 0;                       // before activate
   virtual Result read(TimeNs now_ns, SourceReading& out) noexcept = 0;  // in the cycle
   // Transports: start and stop the I/O thread (a sensor's activate and deactivate). Starting a
   // started source does nothing; the destructor stops it.

@@ -44,9 +44,9 @@ constexpr const char* to_string(Validity v) noexcept {
 
 // One distance reading of one sensor.
 struct DistanceSample {
-  double distance_mm = kNaN;  // NaN unless status == valid
-  double variance_mm2 = kNaN; // the sensor model's noise variance for this reading
-  TimeNs stamp_ns = 0;        // when the reading was taken
+  double distance_mm = kNaN;   // NaN unless status == valid
+  double variance_mm2 = kNaN;  // the sensor model's noise variance for this reading
+  TimeNs stamp_ns = 0;         // when the reading was taken
   Validity status = Validity::no_signal;
   bool valid() const noexcept { return status == Validity::valid; }
 };
@@ -79,8 +79,8 @@ struct PlaneEstimate {
 
 // What the robot interface reports each cycle.
 struct RobotState {
-  TimeNs stamp_ns = 0;      // host time at which the state was received
-  std::uint64_t ipoc = 0;   // controller timestamp (RSI IPOC) or the tick count in simulation
+  TimeNs stamp_ns = 0;            // host time at which the state was received
+  std::uint64_t ipoc = 0;         // controller timestamp (RSI IPOC) or the tick count in simulation
   Pose fist = Pose::Identity();   // measured flange pose in BASE (encoders)
   Pose fsoll = Pose::Identity();  // last setpoint of the flange in BASE
   std::int32_t late_replies = 0;  // controller's count of late replies (RSI <Delay D>)

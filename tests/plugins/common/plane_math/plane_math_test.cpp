@@ -54,8 +54,7 @@ TEST(Tilt, SingleAxisSignsMatchMethodMd) {
 }
 
 TEST(Spots, AlongEachBeam) {
-  const std::array<Beam, 2> beams{Beam{{1, 2, 3}, {0, 0, 1}},
-                                  Beam{{0, 0, 0}, Vec3(1, 1, 0).normalized()}};
+  const std::array<Beam, 2> beams{Beam{{1, 2, 3}, {0, 0, 1}}, Beam{{0, 0, 0}, Vec3(1, 1, 0).normalized()}};
   const std::array<double, 2> d{10.0, std::sqrt(2.0)};
   std::array<Vec3, 2> p;
   ASSERT_EQ(pm::spots_from_distances(beams, d, p), Result::ok);
@@ -96,9 +95,9 @@ TEST(Beams, CoplanarLayoutsAreDetected) {
       {{0, 0, 0}, z}, {{0, 0, 0}, Vec3(1, 0, 1).normalized()}, {{0, 0, 0}, Vec3(-1, 0, 2).normalized()}}));
   // the paper's orthogonal layout, and a cone of beams from one point, are not
   EXPECT_FALSE(pm::beams_coplanar(std::vector<Beam>{{{0, 0, 0}, z}, {{100, 0, 0}, z}, {{0, 85, 0}, z}}));
-  EXPECT_FALSE(pm::beams_coplanar(std::vector<Beam>{
-      {{0, 0, 0}, Vec3(0.1, 0, 1).normalized()}, {{0, 0, 0}, Vec3(-0.1, 0.1, 1).normalized()},
-      {{0, 0, 0}, Vec3(-0.1, -0.1, 1).normalized()}}));
+  EXPECT_FALSE(pm::beams_coplanar(std::vector<Beam>{{{0, 0, 0}, Vec3(0.1, 0, 1).normalized()},
+                                                    {{0, 0, 0}, Vec3(-0.1, 0.1, 1).normalized()},
+                                                    {{0, 0, 0}, Vec3(-0.1, -0.1, 1).normalized()}}));
 }
 
 TEST(TriangleCondition, ClosedForms) {

@@ -100,15 +100,13 @@ TEST(RsiReject, EachMalformedRobPacketGetsItsReason) {
       {"wrong end tag", with_body("<IPOC>1</IPOX>"), RejectReason::mismatched_tag},
       {"crossed tags in unknown", with_body("<a><b></a></b><IPOC>1</IPOC>"), RejectReason::mismatched_tag},
       {"deep unknown subtree", with_body(nested(20) + "<IPOC>1</IPOC>"), RejectReason::too_deep},
-      {"allowed depth", with_body(nested(mint::rsi::kMaxDepth - 1) + "<IPOC>1</IPOC>"),
-       RejectReason::accepted},
+      {"allowed depth", with_body(nested(mint::rsi::kMaxDepth - 1) + "<IPOC>1</IPOC>"), RejectReason::accepted},
       {"second root", with_body("<IPOC>1</IPOC>") + "<Rob/>", RejectReason::trailing_data},
       {"text after root", with_body("<IPOC>1</IPOC>") + "x", RejectReason::trailing_data},
       {"unquoted attribute", with_body("<Delay D=0/><IPOC>1</IPOC>"), RejectReason::malformed_xml},
       {"DOCTYPE", "<!DOCTYPE Rob><Rob><IPOC>1</IPOC></Rob>", RejectReason::malformed_xml},
       {"CDATA", with_body("<IPOC><![CDATA[1]]></IPOC>"), RejectReason::malformed_xml},
-      {"Type too long", "<Rob Type=\"" + std::string(40, 'K') + "\"><IPOC>1</IPOC></Rob>",
-       RejectReason::bad_type},
+      {"Type too long", "<Rob Type=\"" + std::string(40, 'K') + "\"><IPOC>1</IPOC></Rob>", RejectReason::bad_type},
   };
   for (const Case& c : cases) EXPECT_EQ(to_string(rob(c.bytes)), to_string(c.expected)) << c.what;
 }
@@ -120,7 +118,8 @@ TEST(RsiReject, EachMalformedSenPacketGetsItsReason) {
       {"a Rob packet", "<Rob Type=\"KUKA\"><IPOC>1</IPOC></Rob>", RejectReason::wrong_root},
       {"Stop is 2", "<Sen Type=\"ImFree\"><Stop>2</Stop><IPOC>1</IPOC></Sen>", RejectReason::bad_flag},
       {"no IPOC", "<Sen Type=\"ImFree\">" + korr + "</Sen>", RejectReason::missing_ipoc},
-      {"NaN correction", "<Sen Type=\"ImFree\"><RKorr X=\"nan\" Y=\"0\" Z=\"0\" A=\"0\" B=\"0\" C=\"0\"/><IPOC>1</IPOC></Sen>",
+      {"NaN correction",
+       "<Sen Type=\"ImFree\"><RKorr X=\"nan\" Y=\"0\" Z=\"0\" A=\"0\" B=\"0\" C=\"0\"/><IPOC>1</IPOC></Sen>",
        RejectReason::non_finite},
       {"two RKorr", "<Sen Type=\"ImFree\">" + korr + korr + "<IPOC>1</IPOC></Sen>", RejectReason::duplicate_element},
   };

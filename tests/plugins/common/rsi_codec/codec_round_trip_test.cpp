@@ -10,8 +10,8 @@
 #include <array>
 #include <charconv>
 #include <clocale>
-#include <locale>
 #include <cstring>
+#include <locale>
 #include <random>
 #include <string>
 

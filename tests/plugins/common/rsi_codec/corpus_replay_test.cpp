@@ -43,8 +43,7 @@ TEST(RsiCorpus, EveryFileHasTheOutcomeItsNameStates) {
     const auto second = name.find('-', first + 1);
     ASSERT_NE(second, std::string::npos) << name << ": expected <root>-<reason>-<what>.xml";
     const std::string root = name.substr(0, first);
-    const RejectReason expected =
-        mint::rsi::reject_reason_from_string(name.substr(first + 1, second - first - 1));
+    const RejectReason expected = mint::rsi::reject_reason_from_string(name.substr(first + 1, second - first - 1));
     ASSERT_NE(expected, RejectReason::count_) << name << ": unknown reason in the name";
     const std::string bytes = read_all(file);
     RejectReason got = RejectReason::count_;

@@ -51,8 +51,7 @@ bool read_tinyxml2(tinyxml2::XMLDocument& doc, mint::rsi::RobFrame& f) {
       if (e->QueryDoubleAttribute(kAxes[i], &v[i]) != tinyxml2::XML_SUCCESS) return false;
     return true;
   };
-  if (!cartesian("RIst", f.rist) || !cartesian("RSol", f.rsol) || !axes("AIPos", f.aipos) ||
-      !axes("ASPos", f.aspos))
+  if (!cartesian("RIst", f.rist) || !cartesian("RSol", f.rsol) || !axes("AIPos", f.aipos) || !axes("ASPos", f.aspos))
     return false;
   const tinyxml2::XMLElement* delay = rob->FirstChildElement("Delay");
   if (!delay || delay->QueryInt64Attribute("D", &f.delay) != tinyxml2::XML_SUCCESS) return false;

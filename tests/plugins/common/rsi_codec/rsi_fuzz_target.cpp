@@ -32,11 +32,10 @@ void check_rob(std::string_view bytes) {
   if (mint::rsi::parse_rob(std::string_view(buffer.data(), n), out) != mint::rsi::RejectReason::accepted)
     __builtin_trap();
   if (out.ipoc != in.ipoc || out.has_rist != in.has_rist || out.has_rsol != in.has_rsol ||
-      out.has_aipos != in.has_aipos || out.has_aspos != in.has_aspos ||
-      out.has_delay != in.has_delay || out.delay != in.delay || out.type.view() != in.type.view())
+      out.has_aipos != in.has_aipos || out.has_aspos != in.has_aspos || out.has_delay != in.has_delay ||
+      out.delay != in.delay || out.type.view() != in.type.view())
     __builtin_trap();
-  if (!same(out.rist, in.rist) || !same(out.rsol, in.rsol) || !same(out.aipos, in.aipos) ||
-      !same(out.aspos, in.aspos))
+  if (!same(out.rist, in.rist) || !same(out.rsol, in.rsol) || !same(out.aipos, in.aipos) || !same(out.aspos, in.aspos))
     __builtin_trap();
 }
 

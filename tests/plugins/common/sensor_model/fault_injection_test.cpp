@@ -22,7 +22,9 @@ std::string error_of(const std::string& yaml) {
   return "";
 }
 
-sdk::DistanceSample clean(std::int64_t k) { return {150.0 + 0.1 * static_cast<double>(k), 0.01, k * kPeriod, sdk::Validity::valid}; }
+sdk::DistanceSample clean(std::int64_t k) {
+  return {150.0 + 0.1 * static_cast<double>(k), 0.01, k * kPeriod, sdk::Validity::valid};
+}
 }  // namespace
 
 TEST(FaultInjector, ActsOnlyInsideItsWindow) {

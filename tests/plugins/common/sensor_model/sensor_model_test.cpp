@@ -52,7 +52,7 @@ TEST(DatasheetModel, NoiseStdMatchesTheRepeatabilityOver1e5Samples) {
 
 TEST(DatasheetModel, VarianceIncludesBothQuantisationSteps) {
   Figures f = clean(50.0, 400.0);
-  f.noise_std_mm = 0.3;   // both steps below sigma: the uniform-error approximation holds
+  f.noise_std_mm = 0.3;  // both steps below sigma: the uniform-error approximation holds
   f.resolution_mm = 0.1;
   DatasheetModel m(f, sensor_model::voltage_0_10(0.01, 12), 5);
   const double lsb_mm = 350.0 / 4096.0;
@@ -127,7 +127,7 @@ TEST(DatasheetModel, LinearityErrorIsASmoothSineOverTheRange) {
   f.linearity_mm = 3.5;
   DatasheetModel m(f, sensor_model::voltage_0_10(0.01, 0), 1);
   EXPECT_NEAR(m.linearity_error_mm(50.0), 0.0, 1e-12);
-  EXPECT_NEAR(m.linearity_error_mm(137.5), 3.5, 1e-12);   // a quarter of the range
+  EXPECT_NEAR(m.linearity_error_mm(137.5), 3.5, 1e-12);  // a quarter of the range
   EXPECT_NEAR(m.linearity_error_mm(225.0), 0.0, 1e-12);
   EXPECT_NEAR(m.linearity_error_mm(312.5), -3.5, 1e-12);
   EXPECT_NEAR(m.step(137.5, 0).distance_mm, 141.0, 1e-9);

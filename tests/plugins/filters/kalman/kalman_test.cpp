@@ -73,8 +73,10 @@ TEST_F(Kalman, ConstantVelocityNoiseReductionMatchesAlphaBetaClosedForm) {
     auto f = make("{process_noise_mm_per_s2: " + std::to_string(sigma_a) + "}");
     const double measured = noise_ratio(*f, sigma, 100000, 11);
     const double expected = alpha_beta_noise_ratio(sigma_a, sigma, kDt);
-    std::printf("kalman constant_velocity sigma_a %6.0f mm/s^2, sigma %.2f mm: std ratio %.4f "
-                "(closed form %.4f)\n", sigma_a, sigma, measured, expected);
+    std::printf(
+        "kalman constant_velocity sigma_a %6.0f mm/s^2, sigma %.2f mm: std ratio %.4f "
+        "(closed form %.4f)\n",
+        sigma_a, sigma, measured, expected);
     EXPECT_NEAR(measured / expected, 1.0, 0.02);
     EXPECT_LT(measured, 1.0);
   }
@@ -86,8 +88,10 @@ TEST_F(Kalman, ConstantPositionNoiseReductionMatchesFirstOrderClosedForm) {
     auto f = make("{model: constant_position, process_noise_mm_per_s: " + std::to_string(sigma_v) + "}");
     const double measured = noise_ratio(*f, sigma, 100000, 12);
     const double expected = first_order_noise_ratio(sigma_v, sigma, kDt);
-    std::printf("kalman constant_position sigma_v %6.1f mm/s, sigma %.2f mm: std ratio %.4f "
-                "(closed form %.4f)\n", sigma_v, sigma, measured, expected);
+    std::printf(
+        "kalman constant_position sigma_v %6.1f mm/s, sigma %.2f mm: std ratio %.4f "
+        "(closed form %.4f)\n",
+        sigma_v, sigma, measured, expected);
     EXPECT_NEAR(measured / expected, 1.0, 0.02);
   }
 }
@@ -126,15 +130,19 @@ TEST_F(Kalman, StepTracking) {
   double overshoot = 0;
   auto cv = make("{process_noise_mm_per_s2: 100}");
   step_response(*cv, settle, overshoot, rise);
-  std::printf("kalman cv 100 mm/s^2, sigma 0.1 mm, 1 mm step: rise %d cycles, overshoot %.1f %%, "
-              "within 1 %% after %d cycles\n", rise, overshoot, settle);
+  std::printf(
+      "kalman cv 100 mm/s^2, sigma 0.1 mm, 1 mm step: rise %d cycles, overshoot %.1f %%, "
+      "within 1 %% after %d cycles\n",
+      rise, overshoot, settle);
   EXPECT_GE(settle, 0);
   EXPECT_LT(settle, 100);
   EXPECT_GT(overshoot, 1.0);  // the constant-velocity model overshoots a step (documented)
   auto cp = make("{model: constant_position, process_noise_mm_per_s: 10}");
   step_response(*cp, settle, overshoot, rise);
-  std::printf("kalman cp 10 mm/s, sigma 0.1 mm, 1 mm step: rise %d cycles, overshoot %.1f %%, "
-              "within 1 %% after %d cycles\n", rise, overshoot, settle);
+  std::printf(
+      "kalman cp 10 mm/s, sigma 0.1 mm, 1 mm step: rise %d cycles, overshoot %.1f %%, "
+      "within 1 %% after %d cycles\n",
+      rise, overshoot, settle);
   EXPECT_GE(settle, 0);
   EXPECT_LE(overshoot, 1e-9);  // first order: monotone
 }

@@ -30,7 +30,8 @@ Trace run_to(FeedProfile& p, double goal, FeedLimits lim, int max_cycles = 10000
     p.step_toward(goal, lim, kDt);
     ++t.cycles;
     t.max_speed = std::max(t.max_speed, std::abs(p.speed_mm_s()));
-    if (!p.at(goal)) t.max_accel = std::max(t.max_accel, std::abs(p.speed_mm_s() - v_prev) / kDt);  // the arrival snaps to rest
+    if (!p.at(goal))
+      t.max_accel = std::max(t.max_accel, std::abs(p.speed_mm_s() - v_prev) / kDt);  // the arrival snaps to rest
     t.max_position = std::max(t.max_position, p.position_mm());
     t.min_position = std::min(t.min_position, p.position_mm());
     v_prev = p.speed_mm_s();
@@ -80,7 +81,7 @@ TEST(FeedProfile, BrakeStopsAtTheRampsDeceleration) {
     p.brake({4.0, 20.0}, kDt);
     ++n;
   }
-  EXPECT_NEAR(n * kDt, 4.0 / 20.0, 2 * kDt);                  // v / a
+  EXPECT_NEAR(n * kDt, 4.0 / 20.0, 2 * kDt);                    // v / a
   EXPECT_NEAR(p.position_mm() - from, 4.0 * 4.0 / 40.0, 0.05);  // v^2 / 2a
 }
 
@@ -98,7 +99,8 @@ struct Bench {
     drill = host.make<sdk::Module>("drilling_feed",
                                    "{mount: {xyz_mm: [0, 0, 100], abc_deg: [0, 90, 0]}, perpendicularity: perp, "
                                    "square_cycles: 5, depth_mm: 2.0, feed_speed_mm_s: 2.0, accel_mm_s2: 20.0, "
-                                   "dwell_s: 0.12" + extra + "}",
+                                   "dwell_s: 0.12" +
+                                       extra + "}",
                                    "drill");
     state.valid = true;
     ctx.robot = &state;
@@ -146,7 +148,7 @@ TEST(DrillingFeed, FeedsOnlyAfterSquareForNCyclesThenDrillsDwellsAndRetracts) {
   b.step(true);  // dwell 0.12 s = 10 cycles; the measured depth shows the last step one tick later
   EXPECT_NEAR(b.ch("depth_mm"), 2.0, 1e-12);
   for (int i = 1; i < 10; ++i) b.step(true);
-  EXPECT_EQ(b.ch("phase"), 3.0);          // retracting
+  EXPECT_EQ(b.ch("phase"), 3.0);  // retracting
   n = 0;
   while (b.ch("phase") == 3.0 && n++ < 1000) b.step(false);  // square no longer matters going out
   EXPECT_EQ(b.ch("phase"), 4.0);
@@ -165,7 +167,7 @@ TEST(DrillingFeed, SquareLostGoingInRetractsAndAbortsByDefault) {
   EXPECT_EQ(b.ch("phase"), 3.0);
   int n = 0;
   while (b.ch("phase") == 3.0 && n++ < 1000) out = b.step(true);
-  EXPECT_EQ(b.ch("phase"), 6.0);  // aborted
+  EXPECT_EQ(b.ch("phase"), 6.0);                 // aborted
   EXPECT_EQ(out.state, sdk::ModuleState::done);  // finished without the hole; not a fault
   EXPECT_TRUE(out.correction.stop_requested);
   EXPECT_NEAR(b.state.fsoll.translation().norm(), 0.0, 1e-12);
@@ -242,15 +244,15 @@ TEST(DrillingFeed, MeetsTheModuleContract) {
   host.channels.add("perp.square");
   testkit::ModuleContractOptions opt;
   opt.allocations = testkit::alloc_counter_probe();
-  testkit::check_module_contract(
-      {[&] {
-         return host.make<sdk::Module>("drilling_feed",
-                                       "{mount: {xyz_mm: [0, 0, 100]}, perpendicularity: perp, square_cycles: 1, "
-                                       "depth_mm: 2, feed_speed_mm_s: 2, accel_mm_s2: 20}",
-                                       "drill");
-       },
-       &host.channels, "drill"},
-      opt);
+  testkit::check_module_contract({[&] {
+                                    return host.make<sdk::Module>(
+                                        "drilling_feed",
+                                        "{mount: {xyz_mm: [0, 0, 100]}, perpendicularity: perp, square_cycles: 1, "
+                                        "depth_mm: 2, feed_speed_mm_s: 2, accel_mm_s2: 20}",
+                                        "drill");
+                                  },
+                                  &host.channels, "drill"},
+                                 opt);
 }
 
 }  // namespace

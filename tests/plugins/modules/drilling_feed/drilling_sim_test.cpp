@@ -57,7 +57,8 @@ TEST(DrillingSim, FeedStartsAfterSquareReachesDepthRetractsWithTheTiltInToleranc
   ASSERT_GT(feed_start, 0u) << "the feed never started";
   ASSERT_GT(dwell_start, feed_start) << "the depth was never reached";
   ASSERT_GT(done, dwell_start) << "never retracted";
-  for (std::size_t r = 0; r < feed_start; ++r) EXPECT_TRUE(std::isnan(t.rows[r][c_depth])) << "depth before the feed, row " << r;
+  for (std::size_t r = 0; r < feed_start; ++r)
+    EXPECT_TRUE(std::isnan(t.rows[r][c_depth])) << "depth before the feed, row " << r;
 
   // Depth measured on FIST along the tool axis: 8 mm after the dwell (servo lag settled), 0 at the end.
   double max_depth = 0, max_tilt_feeding = 0;

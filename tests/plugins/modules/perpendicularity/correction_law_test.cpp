@@ -132,7 +132,7 @@ struct IdealLoop {
 };
 
 TEST(CorrectionLaw, IdealLoopWithFullInFlightCompensationIsDeadbeat) {
-  IdealLoop loop(2, 1);  // d = 2: one increment in flight
+  IdealLoop loop(2, 1);                            // d = 2: one increment in flight
   loop.fsoll = kuka(10, 20, 400, 15, 3.0, 177.0);  // tilted 3 deg / 3 deg against the plane
   loop.run(40);
   EXPECT_GT(loop.tilt_deg[0], 3.0);
@@ -165,7 +165,8 @@ TEST(CorrectionLaw, InFlightCompensationDecidesBetweenDeadbeatOscillationAndDive
   for (double v : d2_none) worst = std::max(worst, -v * (step > 0 ? 1 : -1));
   EXPECT_NEAR(worst / std::abs(step), 1.0, 1e-6) << "100 % overshoot";
   double late_swing = 0;  // over the last period (6 cycles)
-  for (std::size_t i = d2_none.size() - 6; i < d2_none.size(); ++i) late_swing = std::max(late_swing, std::abs(d2_none[i]));
+  for (std::size_t i = d2_none.size() - 6; i < d2_none.size(); ++i)
+    late_swing = std::max(late_swing, std::abs(d2_none[i]));
   EXPECT_NEAR(late_swing, std::abs(step), 1e-6) << "still oscillating after 30 cycles";
   // d = 3, last only: grows (|root| = 1.3247).
   EXPECT_GT(std::abs(d3_last[20]), 10 * std::abs(step));
@@ -173,7 +174,8 @@ TEST(CorrectionLaw, InFlightCompensationDecidesBetweenDeadbeatOscillationAndDive
   EXPECT_LT(std::abs(d2_all[2]), 1e-9);
   EXPECT_LT(std::abs(d3_all[3]), 1e-9);
   EXPECT_LT(std::abs(d3_all.back()), 1e-9);
-  std::printf("2 deg step: d=2 none peak overshoot %.1f %%, d=3 last-only |error| after 20 cycles %.1f deg, "
-              "full compensation residual %.2g deg\n",
-              100 * worst / std::abs(step), std::abs(d3_last[20]), std::abs(d3_all.back()));
+  std::printf(
+      "2 deg step: d=2 none peak overshoot %.1f %%, d=3 last-only |error| after 20 cycles %.1f deg, "
+      "full compensation residual %.2g deg\n",
+      100 * worst / std::abs(step), std::abs(d3_last[20]), std::abs(d3_all.back()));
 }

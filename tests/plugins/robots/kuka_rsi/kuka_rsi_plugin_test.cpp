@@ -21,8 +21,7 @@ using rsi::testing::rob_packet;
 constexpr sdk::TimeNs kWait = 1'000'000'000;  // generous: the machine may be loaded
 
 std::string params(const std::string& extra = "") {
-  return "{listen: \"127.0.0.1:0\", max_step_rotation_deg: 0.1, max_step_translation_mm: 0.5" +
-         extra + "}";
+  return "{listen: \"127.0.0.1:0\", max_step_rotation_deg: 0.1, max_step_translation_mm: 0.5" + extra + "}";
 }
 
 struct KukaRsiTest : ::testing::Test {
@@ -42,10 +41,12 @@ std::string creation_error(KukaRsiTest& t, const std::string& p) {
 }
 
 TEST_F(KukaRsiTest, ConfigurationErrorsNameTheKey) {
-  EXPECT_NE(creation_error(*this, "{listen: \"127.0.0.1:0\", max_step_rotation_deg: 0.1}")
-                .find("max_step_translation_mm"), std::string::npos);
-  EXPECT_NE(creation_error(*this, "{listen: \"127.0.0.1:0\", max_step_translation_mm: 0.5}")
-                .find("max_step_rotation_deg"), std::string::npos);
+  EXPECT_NE(
+      creation_error(*this, "{listen: \"127.0.0.1:0\", max_step_rotation_deg: 0.1}").find("max_step_translation_mm"),
+      std::string::npos);
+  EXPECT_NE(
+      creation_error(*this, "{listen: \"127.0.0.1:0\", max_step_translation_mm: 0.5}").find("max_step_rotation_deg"),
+      std::string::npos);
   EXPECT_NE(creation_error(*this, params().replace(9, 13, "\"localhost:1\"")).find("listen"), std::string::npos);
   EXPECT_NE(creation_error(*this, params(", controller: \"robot\"")).find("controller"), std::string::npos);
   EXPECT_NE(creation_error(*this, params(", sen_type: \"Im Free\"")).find("sen_type"), std::string::npos);

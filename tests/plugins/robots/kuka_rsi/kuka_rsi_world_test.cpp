@@ -27,7 +27,8 @@ constexpr sdk::TimeNs kWait = 1'000'000'000;  // generous: the machine may be lo
 const std::string kRobot = "{listen: \"127.0.0.1:0\", max_step_rotation_deg: 0.1, max_step_translation_mm: 0.5}";
 
 std::string rob(std::uint64_t ipoc, double z_mm, double b_deg = 0.0) {
-  const std::string rist = "X=\"0\" Y=\"0\" Z=\"" + std::to_string(z_mm) + "\" A=\"0\" B=\"" + std::to_string(b_deg) + "\" C=\"0\"";
+  const std::string rist =
+      "X=\"0\" Y=\"0\" Z=\"" + std::to_string(z_mm) + "\" A=\"0\" B=\"" + std::to_string(b_deg) + "\" C=\"0\"";
   return "<Rob Type=\"KUKA\"><RIst " + rist + "/><RSol " + rist + "/><Delay D=\"0\"/><IPOC>" + std::to_string(ipoc) +
          "</IPOC></Rob>";
 }
@@ -78,8 +79,8 @@ TEST_F(KukaRsiWorldTest, KukaRsiHasNoSimulationOfItsOwn) {
   const std::string world = creation_error(
       "{listen: \"127.0.0.1:0\", max_step_rotation_deg: 0.1, max_step_translation_mm: 0.5, world: { plane: {} }}");
   EXPECT_NE(world.find("world: unknown key"), std::string::npos) << world;
-  const std::string unit =
-      creation_error("{listen: \"127.0.0.1:0\", max_step_rotation_deg: 0.1, max_step_translation_mm: 0.5, ipoc_unit_ms: 12}");
+  const std::string unit = creation_error(
+      "{listen: \"127.0.0.1:0\", max_step_rotation_deg: 0.1, max_step_translation_mm: 0.5, ipoc_unit_ms: 12}");
   EXPECT_NE(unit.find("ipoc_unit_ms: unknown key"), std::string::npos) << unit;
   // Without a world: no service, so `source: sim` sensors fail with their own clear message.
   robot = host.make<sdk::RobotInterface>("kuka_rsi", kRobot, "robot");

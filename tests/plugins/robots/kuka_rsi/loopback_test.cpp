@@ -30,12 +30,13 @@ struct LoopRun {
 
 // The cycle a core would run: receive, then send `delta` (skipping the send when `skip(k)`).
 LoopRun run_loop(rsi_sim::SimOptions options, const sdk::Pose& delta,
-             const std::function<bool(std::uint64_t)>& skip = {},
-             const std::function<sdk::Correction(std::uint64_t)>& correction_at = {}) {
+                 const std::function<bool(std::uint64_t)>& skip = {},
+                 const std::function<sdk::Correction(std::uint64_t)>& correction_at = {}) {
   mint::testing::PluginHost host;
   host.cycle.period_ns = options.period_ms * 1'000'000LL;
   auto robot = host.make<sdk::RobotInterface>(
-      "kuka_rsi", "{listen: \"127.0.0.1:0\", max_step_rotation_deg: 0.1, max_step_translation_mm: 0.5, "
+      "kuka_rsi",
+      "{listen: \"127.0.0.1:0\", max_step_rotation_deg: 0.1, max_step_translation_mm: 0.5, "
       "late_limit: 1000000}",
       "robot");
   EXPECT_EQ(robot->activate(), sdk::Result::ok);
@@ -90,11 +91,11 @@ void print_figures(const char* name, const LoopRun& r) {
       "p99.9 %.1f us, max %.1f us | controller packet->reply p50 %.1f us, p99 %.1f us, max %.1f us\n",
       name, static_cast<unsigned long long>(r.sim.cycles), static_cast<unsigned long long>(r.sim.on_time),
       static_cast<unsigned long long>(r.sim.late),
-      static_cast<unsigned long long>(r.sim.mismatched_ipoc + r.sim.after_window),
-      r.plugin.at("superseded"), r.plugin.at("unanswered"), r.plugin.at("reply_latency_p50_us"),
-      r.plugin.at("reply_latency_p99_us"), r.plugin.at("reply_latency_p999_us"),
-      r.plugin.at("reply_latency_max_us"), r.sim.reply_time.quantile_ns(0.5) / 1e3,
-      r.sim.reply_time.quantile_ns(0.99) / 1e3, static_cast<double>(r.sim.reply_time.max_ns()) / 1e3);
+      static_cast<unsigned long long>(r.sim.mismatched_ipoc + r.sim.after_window), r.plugin.at("superseded"),
+      r.plugin.at("unanswered"), r.plugin.at("reply_latency_p50_us"), r.plugin.at("reply_latency_p99_us"),
+      r.plugin.at("reply_latency_p999_us"), r.plugin.at("reply_latency_max_us"),
+      r.sim.reply_time.quantile_ns(0.5) / 1e3, r.sim.reply_time.quantile_ns(0.99) / 1e3,
+      static_cast<double>(r.sim.reply_time.max_ns()) / 1e3);
 }
 
 // Every cycle is either answered on time with its own IPOC or counted late; both sides agree.
@@ -208,8 +209,8 @@ TEST(RsiLoopback, StopRequestedByTheCoreEndsTheControllersMotion) {
 
 TEST(RsiLoopback, TheControllerEnforcesItsOwnStepLimitAndRsi2IpocSteps) {
   rsi_sim::SimOptions o = base_options(4, 300);
-  o.ipoc_step = 1;                       // RSI 2.x counts cycles
-  o.max_step_translation_mm = 0.1;       // stricter than the plugin's 0.5
+  o.ipoc_step = 1;                  // RSI 2.x counts cycles
+  o.max_step_translation_mm = 0.1;  // stricter than the plugin's 0.5
   sdk::Pose delta = sdk::Pose::Identity();
   delta.translation() = sdk::Vec3(0, 0.4, 0);
   const LoopRun r = run_loop(o, delta);

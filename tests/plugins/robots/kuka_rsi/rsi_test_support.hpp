@@ -17,9 +17,7 @@ struct CollectedReport : sdk::ReportSink {
   std::map<std::string, double> numbers;
   std::map<std::string, std::string> texts;
   void number(std::string_view key, double value) override { numbers[std::string(key)] = value; }
-  void text(std::string_view key, std::string_view value) override {
-    texts[std::string(key)] = std::string(value);
-  }
+  void text(std::string_view key, std::string_view value) override { texts[std::string(key)] = std::string(value); }
   double at(const std::string& key) const {
     const auto it = numbers.find(key);
     return it == numbers.end() ? -1.0 : it->second;
@@ -60,9 +58,11 @@ struct RawController {
 };
 
 inline std::string rob_packet(std::uint64_t ipoc, int delay = 0) {
-  return "<Rob Type=\"KUKA\"><RIst X=\"1205.3174\" Y=\"-12.441\" Z=\"1480.0521\" A=\"-170.5\" B=\"10.25\" C=\"175.75\"/>"
+  return "<Rob Type=\"KUKA\"><RIst X=\"1205.3174\" Y=\"-12.441\" Z=\"1480.0521\" A=\"-170.5\" B=\"10.25\" "
+         "C=\"175.75\"/>"
          "<RSol X=\"1205.32\" Y=\"-12.44\" Z=\"1480.05\" A=\"-170.5\" B=\"10.25\" C=\"175.75\"/>"
-         "<Delay D=\"" + std::to_string(delay) + "\"/><IPOC>" + std::to_string(ipoc) + "</IPOC></Rob>";
+         "<Delay D=\"" +
+         std::to_string(delay) + "\"/><IPOC>" + std::to_string(ipoc) + "</IPOC></Rob>";
 }
 
 }  // namespace mint::rsi::testing

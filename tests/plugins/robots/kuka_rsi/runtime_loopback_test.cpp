@@ -1,7 +1,8 @@
 // The whole runtime over real UDP: mint's Runtime with kuka_rsi (clock: robot) and the world
 // plugin sim_plane (the simulated target plane, advanced from the RIst and IPOC kuka_rsi reports)
 // against mint-rsi-sim's controller on a thread, at 4 ms on 127.0.0.1. A short pattern (two
-// steps) must be followed and the world must end the run by itself (Stop to the controller). Late replies are counted and printed, not asserted: the machine is shared.
+// steps) must be followed and the world must end the run by itself (Stop to the controller). Late replies are counted
+// and printed, not asserted: the machine is shared.
 #include "rsi_test_support.hpp"
 #include "support/run_csv.hpp"
 
@@ -113,12 +114,13 @@ LoopbackRun run_loopback(const std::string& name, const rsi_sim::FaultOptions& f
   run.csv = read_csv(opt.out_dir / "run.csv");
 
   const auto& r = run.summary["plugins"]["robot"];
-  std::printf("[ %s ] %llu controller cycles, %llu late (controller), reply latency p50 %.1f us, p99 %.1f us, "
-              "p99.9 %.1f us, max %.1f us; simulator: packet to reply p99 %.1f us\n",
-              name.c_str(), static_cast<unsigned long long>(run.sim.cycles),
-              static_cast<unsigned long long>(run.sim.late), r.value("reply_latency_p50_us", -1.0),
-              r.value("reply_latency_p99_us", -1.0), r.value("reply_latency_p999_us", -1.0),
-              r.value("reply_latency_max_us", -1.0), run.sim.reply_time.quantile_ns(0.99) / 1e3);
+  std::printf(
+      "[ %s ] %llu controller cycles, %llu late (controller), reply latency p50 %.1f us, p99 %.1f us, "
+      "p99.9 %.1f us, max %.1f us; simulator: packet to reply p99 %.1f us\n",
+      name.c_str(), static_cast<unsigned long long>(run.sim.cycles), static_cast<unsigned long long>(run.sim.late),
+      r.value("reply_latency_p50_us", -1.0), r.value("reply_latency_p99_us", -1.0),
+      r.value("reply_latency_p999_us", -1.0), r.value("reply_latency_max_us", -1.0),
+      run.sim.reply_time.quantile_ns(0.99) / 1e3);
   return run;
 }
 
@@ -178,8 +180,8 @@ TEST(RsiRuntimeLoopback, FollowsTheTwoStepPatternAndStopsTheControllerAtItsEnd) 
   EXPECT_LT(turned_deg, 1.5);
 
   // The reply-latency statistics reach summary.json under the robot's name.
-  for (const char* key : {"reply_latency_p50_us", "reply_latency_p99_us", "reply_latency_p999_us",
-                          "reply_latency_max_us"}) {
+  for (const char* key :
+       {"reply_latency_p50_us", "reply_latency_p99_us", "reply_latency_p999_us", "reply_latency_max_us"}) {
     ASSERT_TRUE(robot.contains(key)) << key;
     EXPECT_GT(robot[key].get<double>(), 0.0) << key;
   }

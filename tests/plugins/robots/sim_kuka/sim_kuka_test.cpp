@@ -21,7 +21,8 @@ namespace {
 
 std::string config(const std::string& extra = "") {
   return "{ max_step_rotation_deg: 0.1, max_step_translation_mm: 0.5, transport_delay_cycles: 2,\n"
-         "  start_flange: { xyz_mm: [1000, 0, 800], abc_deg: [0, 180, 0] }" + extra + " }";
+         "  start_flange: { xyz_mm: [1000, 0, 800], abc_deg: [0, 180, 0] }" +
+         extra + " }";
 }
 
 // `text` with its first `from` replaced by `to`.
@@ -66,8 +67,7 @@ TEST(SimKuka, IncrementAppearsInFsollExactlyAfterTheDelay) {
     SCOPED_TRACE("delay " + std::to_string(delay));
     mint::testing::PluginHost host;
     auto robot = host.make<sdk::RobotInterface>(
-        "sim_kuka", swap(config(), "transport_delay_cycles: 2",
-                        "transport_delay_cycles: " + std::to_string(delay)),
+        "sim_kuka", swap(config(), "transport_delay_cycles: 2", "transport_delay_cycles: " + std::to_string(delay)),
         "robot");
     ASSERT_TRUE(robot);
     EXPECT_EQ(robot->limits().transport_delay_cycles, delay);
@@ -171,9 +171,7 @@ TEST(SimKuka, ServoLagIsFirstOrder) {
   // step of FSOLL; 63 % after 2 cycles (one time constant).
   mint::testing::PluginHost host;
   auto robot = host.make<sdk::RobotInterface>(
-      "sim_kuka",
-      swap(config(", servo_lag_ms: 24"), "max_step_translation_mm: 0.5",
-           "max_step_translation_mm: 50"),
+      "sim_kuka", swap(config(", servo_lag_ms: 24"), "max_step_translation_mm: 0.5", "max_step_translation_mm: 50"),
       "robot");
   ASSERT_EQ(robot->activate(), Result::ok);
   sdk::RobotState s;
@@ -230,12 +228,14 @@ TEST(SimKuka, ParametersAreCheckedWithClearMessages) {
   const std::string no_limit =
       creation_error(host, "{ max_step_translation_mm: 0.5, start_flange: { xyz_mm: [0,0,0], abc_deg: [0,0,0] } }");
   EXPECT_NE(no_limit.find("max_step_rotation_deg: missing required key"), std::string::npos) << no_limit;
-  const std::string zero = creation_error(host, swap(config(), "max_step_rotation_deg: 0.1", "max_step_rotation_deg: 0"));
+  const std::string zero =
+      creation_error(host, swap(config(), "max_step_rotation_deg: 0.1", "max_step_rotation_deg: 0"));
   EXPECT_NE(zero.find("must be > 0"), std::string::npos) << zero;
   // The world is a plugin of its own now: a `world:` here is refused, located.
   const std::string world = creation_error(host, config(", world: { plane: { xyz_mm: [0,0,100], abc_deg: [0,0,0] } }"));
   EXPECT_NE(world.find("world: unknown key"), std::string::npos) << world;
-  const std::string delay = creation_error(host, swap(config(), "transport_delay_cycles: 2", "transport_delay_cycles: 0"));
+  const std::string delay =
+      creation_error(host, swap(config(), "transport_delay_cycles: 2", "transport_delay_cycles: 0"));
   EXPECT_NE(delay.find("transport_delay_cycles"), std::string::npos) << delay;
 }
 
@@ -252,8 +252,8 @@ TEST(SimKuka, PublishesItsChannels) {
 
 TEST(SimKuka, MeetsTheRobotContract) {
   mint::testing::PluginHost host;
-  auto robot = host.make<sdk::RobotInterface>(
-      "sim_kuka", config(", servo_lag_ms: 30, max_total_rotation_deg: 5"), "robot");
+  auto robot =
+      host.make<sdk::RobotInterface>("sim_kuka", config(", servo_lag_ms: 30, max_total_rotation_deg: 5"), "robot");
   ASSERT_TRUE(robot);
   testkit::RobotContractOptions opt;
   opt.allocations = testkit::alloc_counter_probe();

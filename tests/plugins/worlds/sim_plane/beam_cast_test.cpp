@@ -63,10 +63,12 @@ TEST(CastBeam, BeamIsGivenInTheFlangeFrame) {
 }
 
 TEST(CastBeam, ParallelOrBehindIsNaN) {
-  const sdk::Pose vertical = plane_at(100.0, Eigen::AngleAxisd(sdk::deg2rad(90.0), sdk::Vec3::UnitY()).toRotationMatrix());
+  const sdk::Pose vertical =
+      plane_at(100.0, Eigen::AngleAxisd(sdk::deg2rad(90.0), sdk::Vec3::UnitY()).toRotationMatrix());
   EXPECT_TRUE(std::isnan(sim::cast_beam_mm(sdk::Pose::Identity(), beam(5, 0), vertical)));
   EXPECT_TRUE(std::isnan(sim::cast_beam_mm(sdk::Pose::Identity(), beam(0, 0), plane_at(-100.0))));
   // The normal's sign does not matter: a plane facing the module is still hit.
-  const sdk::Pose flipped = plane_at(100.0, Eigen::AngleAxisd(sdk::deg2rad(180.0), sdk::Vec3::UnitX()).toRotationMatrix());
+  const sdk::Pose flipped =
+      plane_at(100.0, Eigen::AngleAxisd(sdk::deg2rad(180.0), sdk::Vec3::UnitX()).toRotationMatrix());
   EXPECT_NEAR(sim::cast_beam_mm(sdk::Pose::Identity(), beam(0, 0), flipped), 100.0, 1e-10);
 }

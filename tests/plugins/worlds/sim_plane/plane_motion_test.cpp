@@ -12,12 +12,11 @@ using sim::PlanePattern;
 
 namespace {
 
-const std::string kStepPattern = std::string(MINT_SOURCE_DIR) + "/tests/plugins/worlds/sim_plane/data/step_pattern.yaml";
+const std::string kStepPattern =
+    std::string(MINT_SOURCE_DIR) + "/tests/plugins/worlds/sim_plane/data/step_pattern.yaml";
 constexpr sdk::TimeNs ms(double v) { return static_cast<sdk::TimeNs>(v * 1e6); }
 
-sdk::Pose origin() {
-  return sdk::pose_from_kuka({1200.0, -300.0, 650.0, 30.0, 180.0, 0.0});
-}
+sdk::Pose origin() { return sdk::pose_from_kuka({1200.0, -300.0, 650.0, 30.0, 180.0, 0.0}); }
 
 }  // namespace
 

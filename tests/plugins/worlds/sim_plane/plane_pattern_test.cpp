@@ -14,7 +14,8 @@ using sim::PlanePattern;
 
 namespace {
 
-const std::string kStepPattern = std::string(MINT_SOURCE_DIR) + "/tests/plugins/worlds/sim_plane/data/step_pattern.yaml";
+const std::string kStepPattern =
+    std::string(MINT_SOURCE_DIR) + "/tests/plugins/worlds/sim_plane/data/step_pattern.yaml";
 
 constexpr sdk::TimeNs ms(double v) { return static_cast<sdk::TimeNs>(v * 1e6); }
 
@@ -114,11 +115,10 @@ TEST(PlanePattern, ErrorsAreLocatedAndSayWhatIsWrong) {
   const std::string unknown = error_of("pattern: 1\nhold_s: 1\nsegments:\n  - { abc_deg: [0, 0, 0], holds: 3 }\n");
   EXPECT_NE(unknown.find("pattern.yaml:4:"), std::string::npos) << unknown;
   EXPECT_NE(unknown.find("segments[0].holds: unknown key"), std::string::npos) << unknown;
-  EXPECT_NE(error_of("pattern: 1\nhold_s: 1\nsegments:\n  - { abc_deg: [0, 0] }\n")
-                .find("expected a list of 3 numbers"),
-            std::string::npos);
-  EXPECT_NE(error_of("pattern: 1\nhold_s: 1\nsegments: []\n").find("at least one segment"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of("pattern: 1\nhold_s: 1\nsegments:\n  - { abc_deg: [0, 0] }\n").find("expected a list of 3 numbers"),
+      std::string::npos);
+  EXPECT_NE(error_of("pattern: 1\nhold_s: 1\nsegments: []\n").find("at least one segment"), std::string::npos);
   EXPECT_NE(error_of("pattern: 1\nhold_s: 0\nsegments: [ { abc_deg: [0, 0, 0] } ]\n").find("lasts no time"),
             std::string::npos);
   EXPECT_NE(error_of("pattern: 1\nhold_s: -1\nsegments: [ { abc_deg: [0, 0, 0] } ]\n").find("out of range"),

@@ -22,7 +22,8 @@ using sdk::Result;
 
 namespace {
 
-const std::string kStepPattern = std::string(MINT_SOURCE_DIR) + "/tests/plugins/worlds/sim_plane/data/step_pattern.yaml";
+const std::string kStepPattern =
+    std::string(MINT_SOURCE_DIR) + "/tests/plugins/worlds/sim_plane/data/step_pattern.yaml";
 
 // The plane 150 mm below a flange at z = 800 that points down (both B = 180), no noise.
 std::string world_config(const std::string& extra = "") {
@@ -243,15 +244,15 @@ TEST(SimPlane, TruthInAReportFrameIsTheClosedForm) {
 
 TEST(SimPlane, PublishesItsChannels) {
   mint::testing::PluginHost host;
-  auto world = host.make<sdk::World>("sim_plane", world_config(", report_frames: { perp: { xyz_mm: [0, 0, 550] } }"),
-                                     "world");
+  auto world =
+      host.make<sdk::World>("sim_plane", world_config(", report_frames: { perp: { xyz_mm: [0, 0, 550] } }"), "world");
   const std::vector<std::string> expected{
-      "world.plane_a_deg",  "world.plane_b_deg",   "world.plane_c_deg",   "world.pattern_a_deg",
-      "world.pattern_b_deg", "world.pattern_c_deg", "world.pattern_segment", "world.flange_x_mm",
-      "world.flange_y_mm",  "world.flange_z_mm",   "world.flange_a_deg",  "world.flange_b_deg",
-      "world.flange_c_deg", "world.fsoll_a_deg",   "world.fsoll_b_deg",   "world.fsoll_c_deg",
-      "world.time_s",       "world.perp.true_rx_deg", "world.perp.true_ry_deg", "world.perp.a_deg",
-      "world.perp.b_deg",   "world.perp.c_deg"};
+      "world.plane_a_deg",   "world.plane_b_deg",      "world.plane_c_deg",      "world.pattern_a_deg",
+      "world.pattern_b_deg", "world.pattern_c_deg",    "world.pattern_segment",  "world.flange_x_mm",
+      "world.flange_y_mm",   "world.flange_z_mm",      "world.flange_a_deg",     "world.flange_b_deg",
+      "world.flange_c_deg",  "world.fsoll_a_deg",      "world.fsoll_b_deg",      "world.fsoll_c_deg",
+      "world.time_s",        "world.perp.true_rx_deg", "world.perp.true_ry_deg", "world.perp.a_deg",
+      "world.perp.b_deg",    "world.perp.c_deg"};
   ASSERT_EQ(host.channels.names().size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_EQ(host.channels.names()[i], expected[i]) << i;
   sdk::RobotState s;
@@ -261,8 +262,9 @@ TEST(SimPlane, PublishesItsChannels) {
   const auto ch = [&](const char* n) { return host.channels.get(host.channels.find(n)); };
   EXPECT_NEAR(ch("world.flange_z_mm"), 800.0, 1e-9);
   // The plane's ABC describe B = 180 (ABC is not unique there: compare the rotations).
-  const sdk::Mat3 plane = sdk::rotation_from_abc_rad(sdk::deg2rad(ch("world.plane_a_deg")), sdk::deg2rad(ch("world.plane_b_deg")),
-                                                     sdk::deg2rad(ch("world.plane_c_deg")));
+  const sdk::Mat3 plane =
+      sdk::rotation_from_abc_rad(sdk::deg2rad(ch("world.plane_a_deg")), sdk::deg2rad(ch("world.plane_b_deg")),
+                                 sdk::deg2rad(ch("world.plane_c_deg")));
   EXPECT_LT(sdk::rotation_angle_rad(plane.transpose() * sdk::rotation_from_abc_rad(0, sdk::deg2rad(180.0), 0)), 1e-9);
 }
 

@@ -23,9 +23,7 @@ std::vector<GaugeReading> gauge_readings_from(const sdk::CsvTable& t) {
   return out;
 }
 
-std::vector<GaugeReading> read_gauge_csv(const std::string& path) {
-  return gauge_readings_from(sdk::read_csv(path));
-}
+std::vector<GaugeReading> read_gauge_csv(const std::string& path) { return gauge_readings_from(sdk::read_csv(path)); }
 
 namespace {
 
@@ -60,8 +58,10 @@ OffsetFit fit_one(const std::string& name, const std::vector<const GaugeReading*
   f.slope = ab(1);
   f.reading_at_zero_mm = ab(0) - ab(1) * x_mean;
   if (!(std::abs(f.slope) > 1e-6) || !std::isfinite(f.slope))
-    throw CalibrationError("sensor " + name + ": the readings do not change with the reference "
-                           "distance (slope " + std::to_string(f.slope) + ")");
+    throw CalibrationError("sensor " + name +
+                           ": the readings do not change with the reference "
+                           "distance (slope " +
+                           std::to_string(f.slope) + ")");
   f.gain = 1.0 / f.slope;
   f.offset_mm = -f.reading_at_zero_mm / f.slope;
 
@@ -89,8 +89,7 @@ OffsetFit fit_one(const std::string& name, const std::vector<const GaugeReading*
                                : std::numeric_limits<double>::quiet_NaN();
   // Lack of fit: with a straight line the residual RMS is about the repeatability; twice that
   // (and more than a micrometre) means the line does not describe the sensor.
-  f.nonlinear_warning = dof > 0 && f.residual_rms_mm > 2.0 * f.repeatability_mm &&
-                        f.residual_rms_mm > 1e-3;
+  f.nonlinear_warning = dof > 0 && f.residual_rms_mm > 2.0 * f.repeatability_mm && f.residual_rms_mm > 1e-3;
   return f;
 }
 

@@ -79,18 +79,17 @@ State apply_step(const State& s, const Frames& f, const Layout& L, const Eigen::
   for (std::size_t i = 0; i < s.origin.size(); ++i) {
     out.origin[i] += dx(L.lateral[i]) * f.lateral[i].first + dx(L.lateral[i] + 1) * f.lateral[i].second;
     if (L.zero[i] >= 0) out.origin[i] += dx(L.zero[i]) * f.along[i];
-    out.direction[i] = (s.direction[i] + dx(L.direction[i]) * f.dir[i].first +
-                        dx(L.direction[i] + 1) * f.dir[i].second).normalized();
+    out.direction[i] =
+        (s.direction[i] + dx(L.direction[i]) * f.dir[i].first + dx(L.direction[i] + 1) * f.dir[i].second).normalized();
   }
-  out.plate.normal = (s.plate.normal + dx(L.normal) * f.normal.first +
-                      dx(L.normal + 1) * f.normal.second).normalized();
+  out.plate.normal = (s.plate.normal + dx(L.normal) * f.normal.first + dx(L.normal + 1) * f.normal.second).normalized();
   out.plate.offset_mm = s.plate.offset_mm + dx(L.offset);
   return out;
 }
 
 // Residuals (model − measured) and, if J is given, their Jacobian. False: a beam misses the plate.
-bool evaluate(const State& s, const Frames& f, const Layout& L,
-              const std::vector<PlateReading>& rd, Eigen::VectorXd& res, Eigen::MatrixXd* J) {
+bool evaluate(const State& s, const Frames& f, const Layout& L, const std::vector<PlateReading>& rd,
+              Eigen::VectorXd& res, Eigen::MatrixXd* J) {
   const Eigen::Index m = static_cast<Eigen::Index>(rd.size());
   res.resize(m);
   if (J) J->setZero(m, L.size);
@@ -140,9 +139,10 @@ Plate initial_plate(const std::vector<sdk::Beam>& beams, const std::vector<Plate
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(P, Eigen::ComputeThinU);
   const auto sv = svd.singularValues();
   if (!(sv(1) > 1e-6 * std::max(sv(0), 1e-12)))
-    throw PoseSetError("the spots of the nominal beams are all on one line in BASE: the plate's "
-                       "plane is not defined; the data need sensors (or poses) whose spots spread "
-                       "over the plate in two directions");
+    throw PoseSetError(
+        "the spots of the nominal beams are all on one line in BASE: the plate's "
+        "plane is not defined; the data need sensors (or poses) whose spots spread "
+        "over the plate in two directions");
   Plate p;
   p.normal = svd.matrixU().col(2);
   if (p.normal.dot(mean_dir) < 0) p.normal = -p.normal;
@@ -193,20 +193,21 @@ Eigen::Vector2d estimated_tilt(const State& truth, const State& s, const Mat3& F
 
 }  // namespace
 
-PoseFit fit_sensor_poses(const std::vector<std::string>& names,
-                         const std::vector<sdk::Beam>& nominal,
+PoseFit fit_sensor_poses(const std::vector<std::string>& names, const std::vector<sdk::Beam>& nominal,
                          const std::vector<PlateReading>& readings, const PoseFitOptions& opt) {
   const std::size_t ns = nominal.size();
-  if (ns == 0 || names.size() != ns) throw CalibrationError("fit_sensor_poses: no sensors, or names and beams differ in number");
+  if (ns == 0 || names.size() != ns)
+    throw CalibrationError("fit_sensor_poses: no sensors, or names and beams differ in number");
   for (const auto& r : readings)
     if (r.sensor >= ns || !std::isfinite(r.reading_mm) || !r.base_T_flange.matrix().allFinite())
       throw CalibrationError("line " + std::to_string(r.line) + ": bad reading or pose");
 
   const Layout L(ns, opt.zeros);
   if (static_cast<Eigen::Index>(readings.size()) <= L.size)
-    throw PoseSetError(fmt::format(
-        "{} readings for {} unknowns: present the plate at more poses (each pose gives one "
-        "reading per sensor; aim for 10 times the unknowns)", readings.size(), L.size));
+    throw PoseSetError(
+        fmt::format("{} readings for {} unknowns: present the plate at more poses (each pose gives one "
+                    "reading per sensor; aim for 10 times the unknowns)",
+                    readings.size(), L.size));
 
   State s;
   for (const auto& b : nominal) {
@@ -223,8 +224,9 @@ PoseFit fit_sensor_poses(const std::vector<std::string>& names,
   Eigen::MatrixXd J;
   Frames f = frames_of(nominal, s);
   if (!evaluate(s, f, L, readings, res, &J))
-    throw PoseSetError("with the nominal poses a beam runs parallel to the plate or away from it: "
-                       "check that the configuration's layout matches the data's sensors");
+    throw PoseSetError(
+        "with the nominal poses a beam runs parallel to the plate or away from it: "
+        "check that the configuration's layout matches the data's sensors");
 
   // Rank check on the column-scaled Jacobian: scaling makes mm and radians comparable.
   auto check_rank = [&](const Eigen::MatrixXd& Jm) {
@@ -249,9 +251,10 @@ PoseFit fit_sensor_poses(const std::vector<std::string>& names,
         seen.push_back(nm);
         which += (which.empty() ? "" : ", ") + nm;
       }
-      throw PoseSetError(fmt::format(
-          "the poses do not determine all unknowns (relative singular value {:.1e} < {:.0e}): "
-          "the data cannot tell apart changes of {}", rel, opt.rank_tolerance, which));
+      throw PoseSetError(
+          fmt::format("the poses do not determine all unknowns (relative singular value {:.1e} < {:.0e}): "
+                      "the data cannot tell apart changes of {}",
+                      rel, opt.rank_tolerance, which));
     }
     return rel;
   };
@@ -270,8 +273,7 @@ PoseFit fit_sensor_poses(const std::vector<std::string>& names,
       dx = A.ldlt().solve(-g);
       const State trial = apply_step(s, f, L, dx);
       Eigen::VectorXd tres;
-      if (evaluate(trial, frames_of(nominal, trial), L, readings, tres, nullptr) &&
-          tres.squaredNorm() < cost) {
+      if (evaluate(trial, frames_of(nominal, trial), L, readings, tres, nullptr) && tres.squaredNorm() < cost) {
         s = trial;
         cost = tres.squaredNorm();
         lambda = std::max(lambda * 0.3, 1e-12);
@@ -288,17 +290,17 @@ PoseFit fit_sensor_poses(const std::vector<std::string>& names,
     }
   }
   if (!out.converged)
-    throw PoseSetError(fmt::format("the fit did not converge in {} iterations (residual RMS {:.4f} "
-                                   "mm): check the data's sensor names, units and pose order",
-                                   opt.max_iterations, std::sqrt(cost / static_cast<double>(res.size()))));
+    throw PoseSetError(
+        fmt::format("the fit did not converge in {} iterations (residual RMS {:.4f} "
+                    "mm): check the data's sensor names, units and pose order",
+                    opt.max_iterations, std::sqrt(cost / static_cast<double>(res.size()))));
   out.relative_singular_min = check_rank(J);
 
   const double dof = static_cast<double>(readings.size()) - static_cast<double>(L.size);
   out.residual_rms_mm = std::sqrt(cost / dof);
   out.sigma_mm = std::max(out.residual_rms_mm, opt.noise_std_mm);
   const Eigen::MatrixXd C =
-      out.sigma_mm * out.sigma_mm *
-      (J.transpose() * J).ldlt().solve(Eigen::MatrixXd::Identity(L.size, L.size));
+      out.sigma_mm * out.sigma_mm * (J.transpose() * J).ldlt().solve(Eigen::MatrixXd::Identity(L.size, L.size));
   out.plate = s.plate;
 
   for (std::size_t i = 0; i < ns; ++i) {

@@ -17,9 +17,8 @@ std::string axis_words(const sdk::Vec3& a) {
 
 }  // namespace
 
-PoseSetReport check_pose_set(const std::vector<std::string>& names,
-                             const std::vector<PlateReading>& readings, const sdk::Mat3& F_R_S,
-                             const PoseSetLimits& lim) {
+PoseSetReport check_pose_set(const std::vector<std::string>& names, const std::vector<PlateReading>& readings,
+                             const sdk::Mat3& F_R_S, const PoseSetLimits& lim) {
   PoseSetReport rep;
   const std::size_t ns = names.size();
   rep.readings_per_sensor.assign(ns, 0);
@@ -35,16 +34,16 @@ PoseSetReport check_pose_set(const std::vector<std::string>& names,
     const double var = n > 1 ? (sum2[i] - sum[i] * sum[i] / n) / (n - 1) : 0.0;
     rep.standoff_spread_mm.push_back(std::sqrt(std::max(0.0, var)));
     if (rep.readings_per_sensor[i] < lim.min_readings_per_sensor)
-      rep.problems.push_back(fmt::format(
-          "{} has {} readings on the plate (at least {}): add poses where its spot is on the "
-          "plate and inside its measuring range", names[i], rep.readings_per_sensor[i],
-          lim.min_readings_per_sensor));
+      rep.problems.push_back(
+          fmt::format("{} has {} readings on the plate (at least {}): add poses where its spot is on the "
+                      "plate and inside its measuring range",
+                      names[i], rep.readings_per_sensor[i], lim.min_readings_per_sensor));
     else if (rep.standoff_spread_mm.back() < lim.min_standoff_spread_mm)
-      rep.problems.push_back(fmt::format(
-          "{}'s readings spread by only {:.2f} mm (1 sigma, at least {:.1f}): present the plate "
-          "at several stand-off distances too (e.g. near, middle and far of the measuring "
-          "range), at each of the tilts", names[i], rep.standoff_spread_mm.back(),
-          lim.min_standoff_spread_mm));
+      rep.problems.push_back(
+          fmt::format("{}'s readings spread by only {:.2f} mm (1 sigma, at least {:.1f}): present the plate "
+                      "at several stand-off distances too (e.g. near, middle and far of the measuring "
+                      "range), at each of the tilts",
+                      names[i], rep.standoff_spread_mm.back(), lim.min_standoff_spread_mm));
   }
 
   // Distinct orientations, and their tilts as rotation vectors (module frame) relative to the
@@ -62,10 +61,10 @@ PoseSetReport check_pose_set(const std::vector<std::string>& names,
   }
   rep.orientations = distinct.size();
   if (rep.orientations < lim.min_orientations)
-    rep.problems.push_back(fmt::format(
-        "{} distinct orientation(s) (at least {}): tilt the module against the plate, e.g. a "
-        "grid of -10, -5, 0, 5, 10 deg about the module's x and y axes", rep.orientations,
-        lim.min_orientations));
+    rep.problems.push_back(
+        fmt::format("{} distinct orientation(s) (at least {}): tilt the module against the plate, e.g. a "
+                    "grid of -10, -5, 0, 5, 10 deg about the module's x and y axes",
+                    rep.orientations, lim.min_orientations));
 
   if (!distinct.empty()) {
     std::vector<Eigen::Vector2d> tilts;
@@ -86,15 +85,16 @@ PoseSetReport check_pose_set(const std::vector<std::string>& names,
     const Eigen::Vector2d minor = es.eigenvectors().col(0);
     rep.minor_axis_module = sdk::Vec3(minor.x(), minor.y(), 0.0);
     if (rep.orientations >= 2 && rep.tilt_spread_major_deg < lim.min_tilt_spread_deg)
-      rep.problems.push_back(fmt::format(
-          "the orientations tilt the module by only {:.2f} deg (1 sigma, at least {:.1f}; turns "
-          "about the beams do not count): add tilts of 5 to 15 deg about the module's x and y "
-          "axes", rep.tilt_spread_major_deg, lim.min_tilt_spread_deg));
+      rep.problems.push_back(
+          fmt::format("the orientations tilt the module by only {:.2f} deg (1 sigma, at least {:.1f}; turns "
+                      "about the beams do not count): add tilts of 5 to 15 deg about the module's x and y "
+                      "axes",
+                      rep.tilt_spread_major_deg, lim.min_tilt_spread_deg));
     else if (rep.orientations >= 2 && rep.tilt_spread_minor_deg < lim.min_tilt_spread_deg)
-      rep.problems.push_back(fmt::format(
-          "the tilts are all about one axis (spread {:.2f} deg about it, {:.2f} deg across it): "
-          "add poses tilted about the axis {}", rep.tilt_spread_major_deg,
-          rep.tilt_spread_minor_deg, axis_words(rep.minor_axis_module)));
+      rep.problems.push_back(
+          fmt::format("the tilts are all about one axis (spread {:.2f} deg about it, {:.2f} deg across it): "
+                      "add poses tilted about the axis {}",
+                      rep.tilt_spread_major_deg, rep.tilt_spread_minor_deg, axis_words(rep.minor_axis_module)));
   }
   return rep;
 }

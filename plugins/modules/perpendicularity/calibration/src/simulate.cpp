@@ -31,8 +31,8 @@ Mat3 tilt(double about_x_rad, double about_y_rad) {
 
 }  // namespace
 
-std::vector<sdk::Beam> perturb_beams(const std::vector<sdk::Beam>& nominal, double lateral_mm,
-                                     double zero_mm, double angle_deg, std::uint64_t seed) {
+std::vector<sdk::Beam> perturb_beams(const std::vector<sdk::Beam>& nominal, double lateral_mm, double zero_mm,
+                                     double angle_deg, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::vector<sdk::Beam> out;
   for (const auto& b : nominal) {
@@ -62,8 +62,7 @@ SimulatedPlateData simulate_plate_readings(const PlateSimulation& sim) {
 
   SimulatedPlateData out;
   out.plate.normal = home_module.linear() *
-                     tilt(sdk::deg2rad(sim.plate_tilt_deg[0]), sdk::deg2rad(sim.plate_tilt_deg[1])) *
-                     Vec3::UnitZ();
+                     tilt(sdk::deg2rad(sim.plate_tilt_deg[0]), sdk::deg2rad(sim.plate_tilt_deg[1])) * Vec3::UnitZ();
   out.plate.offset_mm = out.plate.normal.dot(pivot);
 
   // One pose: the module turned by (about_x, about_y) about the pivot, moved back by dz along
@@ -118,8 +117,7 @@ std::vector<GaugeReading> simulate_gauge_readings(const GaugeSimulation& sim) {
     for (int rep = 0; rep < sim.repeats; ++rep)
       for (std::size_t i = 0; i < sim.sensors.size(); ++i)
         out.push_back({sim.sensors[i], x,
-                       sim.reading_at_zero_mm.at(i) + sim.slope.at(i) * x +
-                           sim.noise_std_mm.at(i) * normal(rng)});
+                       sim.reading_at_zero_mm.at(i) + sim.slope.at(i) * x + sim.noise_std_mm.at(i) * normal(rng)});
   return out;
 }
 

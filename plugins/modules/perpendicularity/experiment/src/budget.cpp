@@ -16,8 +16,8 @@ constexpr double kPi = 3.14159265358979323846;
 double deg(double rad) { return rad * 180.0 / kPi; }
 double rad(double deg) { return deg * kPi / 180.0; }
 
-AxisBudget axis_budget(const std::string& name, double L, double dL, double s1, double ds1,
-                       double s, double ds, double bound_mm) {
+AxisBudget axis_budget(const std::string& name, double L, double dL, double s1, double ds1, double s, double ds,
+                       double bound_mm) {
   AxisBudget a;
   a.name = name;
   a.L_mm = L, a.dL_mm = dL, a.s1_mm = s1, a.ds1_mm = ds1, a.s_other_mm = s, a.ds_other_mm = ds;
@@ -33,8 +33,8 @@ AxisBudget axis_budget(const std::string& name, double L, double dL, double s1, 
   // theta is monotonic in each variable separately, so the box's extremes are at its corners.
   for (int c = 0; c < 8; ++c) {
     const double e1 = (c & 1 ? ds1 : -ds1), e = (c & 2 ? ds : -ds), eL = (c & 4 ? dL : -dL);
-    a.corner_worst_rad = std::max(a.corner_worst_rad,
-                                  std::abs(tangent_angle_rad(L + eL, s1 + e1, s + e) - a.theta0_rad));
+    a.corner_worst_rad =
+        std::max(a.corner_worst_rad, std::abs(tangent_angle_rad(L + eL, s1 + e1, s + e) - a.theta0_rad));
   }
   return a;
 }
@@ -45,11 +45,13 @@ void monte_carlo(AxisBudget& a, std::mt19937_64& rng, std::size_t samples) {
   double sum = 0.0, squares = 0.0, max_uniform = 0.0;
   for (std::size_t i = 0; i < samples; ++i) {
     const double g = tangent_angle_rad(a.L_mm + a.dL_mm * normal(rng), a.s1_mm + a.ds1_mm * normal(rng),
-                                       a.s_other_mm + a.ds_other_mm * normal(rng)) - a.theta0_rad;
+                                       a.s_other_mm + a.ds_other_mm * normal(rng)) -
+                     a.theta0_rad;
     sum += g;
     squares += g * g;
     const double u = tangent_angle_rad(a.L_mm + a.dL_mm * uniform(rng), a.s1_mm + a.ds1_mm * uniform(rng),
-                                       a.s_other_mm + a.ds_other_mm * uniform(rng)) - a.theta0_rad;
+                                       a.s_other_mm + a.ds_other_mm * uniform(rng)) -
+                     a.theta0_rad;
     max_uniform = std::max(max_uniform, std::abs(u));
   }
   const double n = static_cast<double>(samples);
@@ -66,9 +68,7 @@ std::string line(const char* label, double rx, double ry, const char* unit, int 
 
 }  // namespace
 
-double tangent_angle_rad(double L_mm, double s1_mm, double s_mm) {
-  return std::atan((s_mm - s1_mm) / L_mm);
-}
+double tangent_angle_rad(double L_mm, double s1_mm, double s_mm) { return std::atan((s_mm - s1_mm) / L_mm); }
 
 double eq3_rad(double L_mm, double dL_mm, double s1_mm, double ds1_mm, double s_mm, double ds_mm) {
   const double d = s_mm - s1_mm;
@@ -77,18 +77,29 @@ double eq3_rad(double L_mm, double dL_mm, double s1_mm, double ds1_mm, double s_
 }
 
 BudgetInput prototype_budget_input() {
-  return {100.0, 85.0, 0.0, 0.0, {0.254, 0.938, 0.254}, {100.0, 100.0, 100.0},
-          "repeatability after calibration (paper Sec. 2.1: 0.254 mm S1, S3; 0.938 mm S2)", 0.1};
+  return {100.0,
+          85.0,
+          0.0,
+          0.0,
+          {0.254, 0.938, 0.254},
+          {100.0, 100.0, 100.0},
+          "repeatability after calibration (paper Sec. 2.1: 0.254 mm S1, S3; 0.938 mm S2)",
+          0.1};
 }
 
 BudgetInput dfp_budget_input() {
-  return {20.0, 20.0, 0.0, 0.0, {0.010, 0.010, 0.010}, {40.0, 40.0, 40.0},
-          "datasheet accuracy, Wenglor CP08MHT80 (paper Table 1: 10 um)", 0.1};
+  return {20.0,
+          20.0,
+          0.0,
+          0.0,
+          {0.010, 0.010, 0.010},
+          {40.0, 40.0, 40.0},
+          "datasheet accuracy, Wenglor CP08MHT80 (paper Table 1: 10 um)",
+          0.1};
 }
 
 BudgetReport compute_budget(const BudgetInput& in, std::uint64_t seed, std::size_t samples) {
-  if (!(in.L1_mm > 0.0) || !(in.L2_mm > 0.0))
-    throw std::invalid_argument("budget: L1_mm and L2_mm must be > 0");
+  if (!(in.L1_mm > 0.0) || !(in.L2_mm > 0.0)) throw std::invalid_argument("budget: L1_mm and L2_mm must be > 0");
   if (in.dL1_mm < 0.0 || in.dL2_mm < 0.0 || in.sigma_mm[0] < 0.0 || in.sigma_mm[1] < 0.0 || in.sigma_mm[2] < 0.0)
     throw std::invalid_argument("budget: errors (dL*_mm, sigma_mm) must be >= 0");
   if (!(in.target_deg > 0.0 && in.target_deg < 45.0))
@@ -100,10 +111,10 @@ BudgetReport compute_budget(const BudgetInput& in, std::uint64_t seed, std::size
   r.samples = samples;
   r.eq2_bound_mm = std::min(in.L1_mm, in.L2_mm) * std::tan(rad(in.target_deg));
   // theta_Rx: S1-S3 over L2; theta_Ry: S1-S2 over L1 (docs/conventions.md §Error budget).
-  r.rx = axis_budget("theta_Rx", in.L2_mm, in.dL2_mm, in.s_mm[0], in.sigma_mm[0], in.s_mm[2],
-                     in.sigma_mm[2], r.eq2_bound_mm);
-  r.ry = axis_budget("theta_Ry", in.L1_mm, in.dL1_mm, in.s_mm[0], in.sigma_mm[0], in.s_mm[1],
-                     in.sigma_mm[1], r.eq2_bound_mm);
+  r.rx = axis_budget("theta_Rx", in.L2_mm, in.dL2_mm, in.s_mm[0], in.sigma_mm[0], in.s_mm[2], in.sigma_mm[2],
+                     r.eq2_bound_mm);
+  r.ry = axis_budget("theta_Ry", in.L1_mm, in.dL1_mm, in.s_mm[0], in.sigma_mm[0], in.s_mm[1], in.sigma_mm[1],
+                     r.eq2_bound_mm);
   std::mt19937_64 rng(seed);
   monte_carlo(r.rx, rng, samples);
   monte_carlo(r.ry, rng, samples);
@@ -133,14 +144,17 @@ std::string format_budget(const BudgetReport& r) {
   std::snprintf(buf, sizeof buf, "  %-44s %12s %12s\n", "", "theta_Rx", "theta_Ry");
   out << buf;
   out << line("angle at the operating point", deg(r.rx.theta0_rad), deg(r.ry.theta0_rad), "deg", 4);
-  out << line("Eq. 3 sensor term (|ds| + |ds1|) L/(L^2+d^2)", deg(r.rx.eq3_sensor_rad), deg(r.ry.eq3_sensor_rad), "deg", 4);
+  out << line("Eq. 3 sensor term (|ds| + |ds1|) L/(L^2+d^2)", deg(r.rx.eq3_sensor_rad), deg(r.ry.eq3_sensor_rad), "deg",
+              4);
   out << line("Eq. 3 length term |dL| |d|/(L^2+d^2)", deg(r.rx.eq3_length_rad), deg(r.ry.eq3_length_rad), "deg", 4);
   out << line("Eq. 3 worst case (expected accuracy, +-)", deg(r.rx.eq3_rad), deg(r.ry.eq3_rad), "deg", 4);
-  out << line("exact worst case (corners of the error box)", deg(r.rx.corner_worst_rad), deg(r.ry.corner_worst_rad), "deg", 4);
+  out << line("exact worst case (corners of the error box)", deg(r.rx.corner_worst_rad), deg(r.ry.corner_worst_rad),
+              "deg", 4);
   std::snprintf(buf, sizeof buf, "Monte Carlo, %zu samples, seed %llu:\n", r.samples,
                 static_cast<unsigned long long>(r.seed));
   out << buf;
-  out << line("uniform errors within +-error: max |dtheta|", deg(r.rx.mc_max_uniform_rad), deg(r.ry.mc_max_uniform_rad), "deg", 4);
+  out << line("uniform errors within +-error: max |dtheta|", deg(r.rx.mc_max_uniform_rad), deg(r.ry.mc_max_uniform_rad),
+              "deg", 4);
   out << line("errors as 1-sigma Gaussians: std(theta)", deg(r.rx.mc_std_rad), deg(r.ry.mc_std_rad), "deg", 4);
   out << line("first-order std (root sum of squares)", deg(r.rx.rss_sigma_rad), deg(r.ry.rss_sigma_rad), "deg", 4);
   return out.str();

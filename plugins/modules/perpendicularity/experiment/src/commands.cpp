@@ -8,14 +8,12 @@
 namespace mint::experiment {
 namespace fs = std::filesystem;
 
-int write_experiment_outputs(const fs::path& run_dir, const ExperimentColumns& columns,
-                             const Tolerances& tolerances) {
+int write_experiment_outputs(const fs::path& run_dir, const ExperimentColumns& columns, const Tolerances& tolerances) {
   return write_experiment_outputs(run_dir, columns, tolerances, PlotOptions{}, std::cout, std::cerr);
 }
 
-int write_experiment_outputs(const fs::path& run_dir, const ExperimentColumns& columns,
-                             const Tolerances& tolerances, const PlotOptions& plot,
-                             std::ostream& log, std::ostream& err) {
+int write_experiment_outputs(const fs::path& run_dir, const ExperimentColumns& columns, const Tolerances& tolerances,
+                             const PlotOptions& plot, std::ostream& log, std::ostream& err) {
   try {
     const fs::path csv = run_dir / "run.csv";
     if (!fs::exists(csv)) {

@@ -4,9 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <ostream>
 #include <sstream>
 
@@ -63,16 +63,28 @@ FlatMetrics flatten_metrics_json(const std::string& json_text, const std::string
 }
 
 const std::vector<std::string>& headline_metric_keys() {
-  static const std::vector<std::string> keys = {
-      "rise_time_ms.rx", "rise_time_ms.ry", "overshoot_pct.rx", "overshoot_pct.ry",
-      "settling_time_ms.rx", "settling_time_ms.ry",
-      "static_error_deg.rx.mean", "static_error_deg.rx.max",
-      "static_error_deg.ry.mean", "static_error_deg.ry.max",
-      "tracking_error_deg.rx.mean", "tracking_error_deg.ry.mean",
-      "tracking_error_deg.rx.rms", "tracking_error_deg.ry.rms",
-      "noise_std_deg.rx.raw", "noise_std_deg.rx.filtered",
-      "noise_std_deg.ry.raw", "noise_std_deg.ry.filtered",
-      "within_tolerance_pct", "cycles", "overruns", "wall_time_s"};
+  static const std::vector<std::string> keys = {"rise_time_ms.rx",
+                                                "rise_time_ms.ry",
+                                                "overshoot_pct.rx",
+                                                "overshoot_pct.ry",
+                                                "settling_time_ms.rx",
+                                                "settling_time_ms.ry",
+                                                "static_error_deg.rx.mean",
+                                                "static_error_deg.rx.max",
+                                                "static_error_deg.ry.mean",
+                                                "static_error_deg.ry.max",
+                                                "tracking_error_deg.rx.mean",
+                                                "tracking_error_deg.ry.mean",
+                                                "tracking_error_deg.rx.rms",
+                                                "tracking_error_deg.ry.rms",
+                                                "noise_std_deg.rx.raw",
+                                                "noise_std_deg.rx.filtered",
+                                                "noise_std_deg.ry.raw",
+                                                "noise_std_deg.ry.filtered",
+                                                "within_tolerance_pct",
+                                                "cycles",
+                                                "overruns",
+                                                "wall_time_s"};
   return keys;
 }
 
@@ -133,8 +145,8 @@ int write_comparison(const std::vector<std::pair<std::string, fs::path>>& runs, 
       if (fs::exists(metrics)) {
         flat.emplace_back(name, flatten_metrics_json(read_text(metrics), metrics.string()));
       } else if (have_csv) {
-        const auto m = compute_metrics(tables.back(), options.columns, options.tolerances,
-                                       read_summary(dir / "summary.json"));
+        const auto m =
+            compute_metrics(tables.back(), options.columns, options.tolerances, read_summary(dir / "summary.json"));
         flat.emplace_back(name, flatten_metrics_json(metrics_json(m).dump(), "<computed>"));
       } else {
         err << "compare: " << dir.string() << " has neither metrics.json nor run.csv\n";

@@ -19,8 +19,7 @@ double crossing(double t0, double v0, double t1, double v1, double level) {
 
 }  // namespace
 
-std::vector<Hold> detect_holds(const std::vector<double>& t,
-                               const std::vector<const std::vector<double>*>& targets,
+std::vector<Hold> detect_holds(const std::vector<double>& t, const std::vector<const std::vector<double>*>& targets,
                                const StepDetection& options) {
   const std::size_t n = t.size();
   auto valid = [&](std::size_t k) {
@@ -72,8 +71,7 @@ std::vector<TargetStep> detect_steps(const Series& target, const std::vector<Hol
   return steps;
 }
 
-StepResponse analyse_step(const Series& response, const Series& error, const TargetStep& step,
-                          double tolerance_deg) {
+StepResponse analyse_step(const Series& response, const Series& error, const TargetStep& step, double tolerance_deg) {
   StepResponse out;
   const auto& t = response.t;
   const double delta = step.to - step.from;
@@ -94,8 +92,7 @@ StepResponse analyse_step(const Series& response, const Series& error, const Tar
         break;
       }
     }
-    if (!finite(t10) && p >= 0.1)
-      t10 = crossing(t[prev], (response.y[prev] - step.from) / delta, t[k], p, 0.1);
+    if (!finite(t10) && p >= 0.1) t10 = crossing(t[prev], (response.y[prev] - step.from) / delta, t[k], p, 0.1);
     if (finite(t10) && p >= 0.9) {
       t90 = crossing(t[prev], (response.y[prev] - step.from) / delta, t[k], p, 0.9);
       k90 = k;
@@ -130,8 +127,8 @@ StepResponse analyse_step(const Series& response, const Series& error, const Tar
   if (last_out == step.end) {
     out.settling_time_s = 0.0;
   } else if (after_out != step.end) {
-    const double tc = crossing(t[last_out], std::abs(error.y[last_out]), t[after_out],
-                               std::abs(error.y[after_out]), tolerance_deg);
+    const double tc =
+        crossing(t[last_out], std::abs(error.y[last_out]), t[after_out], std::abs(error.y[after_out]), tolerance_deg);
     out.settling_time_s = tc - step.t0;
   }
   return out;
@@ -210,8 +207,7 @@ Series difference(const Series& a, const Series& b) {
 }
 
 double median_of(std::vector<double> values) {
-  values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return !finite(v); }),
-               values.end());
+  values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return !finite(v); }), values.end());
   if (values.empty()) return kNaN;
   std::sort(values.begin(), values.end());
   const std::size_t n = values.size();
@@ -226,8 +222,7 @@ double max_of(const std::vector<double>& values) {
 }
 
 double percentile_of(std::vector<double> values, double p) {
-  values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return !finite(v); }),
-               values.end());
+  values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return !finite(v); }), values.end());
   if (values.empty()) return kNaN;
   std::sort(values.begin(), values.end());
   const double rank = std::ceil(std::clamp(p, 0.0, 100.0) / 100.0 * static_cast<double>(values.size()));

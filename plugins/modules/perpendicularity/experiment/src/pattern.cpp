@@ -19,8 +19,8 @@ double read_time(const sdk::Params& node, const char* key, double fallback) {
 std::vector<PatternSegment> read_segments(const sdk::Params& root) {
   root.reject_unknown_keys({"pattern", "hold_s", "transition_s", "segments"});
   const auto version = root.integer("pattern");
-  if (version != 1) root.fail("pattern", "unsupported pattern version " + std::to_string(version) +
-                                             " (this build reads version 1)");
+  if (version != 1)
+    root.fail("pattern", "unsupported pattern version " + std::to_string(version) + " (this build reads version 1)");
   const double hold_default = read_time(root, "hold_s", 5.0);
   const double transition_default = read_time(root, "transition_s", 0.0);
 
@@ -33,8 +33,7 @@ std::vector<PatternSegment> read_segments(const sdk::Params& root) {
     seg.reject_unknown_keys({"abc_deg", "hold_s", "transition_s"});
     const auto abc = seg.numbers<3>("abc_deg");
     for (double v : abc) {
-      if (std::abs(v) > kMaxAngleDeg)
-        seg.fail("abc_deg", "angle " + std::to_string(v) + " deg is outside [-180, 180]");
+      if (std::abs(v) > kMaxAngleDeg) seg.fail("abc_deg", "angle " + std::to_string(v) + " deg is outside [-180, 180]");
     }
     PatternSegment s{abc[0], abc[1], abc[2], read_time(seg, "hold_s", hold_default),
                      read_time(seg, "transition_s", transition_default)};

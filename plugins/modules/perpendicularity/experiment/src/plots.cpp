@@ -43,8 +43,8 @@ fs::path install_scripts(const fs::path& plot_dir) {
 
 // Renders one figure in every requested format; records written files or failures.
 void render(const std::string& program, const fs::path& scripts, const std::string& script,
-            const std::string& assignments, const fs::path& plot_dir, const PlotOptions& options,
-            Figure& figure, PlotResult& result) {
+            const std::string& assignments, const fs::path& plot_dir, const PlotOptions& options, Figure& figure,
+            PlotResult& result) {
   std::vector<std::string> formats;
   if (options.png) formats.push_back("png");
   if (options.svg) formats.push_back("svg");
@@ -52,16 +52,14 @@ void render(const std::string& program, const fs::path& scripts, const std::stri
     const fs::path out = plot_dir / (figure.name + "." + fmt);
     std::error_code ec;
     fs::remove(out, ec);
-    const std::string vars = assignments + "; fmt=" + gnuplot_quote(fmt) + "; out=" +
-                             gnuplot_quote(out.string()) + "; scripts=" +
-                             gnuplot_quote(scripts.string());
+    const std::string vars = assignments + "; fmt=" + gnuplot_quote(fmt) + "; out=" + gnuplot_quote(out.string()) +
+                             "; scripts=" + gnuplot_quote(scripts.string());
     const int status = run_gnuplot(program, vars, scripts / script, plot_dir / "gnuplot.log");
     if (status == 0 && fs::exists(out) && fs::file_size(out) > 0) {
       figure.files.push_back(out);
     } else {
-      result.messages.push_back("gnuplot failed on " + script + " (" + fmt + ", status " +
-                                std::to_string(status) + "); see " +
-                                (plot_dir / "gnuplot.log").string());
+      result.messages.push_back("gnuplot failed on " + script + " (" + fmt + ", status " + std::to_string(status) +
+                                "); see " + (plot_dir / "gnuplot.log").string());
     }
   }
 }
@@ -100,13 +98,12 @@ bool program_available(const std::string& program) {
   return false;
 }
 
-int run_gnuplot(const std::string& program, const std::string& assignments,
-                const fs::path& script, const fs::path& log) {
+int run_gnuplot(const std::string& program, const std::string& assignments, const fs::path& script,
+                const fs::path& log) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   const std::string log_name = log.string();
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_name.c_str(),
-                                   O_WRONLY | O_CREAT | O_APPEND, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_name.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
   std::string arg0 = program, arg1 = "-e", arg2 = assignments, arg3 = script.string();
@@ -130,9 +127,7 @@ void write_plot_data(const fs::path& file, const std::vector<double>& t,
   for (std::size_t i = 0; i < series.size(); ++i) out << " c" << (i + 2);
   out << "\n";
   const std::size_t n = t.size();
-  auto value = [&](std::size_t s, std::size_t k) {
-    return series[s] ? (*series[s])[k] : std::nan("");
-  };
+  auto value = [&](std::size_t s, std::size_t k) { return series[s] ? (*series[s])[k] : std::nan(""); };
   if (max_points < 4 || n <= max_points) {
     for (std::size_t k = 0; k < n; ++k) {
       write_value(out, t[k]);
@@ -165,9 +160,8 @@ void write_plot_data(const fs::path& file, const std::vector<double>& t,
   }
 }
 
-PlotResult plot_run(const sdk::CsvColumns& run, const ExperimentColumns& columns,
-                    const Tolerances& tolerances, const fs::path& plot_dir,
-                    const PlotOptions& options) {
+PlotResult plot_run(const sdk::CsvColumns& run, const ExperimentColumns& columns, const Tolerances& tolerances,
+                    const fs::path& plot_dir, const PlotOptions& options) {
   PlotResult result;
   const std::string program = gnuplot_program(options);
   result.gnuplot_found = program_available(program);
@@ -189,10 +183,10 @@ PlotResult plot_run(const sdk::CsvColumns& run, const ExperimentColumns& columns
   const bool has_plane = all_of(columns.plane_abc), has_module = all_of(columns.module_abc);
 
   // Fig. 11: differences.
-  const Series d_rx = difference(series_of(run, columns.time, columns.rx.target),
-                                 series_of(run, columns.time, columns.rx.response));
-  const Series d_ry = difference(series_of(run, columns.time, columns.ry.target),
-                                 series_of(run, columns.time, columns.ry.response));
+  const Series d_rx =
+      difference(series_of(run, columns.time, columns.rx.target), series_of(run, columns.time, columns.rx.response));
+  const Series d_ry =
+      difference(series_of(run, columns.time, columns.ry.target), series_of(run, columns.time, columns.ry.response));
   const auto* e_rx = run.find(columns.rx.error);
   const auto* e_ry = run.find(columns.ry.error);
   const bool has_diff = has_finite(&d_rx.y) || has_finite(&d_ry.y);
@@ -219,10 +213,12 @@ PlotResult plot_run(const sdk::CsvColumns& run, const ExperimentColumns& columns
     for (const auto& n : columns.plane_abc) cols.push_back(run.find(n));
     for (const auto& n : columns.module_abc) cols.push_back(run.find(n));
     write_plot_data(plot_dir / "fig10.dat", t, cols, options.max_points);
-    jobs.push_back({{"fig10_orientation", "Orientation of the target plane and of the module in BASE, KUKA A, B, C (paper Fig. 10)", {}},
+    jobs.push_back({{"fig10_orientation",
+                     "Orientation of the target plane and of the module in BASE, KUKA A, B, C (paper Fig. 10)",
+                     {}},
                     "fig10.gp",
-                    "data=" + gnuplot_quote((plot_dir / "fig10.dat").string()) + "; has_plane=" +
-                        flag(has_plane) + "; has_module=" + flag(has_module) + "; " + title});
+                    "data=" + gnuplot_quote((plot_dir / "fig10.dat").string()) + "; has_plane=" + flag(has_plane) +
+                        "; has_module=" + flag(has_module) + "; " + title});
   } else {
     result.messages.push_back("Fig. 10 skipped: no complete A, B, C columns for the plane or the module");
   }
@@ -252,16 +248,16 @@ PlotResult plot_run(const sdk::CsvColumns& run, const ExperimentColumns& columns
 }
 
 PlotResult plot_overlay(const std::vector<std::string>& run_names, const std::vector<Series>& series,
-                        const std::string& channel_label, const std::string& figure_name,
-                        const fs::path& plot_dir, const PlotOptions& options) {
+                        const std::string& channel_label, const std::string& figure_name, const fs::path& plot_dir,
+                        const PlotOptions& options) {
   PlotResult result;
   const std::string program = gnuplot_program(options);
   result.gnuplot_found = program_available(program);
   fs::create_directories(plot_dir);
   std::string names;
   for (std::size_t i = 0; i < series.size(); ++i) {
-    write_plot_data(plot_dir / (figure_name + "_" + std::to_string(i + 1) + ".dat"), series[i].t,
-                    {&series[i].y}, options.max_points);
+    write_plot_data(plot_dir / (figure_name + "_" + std::to_string(i + 1) + ".dat"), series[i].t, {&series[i].y},
+                    options.max_points);
     std::string n = i < run_names.size() ? run_names[i] : "run" + std::to_string(i + 1);
     std::replace(n.begin(), n.end(), ' ', '_');  // word() splits at blanks
     names += (names.empty() ? "" : " ") + n;

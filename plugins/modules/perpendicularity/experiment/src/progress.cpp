@@ -7,8 +7,7 @@
 
 namespace mint::experiment {
 
-std::string render_progress_line(double done, double total, int width, std::string_view unit,
-                                 std::string_view detail) {
+std::string render_progress_line(double done, double total, int width, std::string_view unit, std::string_view detail) {
   const double fraction = total > 0.0 && std::isfinite(done) ? std::clamp(done / total, 0.0, 1.0) : 0.0;
   const int cells = std::max(1, width);
   const int filled = static_cast<int>(std::floor(fraction * cells + 1e-9));
@@ -16,8 +15,8 @@ std::string render_progress_line(double done, double total, int width, std::stri
   line.append(static_cast<std::size_t>(filled), '#');
   line.append(static_cast<std::size_t>(cells - filled), '.');
   char buf[96];
-  std::snprintf(buf, sizeof buf, "] %5.1f%%  %.1f/%.1f %.*s", fraction * 100.0, std::isfinite(done) ? done : 0.0,
-                total, static_cast<int>(unit.size()), unit.data());
+  std::snprintf(buf, sizeof buf, "] %5.1f%%  %.1f/%.1f %.*s", fraction * 100.0, std::isfinite(done) ? done : 0.0, total,
+                static_cast<int>(unit.size()), unit.data());
   line += buf;
   if (!detail.empty()) {
     line += "  ";

@@ -15,12 +15,9 @@ std::string num(double v, int precision = 3) {
   return buf;
 }
 
-std::string opt(const std::optional<double>& v, int precision = 0) {
-  return v ? num(*v, precision) : "n/a";
-}
+std::string opt(const std::optional<double>& v, int precision = 0) { return v ? num(*v, precision) : "n/a"; }
 
-std::string row(const std::string& metric, const std::string& rx, const std::string& ry,
-                const std::string& paper) {
+std::string row(const std::string& metric, const std::string& rx, const std::string& ry, const std::string& paper) {
   return "| " + metric + " | " + rx + " | " + ry + " | " + paper + " |\n";
 }
 
@@ -38,25 +35,24 @@ std::string render_report(const RunMetrics& m, const PlotResult& plots, const fs
   out << "- cycles: " << opt(m.summary.cycles) << ", overruns: " << opt(m.summary.overruns)
       << ", wall time: " << opt(m.summary.wall_time_s, 2) << " s";
   if (std::isfinite(m.cycle_us_p50))
-    out << ", cycle time p50/p99/max: " << num(m.cycle_us_p50, 1) << " / " << num(m.cycle_us_p99, 1)
-        << " / " << num(m.cycle_us_max, 1) << " µs";
+    out << ", cycle time p50/p99/max: " << num(m.cycle_us_p50, 1) << " / " << num(m.cycle_us_p99, 1) << " / "
+        << num(m.cycle_us_max, 1) << " µs";
   out << "\n- tracking error from: θRx `" << m.rx.error_source << "`, θRy `" << m.ry.error_source << "`\n\n";
 
   out << "## This run beside the paper\n\n";
   out << "| metric | θRx | θRy | paper |\n|---|---|---|---|\n";
   out << row("tolerance band (°)", num(tol.rx_deg, 2), num(tol.ry_deg, 2), "0.5 θRx, 1.5 θRy");
-  out << row("noise, raw estimate: std in steady state (°)", num(m.rx.noise_raw_std_deg),
-             num(m.ry.noise_raw_std_deg), "1.2 (\"variance\", Fig. 9, black)");
+  out << row("noise, raw estimate: std in steady state (°)", num(m.rx.noise_raw_std_deg), num(m.ry.noise_raw_std_deg),
+             "1.2 (\"variance\", Fig. 9, black)");
   out << row("noise, filtered estimate: std in steady state (°)", num(m.rx.noise_filtered_std_deg),
              num(m.ry.noise_filtered_std_deg), "0.20 (Kalman, Fig. 9, blue)");
-  out << row("rise time 10→90 %, median (ms)", num(m.rx.rise_time_ms_median, 0),
-             num(m.ry.rise_time_ms_median, 0), "280 (Fig. 10)");
+  out << row("rise time 10→90 %, median (ms)", num(m.rx.rise_time_ms_median, 0), num(m.ry.rise_time_ms_median, 0),
+             "280 (Fig. 10)");
   out << row("steps with a rise / steps", std::to_string(m.rx.risen) + " / " + std::to_string(m.rx.steps),
              std::to_string(m.ry.risen) + " / " + std::to_string(m.ry.steps), "every step converged");
-  out << row("overshoot, median / max (% of step)",
-             num(m.rx.overshoot_pct_median, 1) + " / " + num(m.rx.overshoot_pct_max, 1),
-             num(m.ry.overshoot_pct_median, 1) + " / " + num(m.ry.overshoot_pct_max, 1),
-             "present, not quantified (Fig. 10)");
+  out << row(
+      "overshoot, median / max (% of step)", num(m.rx.overshoot_pct_median, 1) + " / " + num(m.rx.overshoot_pct_max, 1),
+      num(m.ry.overshoot_pct_median, 1) + " / " + num(m.ry.overshoot_pct_max, 1), "present, not quantified (Fig. 10)");
   out << row("settling time into the band, median / max (ms)",
              num(m.rx.settling_time_ms_median, 0) + " / " + num(m.rx.settling_time_ms_max, 0),
              num(m.ry.settling_time_ms_median, 0) + " / " + num(m.ry.settling_time_ms_max, 0), "not given");
@@ -89,8 +85,12 @@ std::string render_report(const RunMetrics& m, const PlotResult& plots, const fs
       out << "![" << f.caption << "](" << fs::relative(*png, run_dir).generic_string() << ")\n\n";
       any_image = true;
     }
-    if (svg) out << "Vector version: [" << svg->filename().string() << "](" << fs::relative(*svg, run_dir).generic_string() << ")\n\n";
-    if (!png && !svg) out << "_Not drawn (see the notes below); its data are in `plots/" << f.name.substr(0, f.name.find('_')) << ".dat`._\n\n";
+    if (svg)
+      out << "Vector version: [" << svg->filename().string() << "](" << fs::relative(*svg, run_dir).generic_string()
+          << ")\n\n";
+    if (!png && !svg)
+      out << "_Not drawn (see the notes below); its data are in `plots/" << f.name.substr(0, f.name.find('_'))
+          << ".dat`._\n\n";
   }
   if (!any_image && plots.figures.empty()) out << "_No figure could be drawn from this run's columns._\n\n";
 

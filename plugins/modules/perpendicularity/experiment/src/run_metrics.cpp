@@ -34,9 +34,8 @@ std::optional<double> find_number(const YAML::Node& root, const std::vector<cons
 
 double ms(double s) { return s * 1000.0; }
 
-AxisMetrics analyse_axis(const sdk::CsvColumns& run, const ExperimentColumns& columns,
-                         const AxisColumns& axis, double tolerance_deg,
-                         const std::vector<Hold>& holds, const Tolerances& tol) {
+AxisMetrics analyse_axis(const sdk::CsvColumns& run, const ExperimentColumns& columns, const AxisColumns& axis,
+                         double tolerance_deg, const std::vector<Hold>& holds, const Tolerances& tol) {
   AxisMetrics m;
   m.tolerance_deg = tolerance_deg;
   const Series target = series_of(run, columns.time, axis.target);
@@ -79,10 +78,9 @@ AxisMetrics analyse_axis(const sdk::CsvColumns& run, const ExperimentColumns& co
     m.within_tolerance_pct = 100.0 * static_cast<double>(inside) / static_cast<double>(judged);
   }
   m.tracking = tracking_error(error);
-  m.noise_raw_std_deg = steady_noise_std(series_of(run, columns.time, axis.estimate_raw), holds,
-                                         tol.steady_window_s);
-  m.noise_filtered_std_deg = steady_noise_std(
-      series_of(run, columns.time, axis.estimate_filtered), holds, tol.steady_window_s);
+  m.noise_raw_std_deg = steady_noise_std(series_of(run, columns.time, axis.estimate_raw), holds, tol.steady_window_s);
+  m.noise_filtered_std_deg =
+      steady_noise_std(series_of(run, columns.time, axis.estimate_filtered), holds, tol.steady_window_s);
   return m;
 }
 
@@ -126,12 +124,11 @@ Series axis_error(const sdk::CsvColumns& run, const std::string& time_column, co
     return series_of(run, time_column, axis.error);
   }
   if (source) *source = axis.target + " - " + axis.response;
-  return difference(series_of(run, time_column, axis.target),
-                    series_of(run, time_column, axis.response));
+  return difference(series_of(run, time_column, axis.target), series_of(run, time_column, axis.response));
 }
 
-RunMetrics compute_metrics(const sdk::CsvColumns& run, const ExperimentColumns& columns,
-                           const Tolerances& tolerances, const RunSummary& summary) {
+RunMetrics compute_metrics(const sdk::CsvColumns& run, const ExperimentColumns& columns, const Tolerances& tolerances,
+                           const RunSummary& summary) {
   RunMetrics m;
   const auto& t = run.column(columns.time);
   m.samples = t.size();
@@ -151,13 +148,12 @@ RunMetrics compute_metrics(const sdk::CsvColumns& run, const ExperimentColumns& 
     check(axis->estimate_filtered);
   }
   std::sort(m.missing_columns.begin(), m.missing_columns.end());
-  m.missing_columns.erase(std::unique(m.missing_columns.begin(), m.missing_columns.end()),
-                          m.missing_columns.end());
+  m.missing_columns.erase(std::unique(m.missing_columns.begin(), m.missing_columns.end()), m.missing_columns.end());
 
   // Holds of the whole pattern: any target angle that moves ends a hold (A included).
   std::vector<const std::vector<double>*> targets;
-  for (const auto* name : {&columns.rx.target, &columns.ry.target, &columns.plane_abc[0],
-                           &columns.plane_abc[1], &columns.plane_abc[2]}) {
+  for (const auto* name :
+       {&columns.rx.target, &columns.ry.target, &columns.plane_abc[0], &columns.plane_abc[1], &columns.plane_abc[2]}) {
     const auto* c = run.find(*name);
     if (c && std::find(targets.begin(), targets.end(), c) == targets.end()) targets.push_back(c);
   }
@@ -232,7 +228,8 @@ JsonObject metrics_json(const RunMetrics& m) {
   o = optional_number(o, "cycles", m.summary.cycles);
   o = optional_number(o, "overruns", m.summary.overruns);
   o = optional_number(o, "wall_time_s", m.summary.wall_time_s);
-  o.object("cycle_us", JsonObject().number("p50", m.cycle_us_p50).number("p99", m.cycle_us_p99).number("max", m.cycle_us_max));
+  o.object("cycle_us",
+           JsonObject().number("p50", m.cycle_us_p50).number("p99", m.cycle_us_p99).number("max", m.cycle_us_max));
   o.texts("missing_columns", m.missing_columns);
   o.texts("notes", m.notes);
   return o;

@@ -17,8 +17,7 @@ namespace mint::testkit {
 
 // S1 at the origin, S2 at (l1, 0, 0), S3 at (0, l2, 0), beams along +z (docs/conventions.md §Frames).
 inline std::vector<sdk::Beam> orthogonal_layout(double l1_mm, double l2_mm) {
-  return {sdk::Beam{{0, 0, 0}, {0, 0, 1}}, sdk::Beam{{l1_mm, 0, 0}, {0, 0, 1}},
-          sdk::Beam{{0, l2_mm, 0}, {0, 0, 1}}};
+  return {sdk::Beam{{0, 0, 0}, {0, 0, 1}}, sdk::Beam{{l1_mm, 0, 0}, {0, 0, 1}}, sdk::Beam{{0, l2_mm, 0}, {0, 0, 1}}};
 }
 
 // The distance along `beam` to the plane through `point` with unit normal `n`.
@@ -28,12 +27,11 @@ inline double distance_to_plane(const sdk::Beam& beam, const sdk::Vec3& point, c
 
 // The normal of the convention for a tilt (rx about x, then ry about y, fixed axes).
 inline sdk::Vec3 tilted_normal(double rx_rad, double ry_rad) {
-  return sdk::Vec3(std::sin(ry_rad) * std::cos(rx_rad), -std::sin(rx_rad),
-                   std::cos(ry_rad) * std::cos(rx_rad));
+  return sdk::Vec3(std::sin(ry_rad) * std::cos(rx_rad), -std::sin(rx_rad), std::cos(ry_rad) * std::cos(rx_rad));
 }
 
-inline std::vector<double> distances_to_plane(const std::vector<sdk::Beam>& beams,
-                                              const sdk::Vec3& point, const sdk::Vec3& n) {
+inline std::vector<double> distances_to_plane(const std::vector<sdk::Beam>& beams, const sdk::Vec3& point,
+                                              const sdk::Vec3& n) {
   std::vector<double> d;
   for (const auto& b : beams) d.push_back(distance_to_plane(b, point, n));
   return d;
@@ -42,8 +40,7 @@ inline std::vector<double> distances_to_plane(const std::vector<sdk::Beam>& beam
 // Three parallel beams with collinear origins: they lie in one plane, so the spots are always
 // collinear. Every estimator must refuse this layout.
 inline std::vector<sdk::Beam> coplanar_layout() {
-  return {sdk::Beam{{0, 0, 0}, {0, 0, 1}}, sdk::Beam{{10, 0, 0}, {0, 0, 1}},
-          sdk::Beam{{20, 0, 0}, {0, 0, 1}}};
+  return {sdk::Beam{{0, 0, 0}, {0, 0, 1}}, sdk::Beam{{10, 0, 0}, {0, 0, 1}}, sdk::Beam{{20, 0, 0}, {0, 0, 1}}};
 }
 
 namespace detail {
@@ -117,9 +114,9 @@ inline void check_deterministic(CheckReport& report, sdk::Estimator& e, const st
   sdk::PlaneEstimate first, second;
   const bool ok = e.estimate(d, first) == sdk::Result::ok && e.estimate(d, second) == sdk::Result::ok;
   if (c.expect(ok, "estimate() failed on a tilted plane"))
-    c.expect(first.theta_rx_rad == second.theta_rx_rad && first.theta_ry_rad == second.theta_ry_rad &&
-                 first.R == second.R,
-             "two calls with the same distances differ");
+    c.expect(
+        first.theta_rx_rad == second.theta_rx_rad && first.theta_ry_rad == second.theta_ry_rad && first.R == second.R,
+        "two calls with the same distances differ");
 }
 
 inline void check_bad_distances(CheckReport& report, sdk::Estimator& e, const std::vector<double>& d,
@@ -168,8 +165,7 @@ inline void check_estimate_does_not_allocate(CheckReport& report, sdk::Estimator
 }  // namespace detail
 
 inline CheckReport estimator_checks(sdk::Estimator& e, const std::vector<sdk::Beam>& layout,
-                                    double plane_distance_mm = 50.0,
-                                    CountAllocations count_allocations = nullptr) {
+                                    double plane_distance_mm = 50.0, CountAllocations count_allocations = nullptr) {
   CheckReport report;
   sdk::PlaneEstimate out;
   std::vector<double> d(layout.size(), plane_distance_mm);
@@ -179,16 +175,15 @@ inline CheckReport estimator_checks(sdk::Estimator& e, const std::vector<sdk::Be
     Check c(report, "accepts the given layout");
     std::string why;
     const sdk::Result r = e.set_geometry(layout, &why);
-    if (!c.expect(r == sdk::Result::ok, str("set_geometry() returned ", sdk::to_string(r), ": ", why)))
-      return report;
+    if (!c.expect(r == sdk::Result::ok, str("set_geometry() returned ", sdk::to_string(r), ": ", why))) return report;
   }
   const sdk::Vec3 on_axis(0, 0, plane_distance_mm);
   detail::check_square_plane(report, e, layout, on_axis, d, out);
   detail::check_single_axis_tilts(report, e, layout, on_axis, d, out);
   detail::check_deterministic(report, e, layout, on_axis, d);
   detail::check_bad_distances(report, e, d, out);
-  detail::check_estimate_does_not_allocate(report, e, distances_to_plane(layout, on_axis, tilted_normal(0.01, 0.02)),
-                                           d, count_allocations);
+  detail::check_estimate_does_not_allocate(report, e, distances_to_plane(layout, on_axis, tilted_normal(0.01, 0.02)), d,
+                                           count_allocations);
   {
     Check c(report, "still works after the failures");
     d = distances_to_plane(layout, on_axis, sdk::Vec3::UnitZ());

@@ -10,8 +10,7 @@
 namespace mint::testkit {
 
 inline void expect_estimator_contract(sdk::Estimator& e, const std::vector<sdk::Beam>& layout,
-                                      double plane_distance_mm = 50.0,
-                                      CountAllocations count_allocations = nullptr) {
+                                      double plane_distance_mm = 50.0, CountAllocations count_allocations = nullptr) {
   SCOPED_TRACE("estimator contract");
   expect_checks_passed(estimator_checks(e, layout, plane_distance_mm, count_allocations));
 }

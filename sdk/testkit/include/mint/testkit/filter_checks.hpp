@@ -40,8 +40,7 @@ inline CheckReport filter_checks(sdk::Filter& f, double period_s = 0.012,
   {
     Check c(report, "prepare() with 3 channels; spans of the wrong size fail");
     const sdk::Result r = f.prepare(kChannels, period_s);
-    if (!c.expect(r == sdk::Result::ok, str("prepare(3, ", period_s, ") returned ", sdk::to_string(r))))
-      return report;
+    if (!c.expect(r == sdk::Result::ok, str("prepare(3, ", period_s, ") returned ", sdk::to_string(r)))) return report;
     std::array<sdk::DistanceSample, kChannels - 1> small{};
     c.expect(sdk::failed(f.update(small, out)), "2 inputs for 3 channels accepted");
     c.expect(sdk::failed(f.update(in, small)), "2 outputs for 3 channels accepted");
@@ -62,7 +61,8 @@ inline CheckReport filter_checks(sdk::Filter& f, double period_s = 0.012,
     for (int k = 0; k < 200 && ok; ++k) ok = c.expect(tick() == sdk::Result::ok, str("update() failed at cycle ", k));
     for (std::size_t i = 0; i < kChannels; ++i) {
       c.expect(out[i].valid(), str("channel ", i, " invalid"));
-      c.expect(std::abs(out[i].distance_mm - level[i]) <= 1e-6, str("channel ", i, ": ", out[i].distance_mm, " for ", level[i]));
+      c.expect(std::abs(out[i].distance_mm - level[i]) <= 1e-6,
+               str("channel ", i, ": ", out[i].distance_mm, " for ", level[i]));
       c.expect(std::isfinite(out[i].variance_mm2), str("channel ", i, ": variance not finite"));
       c.expect(out[i].stamp_ns == in[i].stamp_ns, str("channel ", i, ": stamp not passed through"));
     }

@@ -31,10 +31,12 @@ inline CheckReport info_checks(const sdk::PluginInfo& info) {
   {
     Check c(report, "info record: name, SemVer version, summary, SDK version");
     c.expect(info.name && *info.name, "no name");
-    c.expect(is_semver(info.version), str("version '", info.version ? info.version : "(null)", "' is not SemVer (x.y.z)"));
+    c.expect(is_semver(info.version),
+             str("version '", info.version ? info.version : "(null)", "' is not SemVer (x.y.z)"));
     c.expect(info.summary && *info.summary, "no summary");
     c.expect(is_semver(info.sdk_version), "sdk_version is not SemVer");
-    if (c.ok()) c.note(str(info.name, " ", info.version, ", built against SDK ", info.sdk_version, ", ABI ", info.abi_version));
+    if (c.ok())
+      c.note(str(info.name, " ", info.version, ", built against SDK ", info.sdk_version, ", ABI ", info.abi_version));
   }
   {
     Check c(report, "parameter schema: keys unique and named, each with help, ranges ordered, defaults valid");

@@ -39,7 +39,7 @@ class LocalHost final : public sdk::PluginFactory {
                                       const std::string& instance) {
     names_.push_back(instance);
     params_.push_back(sdk::validate(sdk::Params::parse(yaml_params, "<test>"), info.params, info.param_count));
-    const sdk::CreateContext ctx{names_.back(), params_.back(), *logger, events, services,
+    const sdk::CreateContext ctx{names_.back(), params_.back(), *logger, events,    services,
                                  channels,      *this,          cycle,   cycle.seed};
     char error[1024] = {0};
     sdk::Plugin* p = info.create(ctx, error, sizeof error);

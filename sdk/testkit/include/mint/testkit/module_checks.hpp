@@ -37,7 +37,9 @@ struct ModuleUnderTest {
 };
 
 namespace detail {
-inline bool is_identity(const sdk::Pose& p) { return (p.matrix() - sdk::Pose::Identity().matrix()).cwiseAbs().maxCoeff() == 0.0; }
+inline bool is_identity(const sdk::Pose& p) {
+  return (p.matrix() - sdk::Pose::Identity().matrix()).cwiseAbs().maxCoeff() == 0.0;
+}
 inline bool is_rigid(const sdk::Pose& p) {
   if (!p.matrix().allFinite()) return false;
   const sdk::Mat3 r = p.linear();
@@ -93,7 +95,8 @@ inline void check_channel_names(CheckReport& report, const ModuleUnderTest& mut,
   std::size_t added = 0;
   for (std::size_t i = channels_before; i < mut.channels->size(); ++i, ++added) {
     const std::string& n = mut.channels->name(static_cast<sdk::ChannelId>(i));
-    c.expect(n.starts_with(prefix) && n.size() > prefix.size(), str("channel '", n, "' lacks the prefix '", prefix, "'"));
+    c.expect(n.starts_with(prefix) && n.size() > prefix.size(),
+             str("channel '", n, "' lacks the prefix '", prefix, "'"));
   }
   c.note(str(added, " channels"));
 }
@@ -113,7 +116,8 @@ inline void check_commands_nothing_without_state(CheckReport& report, sdk::Modul
       const char* what = variant == 0 ? "no robot state" : "an invalid robot state";
       if (!c.expect(r != Result::plugin_threw, str("update() threw with ", what))) break;
       if (!c.expect(is_identity(out.correction.delta) && !out.correction.stop_requested,
-                    str("with ", what, " it commanded a non-identity increment or a stop"))) break;
+                    str("with ", what, " it commanded a non-identity increment or a stop")))
+        break;
     }
   }
 }
@@ -147,9 +151,9 @@ inline void check_corrections_with_valid_state(CheckReport& report, sdk::Module&
   c.expect(bad == 0, str(bad, " of ", opt.cycles, " corrections (or pivots) not finite rigid transforms"));
   c.note(str(failed_results, " of ", opt.cycles, " updates returned a failure (allowed: nothing measured)"));
   Check w(report, "what it commands stays within its claims");
-  w.expect(unclaimed == 0, str(unclaimed, " of ", opt.cycles, " increments moved outside its claims (",
-                               claim_names(claims), ") in its pivot frame, by up to ", worst,
-                               " mm or rad: the core removes that (docs/architecture.md)"));
+  w.expect(unclaimed == 0,
+           str(unclaimed, " of ", opt.cycles, " increments moved outside its claims (", claim_names(claims),
+               ") in its pivot frame, by up to ", worst, " mm or rad: the core removes that (docs/architecture.md)"));
   w.note(str("claims ", claim_names(claims), "; ", moved, " of ", opt.cycles, " increments not identity"));
 }
 

@@ -21,14 +21,14 @@
 namespace mint::testkit {
 
 struct SensorContractOptions {
-  int samples = 200;                       // samples per check
-  sdk::TimeNs period_ns = 12'000'000;      // time between samples
-  AllocationProbe allocations{};           // empty: the allocation check is not checked
+  int samples = 200;                   // samples per check
+  sdk::TimeNs period_ns = 12'000'000;  // time between samples
+  AllocationProbe allocations{};       // empty: the allocation check is not checked
   // How far a valid reading may lie from the true distance, in units of the sensor's
   // noise_std_mm, plus two resolution steps and this absolute allowance (linearity).
   double tolerance_sigmas = 8.0;
-  double tolerance_abs_mm = -1.0;          // < 0: 5 % of the range span
-  bool strict_timing = false;              // true: a sample() slower than the spec fails
+  double tolerance_abs_mm = -1.0;  // < 0: 5 % of the range span
+  bool strict_timing = false;      // true: a sample() slower than the spec fails
 };
 
 // Makes a fresh sensor whose true distance is `distance_mm` (for example with a fixed source).
@@ -41,24 +41,24 @@ inline sdk::SensorMount contract_mount() {
 }
 
 // Takes n samples; checks the shape of each; returns how many were valid.
-inline int sample_well_formed(Check& c, sdk::DistanceSensor& s, sdk::TimeNs& now, int n,
-                              sdk::TimeNs period, sdk::Validity* last_status = nullptr,
-                              double* last_distance = nullptr) {
+inline int sample_well_formed(Check& c, sdk::DistanceSensor& s, sdk::TimeNs& now, int n, sdk::TimeNs period,
+                              sdk::Validity* last_status = nullptr, double* last_distance = nullptr) {
   int valid = 0;
   for (int i = 0; i < n; ++i) {
     now += period;
     sdk::DistanceSample out;
     const sdk::Result r = s.sample(now, out);
     bool ok = c.expect(r != sdk::Result::plugin_threw, "sample() threw");
-    ok = c.expect(out.stamp_ns == now, str("a sample carries the time it was taken: stamp ",
-                                           out.stamp_ns, " ns at ", now, " ns")) && ok;
+    ok = c.expect(out.stamp_ns == now,
+                  str("a sample carries the time it was taken: stamp ", out.stamp_ns, " ns at ", now, " ns")) &&
+         ok;
     if (out.valid()) {
       ++valid;
       ok = c.expect(std::isfinite(out.distance_mm), "a valid sample has a finite distance") && ok;
     } else {
-      ok = c.expect(std::isnan(out.distance_mm),
-                    str("status ", sdk::to_string(out.status), " but distance ", out.distance_mm,
-                        ": an invalid sample's distance must be NaN")) && ok;
+      ok = c.expect(std::isnan(out.distance_mm), str("status ", sdk::to_string(out.status), " but distance ",
+                                                     out.distance_mm, ": an invalid sample's distance must be NaN")) &&
+           ok;
     }
     if (last_status) *last_status = out.status;
     if (last_distance) *last_distance = out.distance_mm;
@@ -123,8 +123,8 @@ inline CheckReport sensor_checks(const SensorAtDistance& make, const SensorContr
     double d = kNaN;
     Validity st = Validity::no_signal;
     const int valid = detail::sample_well_formed(c, *s, now, opt.samples, opt.period_ns, &st, &d);
-    c.expect(valid == opt.samples, str(valid, " of ", opt.samples, " samples valid at ", mid,
-                                       " mm (mid-range): all must be"));
+    c.expect(valid == opt.samples,
+             str(valid, " of ", opt.samples, " samples valid at ", mid, " mm (mid-range): all must be"));
     if (st == Validity::valid)
       c.expect(std::abs(d - mid) <= tol, str("read ", d, " mm for a true ", mid, " mm (tolerance ", tol, " mm)"));
   }
@@ -164,8 +164,8 @@ inline CheckReport sensor_checks(const SensorAtDistance& make, const SensorContr
       const auto t1 = std::chrono::steady_clock::now();
       worst_us = std::fmax(worst_us, std::chrono::duration<double, std::micro>(t1 - t0).count());
     }
-    const std::string figure = str("worst ", worst_us, " us in ", opt.samples, " calls, spec ",
-                                   spec.max_sample_time_us, " us");
+    const std::string figure =
+        str("worst ", worst_us, " us in ", opt.samples, " calls, spec ", spec.max_sample_time_us, " us");
     if (opt.strict_timing) c.expect(worst_us <= spec.max_sample_time_us, figure);
     else c.note(figure + (worst_us > spec.max_sample_time_us ? " (over; timing not asserted here)" : ""));
   }

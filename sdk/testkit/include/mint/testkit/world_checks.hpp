@@ -78,7 +78,8 @@ inline CheckReport world_checks(sdk::World& world, const sdk::Services& services
         (void)world.advance(s);
         const double off = (sim->true_flange_in_base().matrix() - s.fist.matrix()).cwiseAbs().maxCoeff();
         if (!c.expect(off < 1e-9, str("true_flange_in_base() is ", off, " away from the FIST advanced from"))) break;
-        if (!c.expect(sim->sim_time_ns() >= last, str("sim_time_ns() went back from ", last, " to ", sim->sim_time_ns())))
+        if (!c.expect(sim->sim_time_ns() >= last,
+                      str("sim_time_ns() went back from ", last, " to ", sim->sim_time_ns())))
           break;
         last = sim->sim_time_ns();
         const double d = sim->cast_beam_mm(Beam{});

@@ -14,8 +14,8 @@ using namespace mint::calibration::testing;
 namespace {
 
 struct Errors {
-  double origin_mm = 0;     // largest |fitted − true| origin over the sensors
-  double direction_deg = 0; // largest angle between fitted and true beam
+  double origin_mm = 0;      // largest |fitted − true| origin over the sensors
+  double direction_deg = 0;  // largest angle between fitted and true beam
 };
 
 Errors errors_of(const PoseFit& fit, const std::vector<sdk::Beam>& truth) {
@@ -23,9 +23,8 @@ Errors errors_of(const PoseFit& fit, const std::vector<sdk::Beam>& truth) {
   for (std::size_t i = 0; i < truth.size(); ++i) {
     const auto& b = fit.sensors[i].fitted;
     e.origin_mm = std::max(e.origin_mm, (b.origin_mm - truth[i].origin_mm).norm());
-    e.direction_deg = std::max(
-        e.direction_deg,
-        sdk::rad2deg(std::acos(std::clamp(b.direction.dot(truth[i].direction), -1.0, 1.0))));
+    e.direction_deg =
+        std::max(e.direction_deg, sdk::rad2deg(std::acos(std::clamp(b.direction.dot(truth[i].direction), -1.0, 1.0))));
   }
   return e;
 }

@@ -70,7 +70,8 @@ TEST(PlateCsv, RoundTripKeepsPosesAndReadings) {
     EXPECT_NEAR(back[k].reading_mm, data.readings[k].reading_mm, 1e-6);
     EXPECT_TRUE(back[k].base_T_flange.isApprox(data.readings[k].base_T_flange, 1e-7));
   }
-  EXPECT_THROW(plate_readings_from(sdk::parse_csv("x_mm,y_mm,z_mm,a_deg,b_deg,c_deg,sensor,reading_mm\n0,0,0,0,0,0,S9,80\n", "p.csv"),
-                                   dfp_names()),
+  EXPECT_THROW(plate_readings_from(
+                   sdk::parse_csv("x_mm,y_mm,z_mm,a_deg,b_deg,c_deg,sensor,reading_mm\n0,0,0,0,0,0,S9,80\n", "p.csv"),
+                   dfp_names()),
                CalibrationError);
 }

@@ -52,8 +52,7 @@ std::vector<TargetStep> steps_of(const StepSignals& s) {
 
 TEST(RiseTime, FirstOrderStepIsTauLn9) {
   const double tau = 0.12;
-  const auto s = staircase({0.0, 1.0, 0.0, -2.0}, 5.0, 0.001,
-                           [&](double e) { return 1.0 - std::exp(-e / tau); });
+  const auto s = staircase({0.0, 1.0, 0.0, -2.0}, 5.0, 0.001, [&](double e) { return 1.0 - std::exp(-e / tau); });
   const auto steps = steps_of(s);
   ASSERT_EQ(steps.size(), 3u);
   for (const auto& step : steps) {
@@ -114,8 +113,8 @@ TEST(Holds, RampsAreOneTransitionAndStepsStartWhereTheyStart) {
   const auto holds = detect_holds(target.t, {&target.y});
   ASSERT_EQ(holds.size(), 2u);
   EXPECT_EQ(holds[0].begin, 0u);
-  EXPECT_NEAR(target.t[holds[0].end], 2.01, 1e-9);         // first moving sample
-  EXPECT_NEAR(target.t[holds[1].begin], 2.5, 1e-9);        // first sample at the final value
+  EXPECT_NEAR(target.t[holds[0].end], 2.01, 1e-9);   // first moving sample
+  EXPECT_NEAR(target.t[holds[1].begin], 2.5, 1e-9);  // first sample at the final value
   const auto steps = detect_steps(target, holds);
   ASSERT_EQ(steps.size(), 1u);
   EXPECT_NEAR(steps[0].t0, 2.01, 1e-9);

@@ -48,8 +48,8 @@ TEST(PaperFig8Pattern, EveryFiveSecondsOneDegreeStepsUpToFiveDegrees) {
     prev = s;
   }
   EXPECT_DOUBLE_EQ(max_bc, 5.0);
-  EXPECT_EQ(a_changes, 3u);    // 0 -> -15 -> +15 -> 0
-  EXPECT_EQ(bc_steps, 120u);   // 10 per excursion (0 -> 5 -> 1 is 9, plus the return to 0)
+  EXPECT_EQ(a_changes, 3u);                           // 0 -> -15 -> +15 -> 0
+  EXPECT_EQ(bc_steps, 120u);                          // 10 per excursion (0 -> 5 -> 1 is 9, plus the return to 0)
   EXPECT_DOUBLE_EQ(pattern_duration_s(segs), 605.0);  // "about 600 s"
 
   std::set<double> a_values;

@@ -120,9 +120,7 @@ TEST_F(Fig8Synthetic, ComparisonTableAndOverlays) {
   ComparisonOptions opt;
   opt.overlay_channels = {"perp.theta_rx_deg"};
   const fs::path out = kOut / "comparison";
-  ASSERT_EQ(write_comparison({{"zeta 0.5", kOut / "cmp_fast"}, {"zeta_0.9", kOut / "cmp_slow"}}, out, opt,
-                             log, err),
-            0)
+  ASSERT_EQ(write_comparison({{"zeta 0.5", kOut / "cmp_fast"}, {"zeta_0.9", kOut / "cmp_slow"}}, out, opt, log, err), 0)
       << err.str();
   const std::string md = read(out / "comparison.md");
   EXPECT_NE(md.find("| metric | zeta 0.5 | zeta_0.9 |"), std::string::npos) << md;
@@ -179,7 +177,7 @@ TEST(ExperimentOutputs, MissingRunCsvIsAnErrorMissingColumnsAreNotes) {
   ASSERT_EQ(write_experiment_outputs(sparse, ExperimentColumns{}, Tolerances{}, PlotOptions{}, log2, err2), 0)
       << err2.str();
   const std::string json = read(sparse / "metrics.json");
-  EXPECT_NE(json.find("\"robot.module_c_deg\""), std::string::npos);   // listed as missing
+  EXPECT_NE(json.find("\"robot.module_c_deg\""), std::string::npos);  // listed as missing
   EXPECT_NE(json.find("\"rise_time_ms\": {\n    \"rx\": null"), std::string::npos) << json;
   EXPECT_NE(json.find("\"overruns\": null"), std::string::npos);
   EXPECT_NE(json.find("\"cycles\": 3"), std::string::npos);  // counted from the rows

@@ -23,8 +23,7 @@ struct Follower {
 
 }  // namespace
 
-void write_synthetic_run(const std::filesystem::path& dir,
-                         const std::vector<experiment::PatternSegment>& pattern,
+void write_synthetic_run(const std::filesystem::path& dir, const std::vector<experiment::PatternSegment>& pattern,
                          const SyntheticRun& o) {
   std::filesystem::create_directories(dir);
   std::ofstream csv(dir / "run.csv");
@@ -58,9 +57,9 @@ void write_synthetic_run(const std::filesystem::path& dir,
     const double raw_rx = dev_rx + noise(rng), raw_ry = dev_ry + noise(rng);
     filt_rx += o.filter_alpha * (raw_rx - filt_rx);
     filt_ry += o.filter_alpha * (raw_ry - filt_ry);
-    csv << t << ',' << tick << ',' << 40.0 + jitter(rng) << ',' << p.a_deg << ',' << tgt_ry << ','
-        << tgt_rx << ",0," << ry.x << ',' << rx.x << ',' << dev_rx << ',' << dev_ry << ',' << raw_rx
-        << ',' << raw_ry << ',' << filt_rx << ',' << filt_ry << '\n';
+    csv << t << ',' << tick << ',' << 40.0 + jitter(rng) << ',' << p.a_deg << ',' << tgt_ry << ',' << tgt_rx << ",0,"
+        << ry.x << ',' << rx.x << ',' << dev_rx << ',' << dev_ry << ',' << raw_rx << ',' << raw_ry << ',' << filt_rx
+        << ',' << filt_ry << '\n';
   }
   std::ofstream(dir / "summary.json") << "{\n  \"cycles\": " << tick
                                       << ",\n  \"overruns\": 0,\n  \"wall_time_s\": 1.25\n}\n";

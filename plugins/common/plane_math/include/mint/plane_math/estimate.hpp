@@ -8,8 +8,7 @@
 namespace mint::plane_math {
 
 // origin, R, normal = R's z column, the thetas of that normal (tilt.hpp), quality, valid = true.
-void write_estimate(const sdk::Vec3& origin_mm, const sdk::Mat3& R, double quality,
-                    sdk::PlaneEstimate& out);
+void write_estimate(const sdk::Vec3& origin_mm, const sdk::Mat3& R, double quality, sdk::PlaneEstimate& out);
 
 // valid = false and NaN angles and quality, so nobody uses a stale value by mistake.
 void write_invalid(sdk::PlaneEstimate& out);

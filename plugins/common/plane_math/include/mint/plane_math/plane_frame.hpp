@@ -18,8 +18,8 @@ struct PlaneFrame {
 
 // Eq. 4, with z turned to the side `away` points to (the beams' side). Returns false when the
 // spots are coincident or collinear (no normal) or not finite.
-bool frame_from_three_points(const sdk::Vec3& a, const sdk::Vec3& b, const sdk::Vec3& c,
-                             const sdk::Vec3& away, PlaneFrame& out);
+bool frame_from_three_points(const sdk::Vec3& a, const sdk::Vec3& b, const sdk::Vec3& c, const sdk::Vec3& away,
+                             PlaneFrame& out);
 
 // The frame of a plane with normal `n` (unit, already turned away from the module) whose x axis
 // is AB projected on the plane. Returns false when AB is (nearly) along n.

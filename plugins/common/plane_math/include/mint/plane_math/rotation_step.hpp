@@ -17,8 +17,7 @@ sdk::Vec3 saturate_norm(const sdk::Vec3& v, double max_norm);
 
 // Zeroes the x and y components of `increment` whose `tested` component lies inside the
 // per-axis tolerance |tested_i| <= deadband_i (deadband <= 0: no zone on that axis).
-void apply_deadband_xy(const sdk::Vec3& tested, double deadband_x_rad, double deadband_y_rad,
-                       sdk::Vec3& increment);
+void apply_deadband_xy(const sdk::Vec3& tested, double deadband_x_rad, double deadband_y_rad, sdk::Vec3& increment);
 
 // Reads the required `max_step_deg` (> 0) as radians per cycle.
 double read_max_step_rad(const sdk::Params& params);

@@ -11,7 +11,7 @@ namespace mint::plane_math {
 // Writes one spot per beam into `spots` (same size as `beams`). A NaN distance is a missing
 // measurement (invalid_input); an infinite one is a spot at infinity, i.e. a beam parallel to the
 // surface (degenerate). Sizes that differ are invalid_input. Never allocates.
-sdk::Result spots_from_distances(std::span<const sdk::Beam> beams,
-                                 std::span<const double> distances_mm, std::span<sdk::Vec3> spots);
+sdk::Result spots_from_distances(std::span<const sdk::Beam> beams, std::span<const double> distances_mm,
+                                 std::span<sdk::Vec3> spots);
 
 }  // namespace mint::plane_math

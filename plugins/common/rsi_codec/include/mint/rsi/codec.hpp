@@ -40,20 +40,20 @@ struct TypeName {
 
 // What the controller sent: which parts were present and their values.
 struct RobFrame {
-  TypeName type;  // the root's Type/TYPE attribute ("KUKA"); empty when absent
-  CartesianValues rist{};   // <RIst>: actual Cartesian pose (FIST)
-  CartesianValues rsol{};   // <RSol>: Cartesian setpoint (FSOLL)
-  AxisValues aipos{};       // <AIPos>: actual axis angles
-  AxisValues aspos{};       // <ASPos>: axis setpoints
-  std::int64_t delay = 0;   // <Delay D>: the controller's count of late replies
-  std::uint64_t ipoc = 0;   // <IPOC>: the controller's cycle timestamp
+  TypeName type;           // the root's Type/TYPE attribute ("KUKA"); empty when absent
+  CartesianValues rist{};  // <RIst>: actual Cartesian pose (FIST)
+  CartesianValues rsol{};  // <RSol>: Cartesian setpoint (FSOLL)
+  AxisValues aipos{};      // <AIPos>: actual axis angles
+  AxisValues aspos{};      // <ASPos>: axis setpoints
+  std::int64_t delay = 0;  // <Delay D>: the controller's count of late replies
+  std::uint64_t ipoc = 0;  // <IPOC>: the controller's cycle timestamp
   bool has_rist = false, has_rsol = false, has_aipos = false, has_aspos = false;
   bool has_delay = false;
 };
 
 // What the PC answers.
 struct SenFrame {
-  TypeName type;           // must equal the controller's SENTYPE
+  TypeName type;            // must equal the controller's SENTYPE
   CartesianValues rkorr{};  // <RKorr>: X Y Z in mm, A B C in deg
   bool stop = false;        // <Stop>
   std::uint64_t ipoc = 0;   // echo of the packet being answered
@@ -73,9 +73,7 @@ struct FormatPrecision {
 // Write a frame into `out`; returns the number of bytes written, 0 when `out` is too small or a
 // value is not finite or beyond kMaxAbsValue (nothing from garbage goes on the wire).
 // A buffer of kMaxPacketBytes always suffices for valid values.
-std::size_t format_sen(const SenFrame& frame, std::span<char> out,
-                       FormatPrecision precision = {}) noexcept;
-std::size_t format_rob(const RobFrame& frame, std::span<char> out,
-                       FormatPrecision precision = {}) noexcept;
+std::size_t format_sen(const SenFrame& frame, std::span<char> out, FormatPrecision precision = {}) noexcept;
+std::size_t format_rob(const RobFrame& frame, std::span<char> out, FormatPrecision precision = {}) noexcept;
 
 }  // namespace mint::rsi

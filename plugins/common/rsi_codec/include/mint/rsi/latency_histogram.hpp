@@ -19,10 +19,8 @@ class LatencyHistogram {
     ++count_;
     max_ns_ = std::max(max_ns_, ns);
     const auto bin = static_cast<std::size_t>(ns / bin_ns_);
-    if (bin < bins_.size())
-      ++bins_[bin];
-    else
-      ++overflow_;
+    if (bin < bins_.size()) ++bins_[bin];
+    else ++overflow_;
   }
 
   std::uint64_t count() const noexcept { return count_; }
@@ -38,8 +36,7 @@ class LatencyHistogram {
     for (std::size_t i = 0; i < bins_.size(); ++i) {
       seen += bins_[i];
       if (seen >= std::max<std::uint64_t>(rank, 1))
-        return std::min(static_cast<double>((i + 1) * static_cast<std::size_t>(bin_ns_)),
-                        static_cast<double>(max_ns_));
+        return std::min(static_cast<double>((i + 1) * static_cast<std::size_t>(bin_ns_)), static_cast<double>(max_ns_));
     }
     return static_cast<double>(max_ns_);
   }

@@ -43,13 +43,13 @@ struct OutputStage {
   const char* unit = "V";
   double signal_at_near = 0.0;
   double signal_at_far = 10.0;
-  double physical_min = 0.0;    // the output saturates here (supply rail, driver limit)
+  double physical_min = 0.0;  // the output saturates here (supply rail, driver limit)
   double physical_max = 10.0;
-  double below_level = 0.0;     // what the device drives when the target is too near
-  double above_level = 10.0;    // ... too far, or no target at all
-  double below_threshold = 0.0; // the receiver reads signal <= this as below_range
-  double above_threshold = 10.0;// ... and signal >= this as above_range
-  double lsb = 0.0;             // receiver's quantisation step in signal units; 0 = ideal
+  double below_level = 0.0;       // what the device drives when the target is too near
+  double above_level = 10.0;      // ... too far, or no target at all
+  double below_threshold = 0.0;   // the receiver reads signal <= this as below_range
+  double above_threshold = 10.0;  // ... and signal >= this as above_range
+  double lsb = 0.0;               // receiver's quantisation step in signal units; 0 = ideal
 };
 
 // 0-10 V over the range. The output cannot leave its rails, so saturation at a rail is the only

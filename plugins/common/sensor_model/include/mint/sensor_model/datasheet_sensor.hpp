@@ -17,17 +17,17 @@ namespace mint::sensor_model {
 
 // What a device is, as its datasheet (and the paper) say.
 struct DeviceDescription {
-  const char* model = "";        // "Leuze ODSL 8", for the report
-  Figures datasheet{};           // preset: datasheet
-  Figures paper{};               // preset: paper (the paper's measured repeatability)
+  const char* model = "";  // "Leuze ODSL 8", for the report
+  Figures datasheet{};     // preset: datasheet
+  Figures paper{};         // preset: paper (the paper's measured repeatability)
   OutputKind default_output = OutputKind::voltage;
   bool supports_voltage = true;
   bool supports_current = false;
   bool supports_digital = false;
-  double rail_tolerance_v = 0.01;    // voltage output: readings this close to a rail are out of range
-  double digital_count_mm = 0.001;   // digital output: one count
+  double rail_tolerance_v = 0.01;   // voltage output: readings this close to a rail are out of range
+  double digital_count_mm = 0.001;  // digital output: one count
   std::int64_t digital_max_code = 0x7FFFFFFF;
-  int default_adc_bits = 16;         // the receiving analog input
+  int default_adc_bits = 16;  // the receiving analog input
   double max_sample_time_us = 50.0;
 };
 
@@ -40,19 +40,29 @@ inline constexpr sdk::ParamSpec kDatasheetSensorParams[] = {
      "max_age_ms} | {kind: serial, device, baud, stop_bits, protocol, max_age_ms} (docs/sensors.md)"},
     {"preset", sdk::ParamType::string, false, "", "datasheet",
      "datasheet | paper (the paper's repeatability after calibration, no linearity error)"},
-    {"range_near_mm", sdk::ParamType::number, false, "mm", nullptr, "override: near end of the measuring range", 0.0, 1e6},
-    {"range_far_mm", sdk::ParamType::number, false, "mm", nullptr, "override: far end of the measuring range", 0.0, 1e6},
-    {"resolution_mm", sdk::ParamType::number, false, "mm", nullptr, "override: the device's output step (0 = continuous)", 0.0, 1e3},
-    {"noise_std_mm", sdk::ParamType::number, false, "mm", nullptr, "override: repeatability, one standard deviation", 0.0, 1e3},
-    {"linearity_mm", sdk::ParamType::number, false, "mm", nullptr, "override: amplitude of the linearity error", 0.0, 1e3},
-    {"response_time_ms", sdk::ParamType::number, false, "ms", nullptr, "override: time constant of the first-order response", 0.0, 1e5},
-    {"output", sdk::ParamType::string, false, "", nullptr, "voltage (0-10 V) | current (4-20 mA, NE 43) | digital, as the device offers"},
-    {"adc_bits", sdk::ParamType::integer, false, "bit", nullptr, "resolution of the receiving analog input; 0 = ideal", 0.0, 32.0},
-    {"max_sample_time_us", sdk::ParamType::number, false, "us", nullptr, "the longest sample() may take (contract check)", 0.1, 1e6},
+    {"range_near_mm", sdk::ParamType::number, false, "mm", nullptr, "override: near end of the measuring range", 0.0,
+     1e6},
+    {"range_far_mm", sdk::ParamType::number, false, "mm", nullptr, "override: far end of the measuring range", 0.0,
+     1e6},
+    {"resolution_mm", sdk::ParamType::number, false, "mm", nullptr,
+     "override: the device's output step (0 = continuous)", 0.0, 1e3},
+    {"noise_std_mm", sdk::ParamType::number, false, "mm", nullptr, "override: repeatability, one standard deviation",
+     0.0, 1e3},
+    {"linearity_mm", sdk::ParamType::number, false, "mm", nullptr, "override: amplitude of the linearity error", 0.0,
+     1e3},
+    {"response_time_ms", sdk::ParamType::number, false, "ms", nullptr,
+     "override: time constant of the first-order response", 0.0, 1e5},
+    {"output", sdk::ParamType::string, false, "", nullptr,
+     "voltage (0-10 V) | current (4-20 mA, NE 43) | digital, as the device offers"},
+    {"adc_bits", sdk::ParamType::integer, false, "bit", nullptr, "resolution of the receiving analog input; 0 = ideal",
+     0.0, 32.0},
+    {"max_sample_time_us", sdk::ParamType::number, false, "us", nullptr,
+     "the longest sample() may take (contract check)", 0.1, 1e6},
     {"faults", sdk::ParamType::list, false, "", nullptr,
      "injected faults [{kind, at_s, for_s, value_mm or busy_ms}] (docs/safety.md); none when absent"},
     {"calibration", sdk::ParamType::map, false, "", nullptr,
-     "reading correction from `mint calibrate offsets`: {offset_mm, gain}; corrected = offset_mm + gain * reading (docs/calibration.md)"},
+     "reading correction from `mint calibrate offsets`: {offset_mm, gain}; corrected = offset_mm + gain * reading "
+     "(docs/calibration.md)"},
 };
 
 class DatasheetSensor : public sdk::DistanceSensor {

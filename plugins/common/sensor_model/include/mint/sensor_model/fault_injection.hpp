@@ -14,15 +14,27 @@
 // Result::fault), throw (sample() throws), overrun (sample() spins busy_ms, default 5), stall
 // (sample() sleeps busy_ms: a hung driver, for the watchdog).
 #include <mint/sdk/params.hpp>
-#include <mint/sdk/types.hpp>
 #include <mint/sdk/result.hpp>
+#include <mint/sdk/types.hpp>
 
 #include <cstdint>
 #include <vector>
 
 namespace mint::sensor_model {
 
-enum class InjectedFault : std::uint8_t { dropout, nan, inf, out_of_range, stuck, jump, stale, error, raise, overrun, stall };
+enum class InjectedFault : std::uint8_t {
+  dropout,
+  nan,
+  inf,
+  out_of_range,
+  stuck,
+  jump,
+  stale,
+  error,
+  raise,
+  overrun,
+  stall
+};
 
 struct FaultWindow {
   InjectedFault kind = InjectedFault::dropout;
@@ -47,7 +59,7 @@ class FaultInjector {
 
  private:
   std::vector<FaultWindow> windows_;  // a few entries, checked in order every cycle
-  sdk::DistanceSample held_{};  // the last clean reading before a stuck/stale fault began
+  sdk::DistanceSample held_{};        // the last clean reading before a stuck/stale fault began
 };
 
 }  // namespace mint::sensor_model

@@ -23,12 +23,12 @@ struct GaugeReading {
 struct OffsetFit {
   std::string sensor;
   std::size_t readings = 0;
-  std::size_t references = 0;         // distinct reference distances
-  double reading_at_zero_mm = 0;      // a: the fitted line y = a + b·x
-  double slope = 1;                   // b
-  double offset_mm = 0;               // the correction: corrected = offset_mm + gain·reading
+  std::size_t references = 0;     // distinct reference distances
+  double reading_at_zero_mm = 0;  // a: the fitted line y = a + b·x
+  double slope = 1;               // b
+  double offset_mm = 0;           // the correction: corrected = offset_mm + gain·reading
   double gain = 1;
-  double residual_rms_mm = 0;         // of the corrected readings against the references
+  double residual_rms_mm = 0;  // of the corrected readings against the references
   double max_abs_residual_mm = 0;
   // Pooled standard deviation of repeated readings at the same reference (NaN when no reference
   // was read twice), scaled by the gain: the sensor's repeatability after calibration.

@@ -21,13 +21,10 @@ struct PlateReading {
 };
 
 // `sensor_names` in layout order; a row naming another sensor is an error.
-std::vector<PlateReading> plate_readings_from(const sdk::CsvTable& table,
-                                              const std::vector<std::string>& sensor_names);
-std::vector<PlateReading> read_plate_csv(const std::string& path,
-                                         const std::vector<std::string>& sensor_names);
+std::vector<PlateReading> plate_readings_from(const sdk::CsvTable& table, const std::vector<std::string>& sensor_names);
+std::vector<PlateReading> read_plate_csv(const std::string& path, const std::vector<std::string>& sensor_names);
 
 // The CSV text of readings (the inverse of plate_readings_from), 6 decimals in mm and degrees.
-std::string plate_csv(const std::vector<PlateReading>& readings,
-                      const std::vector<std::string>& sensor_names);
+std::string plate_csv(const std::vector<PlateReading>& readings, const std::vector<std::string>& sensor_names);
 
 }  // namespace mint::calibration

@@ -53,20 +53,20 @@ struct PoseFitOptions {
 
 struct SensorPoseFit {
   std::size_t readings = 0;
-  sdk::Beam nominal;               // flange frame
-  sdk::Beam fitted;                // flange frame
+  sdk::Beam nominal;  // flange frame
+  sdk::Beam fitted;   // flange frame
   double residual_rms_mm = 0;
   double max_abs_residual_mm = 0;
-  int worst_line = 0;              // CSV line of the largest residual
+  int worst_line = 0;  // CSV line of the largest residual
   // Predicted 1-sigma uncertainty (largest over the two axes across the beam).
   double direction_std_deg = 0;
   double lateral_std_mm = 0;
-  double zero_std_mm = 0;          // along the beam; 0 when fixed by the gauge
+  double zero_std_mm = 0;  // along the beam; 0 when fixed by the gauge
   bool zero_fixed = false;
   // Fitted minus nominal.
   double direction_change_deg = 0;
-  double lateral_change_mm = 0;    // across the nominal beam
-  double zero_change_mm = 0;       // along the nominal beam
+  double lateral_change_mm = 0;  // across the nominal beam
+  double zero_change_mm = 0;     // along the nominal beam
 };
 
 struct PoseFit {
@@ -76,8 +76,8 @@ struct PoseFit {
   std::size_t parameters = 0;
   int iterations = 0;
   bool converged = false;
-  double residual_rms_mm = 0;      // sqrt(SSR / (readings − parameters))
-  double sigma_mm = 0;             // noise level used for the uncertainties
+  double residual_rms_mm = 0;  // sqrt(SSR / (readings − parameters))
+  double sigma_mm = 0;         // noise level used for the uncertainties
   double relative_singular_min = 0;
   // The perpendicularity estimate's 1-sigma error caused by the calibration's own uncertainty:
   // the plane through the spots, plate square to the module at the mean stand-off, as tilts
@@ -94,12 +94,11 @@ class PoseSetError : public CalibrationError {
 
 // Throws PoseSetError (rank-deficient, no convergence) or CalibrationError (bad input).
 PoseFit fit_sensor_poses(const std::vector<std::string>& sensor_names,
-                         const std::vector<sdk::Beam>& nominal_flange_beams,
-                         const std::vector<PlateReading>& readings, const PoseFitOptions& options);
+                         const std::vector<sdk::Beam>& nominal_flange_beams, const std::vector<PlateReading>& readings,
+                         const PoseFitOptions& options);
 
 // The model reading of one sensor at one flange pose (NaN when the beam is parallel to the
 // plate or points away from it). Shared with the simulator so both use one model.
-double model_reading_mm(const sdk::Beam& flange_beam, const sdk::Pose& base_T_flange,
-                        const Plate& plate);
+double model_reading_mm(const sdk::Beam& flange_beam, const sdk::Pose& base_T_flange, const Plate& plate);
 
 }  // namespace mint::calibration

@@ -25,16 +25,15 @@ struct PoseSetLimits {
 struct PoseSetReport {
   std::vector<std::size_t> readings_per_sensor;
   std::size_t orientations = 0;
-  double tilt_spread_major_deg = 0;  // 1 sigma, about the axis of most tilt
-  double tilt_spread_minor_deg = 0;  // ... about the axis across it (both across the beams)
+  double tilt_spread_major_deg = 0;                  // 1 sigma, about the axis of most tilt
+  double tilt_spread_minor_deg = 0;                  // ... about the axis across it (both across the beams)
   sdk::Vec3 minor_axis_module = sdk::Vec3::UnitY();  // module frame
   std::vector<double> standoff_spread_mm;
   std::vector<std::string> problems;  // each ends with what to add
   bool ok() const { return problems.empty(); }
 };
 
-PoseSetReport check_pose_set(const std::vector<std::string>& sensor_names,
-                             const std::vector<PlateReading>& readings,
+PoseSetReport check_pose_set(const std::vector<std::string>& sensor_names, const std::vector<PlateReading>& readings,
                              const sdk::Mat3& flange_R_module, const PoseSetLimits& limits);
 
 }  // namespace mint::calibration

@@ -24,18 +24,18 @@ namespace mint::calibration {
 struct PlateSimulation {
   sdk::Pose home_base_T_flange = sdk::Pose::Identity();
   sdk::Pose flange_T_module = sdk::Pose::Identity();
-  std::vector<sdk::Beam> true_flange_beams;               // the truth
-  std::vector<double> range_near_mm, range_far_mm;        // per sensor: outside → no reading
+  std::vector<sdk::Beam> true_flange_beams;         // the truth
+  std::vector<double> range_near_mm, range_far_mm;  // per sensor: outside → no reading
   double standoff_mm = 80;
   std::vector<double> standoff_offsets_mm = {-20, 0, 20};
   double max_tilt_deg = 15;
   int tilt_steps = 5;
-  std::array<double, 2> plate_tilt_deg = {0.0, 0.0};      // about the module's x, y at home
+  std::array<double, 2> plate_tilt_deg = {0.0, 0.0};  // about the module's x, y at home
   double slide_mm = 50;
-  int slide_steps = 3;              // 0: no slides
+  int slide_steps = 3;  // 0: no slides
   int repeats = 1;
-  double noise_std_mm = 0;          // reading noise, 1 sigma
-  double robot_noise_mm = 0;        // error of the reported FIST, 1 sigma per axis
+  double noise_std_mm = 0;    // reading noise, 1 sigma
+  double robot_noise_mm = 0;  // error of the reported FIST, 1 sigma per axis
   double robot_noise_deg = 0;
   std::uint64_t seed = 1;
 };
@@ -50,8 +50,8 @@ SimulatedPlateData simulate_plate_readings(const PlateSimulation& sim);
 
 // The nominal beams moved by exactly the given amounts in random directions: the origin across
 // the beam by lateral_mm, along it by zero_mm, the direction turned by angle_deg.
-std::vector<sdk::Beam> perturb_beams(const std::vector<sdk::Beam>& nominal, double lateral_mm,
-                                     double zero_mm, double angle_deg, std::uint64_t seed);
+std::vector<sdk::Beam> perturb_beams(const std::vector<sdk::Beam>& nominal, double lateral_mm, double zero_mm,
+                                     double angle_deg, std::uint64_t seed);
 
 // Gauge-block readings of sensors that read a + b·x + noise at the references x.
 struct GaugeSimulation {

@@ -23,15 +23,14 @@ namespace mint::experiment {
 int write_experiment_outputs(const std::filesystem::path& run_dir, const ExperimentColumns& columns,
                              const Tolerances& tolerances);
 int write_experiment_outputs(const std::filesystem::path& run_dir, const ExperimentColumns& columns,
-                             const Tolerances& tolerances, const PlotOptions& plot,
-                             std::ostream& log, std::ostream& err);
+                             const Tolerances& tolerances, const PlotOptions& plot, std::ostream& log,
+                             std::ostream& err);
 
 // `mint budget`: prints the error budget (Eq. 2, Eq. 3, Monte Carlo). Returns 1 on bad input.
 inline constexpr std::uint64_t kBudgetSeed = 1;
 inline constexpr std::size_t kBudgetSamples = 100000;
 int budget_command(const BudgetInput& input, std::ostream& out);
-int budget_command(const BudgetInput& input, std::ostream& out, std::uint64_t seed,
-                   std::size_t samples);
+int budget_command(const BudgetInput& input, std::ostream& out, std::uint64_t seed, std::size_t samples);
 
 // `mint compare NAME=DIR ... --out OUT`: see comparison.hpp.
 int write_comparison(const std::vector<std::pair<std::string, std::filesystem::path>>& runs,

@@ -36,7 +36,7 @@ struct ComparisonOptions {
 // `out`: comparison.md, comparison.csv, overlay plots of the tracking error (rx, ry) and of each
 // overlay channel. Returns 0, or 1 with a message on `err` when a run cannot be read.
 int write_comparison(const std::vector<std::pair<std::string, std::filesystem::path>>& runs,
-                     const std::filesystem::path& out, const ComparisonOptions& options,
-                     std::ostream& log, std::ostream& err);
+                     const std::filesystem::path& out, const ComparisonOptions& options, std::ostream& log,
+                     std::ostream& err);
 
 }  // namespace mint::experiment

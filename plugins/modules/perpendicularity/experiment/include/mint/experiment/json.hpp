@@ -23,8 +23,8 @@ class JsonObject {
  private:
   struct Entry {
     std::string key;
-    std::string literal;                  // already formatted, when not an object
-    std::shared_ptr<JsonObject> child;    // when an object
+    std::string literal;                // already formatted, when not an object
+    std::shared_ptr<JsonObject> child;  // when an object
   };
   void dump_to(std::string& out, int indent, int depth) const;
   std::vector<Entry> entries_;

@@ -29,16 +29,15 @@ struct Hold {
 
 // A step of one axis's target between two consecutive holds.
 struct TargetStep {
-  std::size_t hold = 0;         // index of the hold the step leads into
+  std::size_t hold = 0;            // index of the hold the step leads into
   std::size_t begin = 0, end = 0;  // samples analysed: transition start to the end of that hold
-  double t0 = 0.0;              // time of the transition's first moving sample
-  double from = 0.0, to = 0.0;  // target value before and after
+  double t0 = 0.0;                 // time of the transition's first moving sample
+  double from = 0.0, to = 0.0;     // target value before and after
 };
 
 // Holds of all `targets` together (a change of any target ends a hold). Samples where a target
 // is NaN belong to no hold.
-std::vector<Hold> detect_holds(const std::vector<double>& t,
-                               const std::vector<const std::vector<double>*>& targets,
+std::vector<Hold> detect_holds(const std::vector<double>& t, const std::vector<const std::vector<double>*>& targets,
                                const StepDetection& options = {});
 
 // The steps of one target between the given holds (|to - from| >= min_step_deg).
@@ -57,15 +56,14 @@ struct StepResponse {
   double overshoot_pct = kNaN;
   double settling_time_s = kNaN;
 };
-StepResponse analyse_step(const Series& response, const Series& error, const TargetStep& step,
-                          double tolerance_deg);
+StepResponse analyse_step(const Series& response, const Series& error, const TargetStep& step, double tolerance_deg);
 
 // Static error of one hold: |error| over the hold's last `window_s` seconds.
 struct HoldError {
-  double mean_abs = kNaN;  // mean |error| over the window
-  double max_abs = kNaN;   // max |error| over the window
-  double mean = kNaN;      // signed mean error over the window
-  std::size_t samples = 0; // 0 when the hold is shorter than the window or has no valid sample
+  double mean_abs = kNaN;   // mean |error| over the window
+  double max_abs = kNaN;    // max |error| over the window
+  double mean = kNaN;       // signed mean error over the window
+  std::size_t samples = 0;  // 0 when the hold is shorter than the window or has no valid sample
 };
 HoldError hold_error(const Series& error, const Hold& hold, double window_s);
 

@@ -19,8 +19,7 @@ struct PatternSegment {
 std::vector<PatternSegment> read_pattern(const std::string& file);
 
 // Same, from text (for tests and generated patterns); `file_name` is used in messages.
-std::vector<PatternSegment> parse_pattern(const std::string& yaml_text,
-                                          const std::string& file_name = "<string>");
+std::vector<PatternSegment> parse_pattern(const std::string& yaml_text, const std::string& file_name = "<string>");
 
 // Total duration: the sum of every segment's transition and hold.
 double pattern_duration_s(const std::vector<PatternSegment>& segments);

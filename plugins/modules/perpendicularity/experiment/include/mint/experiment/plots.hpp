@@ -7,8 +7,8 @@
 #include <string_view>
 #include <vector>
 
-#include <mint/sdk/csv.hpp>
 #include <mint/experiment/run_metrics.hpp>
+#include <mint/sdk/csv.hpp>
 
 namespace mint::experiment {
 
@@ -17,14 +17,14 @@ inline constexpr const char* kGnuplotInstallHint =
     "Install it with: sudo apt-get install gnuplot-nox  (or set MINT_GNUPLOT to its path)";
 
 struct PlotOptions {
-  std::string gnuplot;         // program; empty -> $MINT_GNUPLOT, else "gnuplot" on PATH
+  std::string gnuplot;  // program; empty -> $MINT_GNUPLOT, else "gnuplot" on PATH
   bool png = true, svg = true;
   std::size_t max_points = 8000;  // per series; longer series are drawn as a min/max envelope
 };
 
 struct Figure {
-  std::string name;       // "fig9_deviation"
-  std::string caption;    // one line for the report
+  std::string name;                          // "fig9_deviation"
+  std::string caption;                       // one line for the report
   std::vector<std::filesystem::path> files;  // written images (png, svg)
 };
 
@@ -35,9 +35,8 @@ struct PlotResult {
 };
 
 // Figures 9, 10, 11 of the paper for one run, into `plot_dir` (created).
-PlotResult plot_run(const sdk::CsvColumns& run, const ExperimentColumns& columns,
-                    const Tolerances& tolerances, const std::filesystem::path& plot_dir,
-                    const PlotOptions& options = {});
+PlotResult plot_run(const sdk::CsvColumns& run, const ExperimentColumns& columns, const Tolerances& tolerances,
+                    const std::filesystem::path& plot_dir, const PlotOptions& options = {});
 
 // One channel of several runs on one time axis (comparison). `series[i]` is run i's (t, y).
 PlotResult plot_overlay(const std::vector<std::string>& run_names, const std::vector<Series>& series,
@@ -50,8 +49,8 @@ bool program_available(const std::string& program);
 
 // Runs `program -e assignments script`, its output appended to `log`. Returns the exit status,
 // or -1 when it could not be started.
-int run_gnuplot(const std::string& program, const std::string& assignments,
-                const std::filesystem::path& script, const std::filesystem::path& log);
+int run_gnuplot(const std::string& program, const std::string& assignments, const std::filesystem::path& script,
+                const std::filesystem::path& log);
 
 // A gnuplot single-quoted string literal.
 std::string gnuplot_quote(std::string_view text);

@@ -10,8 +10,7 @@
 namespace mint::experiment {
 
 // "[##########..........]  50.0%  300.0/600.0 s  detail" (width = number of bar cells).
-std::string render_progress_line(double done, double total, int width, std::string_view unit,
-                                 std::string_view detail);
+std::string render_progress_line(double done, double total, int width, std::string_view unit, std::string_view detail);
 
 // True when `stream` (stdout, stderr) is a terminal.
 bool is_terminal(std::FILE* stream);
@@ -27,7 +26,7 @@ class ProgressBar {
   ~ProgressBar();
 
   void update(double done, std::string_view detail = {});  // redraws when due
-  void finish(std::string_view detail = {});              // final line and newline (once)
+  void finish(std::string_view detail = {});               // final line and newline (once)
   bool enabled() const noexcept { return enabled_; }
 
  private:

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include <mint/sdk/csv.hpp>
 #include <mint/experiment/json.hpp>
 #include <mint/experiment/metrics.hpp>
+#include <mint/sdk/csv.hpp>
 
 namespace mint::experiment {
 
@@ -30,10 +30,10 @@ struct ExperimentColumns {
   std::array<std::string, 3> module_abc{"robot.module_a_deg", "robot.module_b_deg", "robot.module_c_deg"};
   // KUKA C turns about X (-> rx), B about Y (-> ry), with the module square to the plane at the
   // origin.
-  AxisColumns rx{"robot.plane_c_deg", "robot.module_c_deg", "perp.plane_rx_true_deg",
-                 "perp.raw.theta_rx_deg", "perp.theta_rx_deg"};
-  AxisColumns ry{"robot.plane_b_deg", "robot.module_b_deg", "perp.plane_ry_true_deg",
-                 "perp.raw.theta_ry_deg", "perp.theta_ry_deg"};
+  AxisColumns rx{"robot.plane_c_deg", "robot.module_c_deg", "perp.plane_rx_true_deg", "perp.raw.theta_rx_deg",
+                 "perp.theta_rx_deg"};
+  AxisColumns ry{"robot.plane_b_deg", "robot.module_b_deg", "perp.plane_ry_true_deg", "perp.raw.theta_ry_deg",
+                 "perp.theta_ry_deg"};
   std::string cycle_us = "cycle_us";  // optional: cycle execution time, for its percentiles
 };
 
@@ -68,9 +68,9 @@ struct AxisMetrics {
   double within_tolerance_pct = kNaN;
   TrackingError tracking{};
   double noise_raw_std_deg = kNaN, noise_filtered_std_deg = kNaN;
-  std::string error_source;  // the column, or "target - response"
+  std::string error_source;                                              // the column, or "target - response"
   std::vector<double> rise_times_ms, overshoots_pct, settling_times_ms;  // per step
-  std::vector<HoldError> hold_errors;                                     // per hold
+  std::vector<HoldError> hold_errors;                                    // per hold
 };
 
 struct RunMetrics {
@@ -87,8 +87,8 @@ struct RunMetrics {
 
 // Throws sdk::CsvError when the time column is missing; other missing columns are reported in
 // `missing_columns` and their metrics are NaN (null in JSON).
-RunMetrics compute_metrics(const sdk::CsvColumns& run, const ExperimentColumns& columns,
-                           const Tolerances& tolerances, const RunSummary& summary = {});
+RunMetrics compute_metrics(const sdk::CsvColumns& run, const ExperimentColumns& columns, const Tolerances& tolerances,
+                           const RunSummary& summary = {});
 
 // metrics.json (keys in docs/metrics.md).
 JsonObject metrics_json(const RunMetrics& m);
