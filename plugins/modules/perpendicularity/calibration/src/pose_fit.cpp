@@ -193,73 +193,57 @@ Eigen::Vector2d estimated_tilt(const State& truth, const State& s, const Mat3& F
 
 }  // namespace
 
-PoseFit fit_sensor_poses(const std::vector<std::string>& names, const std::vector<sdk::Beam>& nominal,
-                         const std::vector<PlateReading>& readings, const PoseFitOptions& opt) {
+namespace {
+
+// Rank check on the column-scaled Jacobian (scaling makes mm and radians comparable): the
+// smallest relative singular value, or a PoseSetError naming the unknowns the data cannot tell apart.
+double check_rank(const Eigen::MatrixXd& Jm, const std::vector<std::string>& names, const Layout& L,
+                  double rank_tolerance) {
+  Eigen::VectorXd scale = Jm.colwise().norm().transpose();
+  for (Eigen::Index j = 0; j < scale.size(); ++j)
+    if (!(scale(j) > 0)) scale(j) = 1.0;
+  const Eigen::MatrixXd Js = Jm * scale.cwiseInverse().asDiagonal();
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(Js, Eigen::ComputeThinV);
+  const auto sv = svd.singularValues();
+  const double rel = sv(sv.size() - 1) / sv(0);
+  if (!(rel >= rank_tolerance)) {
+    const Eigen::VectorXd v = svd.matrixV().col(sv.size() - 1);
+    std::vector<std::pair<double, Eigen::Index>> parts;
+    for (Eigen::Index j = 0; j < v.size(); ++j) parts.push_back({std::abs(v(j)), j});
+    std::sort(parts.rbegin(), parts.rend());
+    std::string which;
+    std::vector<std::string> seen;
+    for (const auto& [w, j] : parts) {
+      if (w < 0.2) break;
+      const std::string nm = parameter_name(names, L, j);
+      if (std::find(seen.begin(), seen.end(), nm) != seen.end()) continue;
+      seen.push_back(nm);
+      which += (which.empty() ? "" : ", ") + nm;
+    }
+    throw PoseSetError(
+        fmt::format("the poses do not determine all unknowns (relative singular value {:.1e} < {:.0e}): "
+                    "the data cannot tell apart changes of {}",
+                    rel, rank_tolerance, which));
+  }
+  return rel;
+}
+
+void check_inputs(const std::vector<sdk::Beam>& nominal, const std::vector<PlateReading>& readings, const Layout& L) {
   const std::size_t ns = nominal.size();
-  if (ns == 0 || names.size() != ns)
-    throw CalibrationError("fit_sensor_poses: no sensors, or names and beams differ in number");
   for (const auto& r : readings)
     if (r.sensor >= ns || !std::isfinite(r.reading_mm) || !r.base_T_flange.matrix().allFinite())
       throw CalibrationError("line " + std::to_string(r.line) + ": bad reading or pose");
-
-  const Layout L(ns, opt.zeros);
   if (static_cast<Eigen::Index>(readings.size()) <= L.size)
     throw PoseSetError(
         fmt::format("{} readings for {} unknowns: present the plate at more poses (each pose gives one "
                     "reading per sensor; aim for 10 times the unknowns)",
                     readings.size(), L.size));
+}
 
-  State s;
-  for (const auto& b : nominal) {
-    s.origin.push_back(b.origin_mm);
-    s.direction.push_back(b.direction.normalized());
-  }
-  s.plate = initial_plate(nominal, readings);
-
-  PoseFit out;
-  out.readings = readings.size();
-  out.parameters = static_cast<std::size_t>(L.size);
-
-  Eigen::VectorXd res;
-  Eigen::MatrixXd J;
-  Frames f = frames_of(nominal, s);
-  if (!evaluate(s, f, L, readings, res, &J))
-    throw PoseSetError(
-        "with the nominal poses a beam runs parallel to the plate or away from it: "
-        "check that the configuration's layout matches the data's sensors");
-
-  // Rank check on the column-scaled Jacobian: scaling makes mm and radians comparable.
-  auto check_rank = [&](const Eigen::MatrixXd& Jm) {
-    Eigen::VectorXd scale = Jm.colwise().norm().transpose();
-    for (Eigen::Index j = 0; j < scale.size(); ++j)
-      if (!(scale(j) > 0)) scale(j) = 1.0;
-    const Eigen::MatrixXd Js = Jm * scale.cwiseInverse().asDiagonal();
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(Js, Eigen::ComputeThinV);
-    const auto sv = svd.singularValues();
-    const double rel = sv(sv.size() - 1) / sv(0);
-    if (!(rel >= opt.rank_tolerance)) {
-      const Eigen::VectorXd v = svd.matrixV().col(sv.size() - 1);
-      std::vector<std::pair<double, Eigen::Index>> parts;
-      for (Eigen::Index j = 0; j < v.size(); ++j) parts.push_back({std::abs(v(j)), j});
-      std::sort(parts.rbegin(), parts.rend());
-      std::string which;
-      std::vector<std::string> seen;
-      for (const auto& [w, j] : parts) {
-        if (w < 0.2) break;
-        const std::string nm = parameter_name(names, L, j);
-        if (std::find(seen.begin(), seen.end(), nm) != seen.end()) continue;
-        seen.push_back(nm);
-        which += (which.empty() ? "" : ", ") + nm;
-      }
-      throw PoseSetError(
-          fmt::format("the poses do not determine all unknowns (relative singular value {:.1e} < {:.0e}): "
-                      "the data cannot tell apart changes of {}",
-                      rel, opt.rank_tolerance, which));
-    }
-    return rel;
-  };
-  check_rank(J);
-
+// Levenberg-Marquardt from `s`: at the end `s`, `f`, `res` and `J` are the minimum's; returns the
+// cost and counts the iterations into `out`. Throws PoseSetError when it does not converge.
+double minimise(State& s, Frames& f, Eigen::VectorXd& res, Eigen::MatrixXd& J, const std::vector<sdk::Beam>& nominal,
+                const Layout& L, const std::vector<PlateReading>& readings, const PoseFitOptions& opt, PoseFit& out) {
   double cost = res.squaredNorm();
   double lambda = 1e-3;
   for (out.iterations = 0; out.iterations < opt.max_iterations; ++out.iterations) {
@@ -294,43 +278,42 @@ PoseFit fit_sensor_poses(const std::vector<std::string>& names, const std::vecto
         fmt::format("the fit did not converge in {} iterations (residual RMS {:.4f} "
                     "mm): check the data's sensor names, units and pose order",
                     opt.max_iterations, std::sqrt(cost / static_cast<double>(res.size()))));
-  out.relative_singular_min = check_rank(J);
+  return cost;
+}
 
-  const double dof = static_cast<double>(readings.size()) - static_cast<double>(L.size);
-  out.residual_rms_mm = std::sqrt(cost / dof);
-  out.sigma_mm = std::max(out.residual_rms_mm, opt.noise_std_mm);
-  const Eigen::MatrixXd C =
-      out.sigma_mm * out.sigma_mm * (J.transpose() * J).ldlt().solve(Eigen::MatrixXd::Identity(L.size, L.size));
-  out.plate = s.plate;
-
-  for (std::size_t i = 0; i < ns; ++i) {
-    SensorPoseFit sf;
-    sf.nominal = nominal[i];
-    sf.fitted = {s.origin[i], s.direction[i]};
-    double sum2 = 0;
-    for (Eigen::Index k = 0; k < res.size(); ++k) {
-      if (readings[static_cast<std::size_t>(k)].sensor != i) continue;
-      ++sf.readings;
-      sum2 += res(k) * res(k);
-      if (std::abs(res(k)) > sf.max_abs_residual_mm) {
-        sf.max_abs_residual_mm = std::abs(res(k));
-        sf.worst_line = readings[static_cast<std::size_t>(k)].line;
-      }
+// One sensor's fitted pose, its residuals and its standard deviations from the covariance C.
+SensorPoseFit sensor_result(std::size_t i, const std::vector<sdk::Beam>& nominal, const State& s,
+                            const Eigen::VectorXd& res, const std::vector<PlateReading>& readings,
+                            const Eigen::MatrixXd& C, const Layout& L) {
+  SensorPoseFit sf;
+  sf.nominal = nominal[i];
+  sf.fitted = {s.origin[i], s.direction[i]};
+  double sum2 = 0;
+  for (Eigen::Index k = 0; k < res.size(); ++k) {
+    if (readings[static_cast<std::size_t>(k)].sensor != i) continue;
+    ++sf.readings;
+    sum2 += res(k) * res(k);
+    if (std::abs(res(k)) > sf.max_abs_residual_mm) {
+      sf.max_abs_residual_mm = std::abs(res(k));
+      sf.worst_line = readings[static_cast<std::size_t>(k)].line;
     }
-    sf.residual_rms_mm = sf.readings ? std::sqrt(sum2 / static_cast<double>(sf.readings)) : 0.0;
-    sf.direction_std_deg = sdk::rad2deg(block_std(C, L.direction[i]));
-    sf.lateral_std_mm = block_std(C, L.lateral[i]);
-    sf.zero_fixed = L.zero[i] < 0;
-    sf.zero_std_mm = sf.zero_fixed ? 0.0 : std::sqrt(std::max(0.0, C(L.zero[i], L.zero[i])));
-    const Vec3 dn = nominal[i].direction.normalized();
-    sf.direction_change_deg = sdk::rad2deg(std::acos(std::clamp(dn.dot(s.direction[i]), -1.0, 1.0)));
-    const Vec3 delta = s.origin[i] - nominal[i].origin_mm;
-    sf.zero_change_mm = delta.dot(dn);
-    sf.lateral_change_mm = (delta - sf.zero_change_mm * dn).norm();
-    out.sensors.push_back(sf);
   }
+  sf.residual_rms_mm = sf.readings ? std::sqrt(sum2 / static_cast<double>(sf.readings)) : 0.0;
+  sf.direction_std_deg = sdk::rad2deg(block_std(C, L.direction[i]));
+  sf.lateral_std_mm = block_std(C, L.lateral[i]);
+  sf.zero_fixed = L.zero[i] < 0;
+  sf.zero_std_mm = sf.zero_fixed ? 0.0 : std::sqrt(std::max(0.0, C(L.zero[i], L.zero[i])));
+  const Vec3 dn = nominal[i].direction.normalized();
+  sf.direction_change_deg = sdk::rad2deg(std::acos(std::clamp(dn.dot(s.direction[i]), -1.0, 1.0)));
+  const Vec3 delta = s.origin[i] - nominal[i].origin_mm;
+  sf.zero_change_mm = delta.dot(dn);
+  sf.lateral_change_mm = (delta - sf.zero_change_mm * dn).norm();
+  return sf;
+}
 
-  // Propagate the parameter covariance to the module's tilt estimate (numerical derivative).
+// Propagates the parameter covariance C to the module's tilt estimate (numerical derivative).
+void tilt_std(const State& s, const Frames& f, const Layout& L, const std::vector<PlateReading>& readings,
+              const Eigen::MatrixXd& C, const PoseFitOptions& opt, PoseFit& out) {
   double s0 = 0;
   for (const auto& r : readings) s0 += r.reading_mm;
   s0 /= static_cast<double>(readings.size());
@@ -345,6 +328,48 @@ PoseFit fit_sensor_poses(const std::vector<std::string>& names, const std::vecto
   const Eigen::Matrix2d Ct = G * C * G.transpose();
   out.tilt_rx_std_deg = sdk::rad2deg(std::sqrt(std::max(0.0, Ct(0, 0))));
   out.tilt_ry_std_deg = sdk::rad2deg(std::sqrt(std::max(0.0, Ct(1, 1))));
+}
+
+}  // namespace
+
+PoseFit fit_sensor_poses(const std::vector<std::string>& names, const std::vector<sdk::Beam>& nominal,
+                         const std::vector<PlateReading>& readings, const PoseFitOptions& opt) {
+  const std::size_t ns = nominal.size();
+  if (ns == 0 || names.size() != ns)
+    throw CalibrationError("fit_sensor_poses: no sensors, or names and beams differ in number");
+  const Layout L(ns, opt.zeros);
+  check_inputs(nominal, readings, L);
+
+  State s;
+  for (const auto& b : nominal) {
+    s.origin.push_back(b.origin_mm);
+    s.direction.push_back(b.direction.normalized());
+  }
+  s.plate = initial_plate(nominal, readings);
+
+  PoseFit out;
+  out.readings = readings.size();
+  out.parameters = static_cast<std::size_t>(L.size);
+
+  Eigen::VectorXd res;
+  Eigen::MatrixXd J;
+  Frames f = frames_of(nominal, s);
+  if (!evaluate(s, f, L, readings, res, &J))
+    throw PoseSetError(
+        "with the nominal poses a beam runs parallel to the plate or away from it: "
+        "check that the configuration's layout matches the data's sensors");
+  check_rank(J, names, L, opt.rank_tolerance);
+  const double cost = minimise(s, f, res, J, nominal, L, readings, opt, out);
+  out.relative_singular_min = check_rank(J, names, L, opt.rank_tolerance);
+
+  const double dof = static_cast<double>(readings.size()) - static_cast<double>(L.size);
+  out.residual_rms_mm = std::sqrt(cost / dof);
+  out.sigma_mm = std::max(out.residual_rms_mm, opt.noise_std_mm);
+  const Eigen::MatrixXd C =
+      out.sigma_mm * out.sigma_mm * (J.transpose() * J).ldlt().solve(Eigen::MatrixXd::Identity(L.size, L.size));
+  out.plate = s.plate;
+  for (std::size_t i = 0; i < ns; ++i) out.sensors.push_back(sensor_result(i, nominal, s, res, readings, C, L));
+  tilt_std(s, f, L, readings, C, opt, out);
   return out;
 }
 
