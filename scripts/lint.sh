@@ -3,9 +3,13 @@
 # compile_commands.json, tests/ and generated files left out, and reports every finding.
 #   scripts/lint.sh [BUILD_DIR]     BUILD_DIR defaults to build (configure it first: scripts/build.sh)
 # Environment: CLANG_TIDY (binary, default clang-tidy), JOBS (parallel instances, default nproc),
-#   LINT_FILES (extended regex: only the sources whose path relative to the root matches).
+#   LINT_FILES (a Python regex: only the sources whose path relative to the root matches).
 # Exit status: 0 no finding, 1 findings (listed, then counted per check), 2 could not run.
 # The full output of clang-tidy is kept in BUILD_DIR/clang-tidy.log.
+# Cost: about 8 s of CPU per source with these checks (parsing Eigen, spdlog and fmt is most of it;
+# the full bugprone-* set costs 2-3 times the parse alone), so the ~112 sources outside tests/ take
+# about 15 CPU-minutes: ~8 min on 2 free cores (measured on a 2-core VM at load 12, where the same
+# run takes over an hour of wall time).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
