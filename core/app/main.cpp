@@ -9,18 +9,16 @@
 #include <fmt/ostream.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <iostream>
 
 namespace {
 
 // `mint NAME ...` where NAME is neither a built-in nor an option: an extension, or an error that
 // says where extensions were looked for.
-int run_extension(const CLI::App& app, int argc, char** argv) {
+int run_extension(const std::vector<std::string>& built_ins, int argc, char** argv) {
   const std::string name = argv[1];
   if (auto e = mint::app::find_extension(name)) return mint::app::exec_extension(*e, argc, argv);
-  std::vector<std::string> built_ins;
-  for (const auto* sub : app.get_subcommands([](const CLI::App*) { return true; }))
-    built_ins.push_back(sub->get_name());
   fmt::print(std::cerr, "mint: error: '{}' is not a mint command: not built in ({}) and no program mint-{} in\n", name,
              fmt::join(built_ins, ", "), name);
   for (const auto& dir : mint::app::extension_search_dirs()) fmt::print(std::cerr, "  {}\n", dir.string());
@@ -43,10 +41,11 @@ int main(int argc, char** argv) {
   mint::app::add_new_plugin_command(app, action);
   mint::app::add_help_command(app, action);
   if (argc >= 2 && argv[1][0] != '-') {
-    bool built_in = false;
+    std::vector<std::string> built_ins;
     for (const auto* sub : app.get_subcommands([](const CLI::App*) { return true; }))
-      if (sub->get_name() == argv[1]) built_in = true;
-    if (!built_in) return run_extension(app, argc, argv);
+      built_ins.push_back(sub->get_name());
+    if (std::find(built_ins.begin(), built_ins.end(), argv[1]) == built_ins.end())
+      return run_extension(built_ins, argc, argv);
   }
   try {
     app.parse(argc, argv);
