@@ -29,5 +29,21 @@ target_include_directories(mint_testkit INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(mint_testkit INTERFACE mint_sdk)
 
+# Counts heap allocations per thread (replaces the global operator new/delete), for the kits'
+# "does not allocate" checks: linked by the mint program (`mint plugin-check`, also for the
+# plugins it dlopens), by the tests that prove cycle code does not allocate, and by a plugin's
+# own contract test (mint::alloc_counter, then opt.allocations = testkit::alloc_counter_probe()).
+# Static, so only programs that link it get the replacement.
+add_library(mint_alloc_counter STATIC testkit/alloc_counter/alloc_counter.cpp)
+add_library(mint::alloc_counter ALIAS mint_alloc_counter)
+target_include_directories(mint_alloc_counter PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/testkit/alloc_counter/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(mint_alloc_counter PRIVATE $<BUILD_INTERFACE:mint_warnings>)
+set_target_properties(mint_alloc_counter PROPERTIES EXPORT_NAME alloc_counter)
+
+# The datasheet model of a distance sensor (mint::sensor_model), for sensor plugins.
+add_subdirectory(sensor_model)
+
 # Install: libmint_sdk, the SDK and test-kit headers, and the CMake package for plugin authors.
 include(cmake/MintPackage.cmake)

@@ -21,9 +21,9 @@ set(mint_test_dirs
   core
   sdk
   sdk/transport
+  sdk/sensor_model
   plugins
   plugins/common/plane_math
-  plugins/common/sensor_model
   plugins/common/rsi_codec
   plugins/estimators
   plugins/filters/kalman

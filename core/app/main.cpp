@@ -26,9 +26,7 @@ int run_extension(const std::vector<std::string>& built_ins, int argc, char** ar
   return mint::app::kExitConfigError;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run_mint(int argc, char** argv) {
   CLI::App app{"mint: closes the loop between an industrial robot and the measuring modules on its end-effector"};
   app.require_subcommand(1);
   app.set_version_flag("--version", mint::core::version_string());
@@ -53,4 +51,19 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   return action ? action() : mint::app::kExitFailure;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // A command reports its own errors; what escapes one (out of memory, a bug) still ends with a
+  // message and the failure exit code, never with std::terminate's abort.
+  try {
+    return run_mint(argc, argv);
+  } catch (const std::exception& e) {
+    fmt::print(std::cerr, "mint: error: {}\n", e.what());
+  } catch (...) {
+    fmt::print(std::cerr, "mint: error: unknown exception\n");
+  }
+  return mint::app::kExitFailure;
 }

@@ -13,16 +13,27 @@ if(NOT mint_header_version STREQUAL PROJECT_VERSION)
 endif()
 file(STRINGS "${CMAKE_CURRENT_LIST_DIR}/../include/mint/sdk/version.hpp" mint_abi_line
      REGEX "kAbiVersion = [0-9]+;")
-string(REGEX REPLACE ".*kAbiVersion = ([0-9]+);.*" "\\1" MINT_ABI_VERSION "${mint_abi_line}")
+# (file(STRINGS) keeps the line's ';' escaped as '\;': match the number only.)
+string(REGEX REPLACE "^.*kAbiVersion = ([0-9]+).*$" "\\1" MINT_ABI_VERSION "${mint_abi_line}")
+if(NOT MINT_ABI_VERSION MATCHES "^[0-9]+$")
+  message(FATAL_ERROR "cannot read kAbiVersion from sdk/include/mint/sdk/version.hpp (got '${MINT_ABI_VERSION}')")
+endif()
 
 set_target_properties(mint_sdk PROPERTIES EXPORT_NAME sdk)
 set_target_properties(mint_testkit PROPERTIES EXPORT_NAME testkit)
-install(TARGETS mint_sdk mint_testkit EXPORT mintTargets
+install(TARGETS mint_sdk mint_testkit mint_sensor_model mint_alloc_counter EXPORT mintTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT sdk NAMELINK_COMPONENT sdk
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT sdk
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY "${CMAKE_CURRENT_LIST_DIR}/../include/" "${CMAKE_CURRENT_LIST_DIR}/../testkit/include/"
+                  "${CMAKE_CURRENT_LIST_DIR}/../sensor_model/include/"
+                  "${CMAKE_CURRENT_LIST_DIR}/../testkit/alloc_counter/include/"
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT sdk)
 install(FILES "${PROJECT_SOURCE_DIR}/LICENSE" DESTINATION "${CMAKE_INSTALL_DATADIR}/doc/mint" COMPONENT sdk)
+# The example plugins (a sensor on the datasheet model, a module, a command), to copy and build
+# against this install: share/mint/examples (docs/writing-a-plugin.md).
+install(DIRECTORY "${CMAKE_CURRENT_LIST_DIR}/../examples/" DESTINATION "${CMAKE_INSTALL_DATADIR}/mint/examples"
+        COMPONENT sdk)
 
 set(MINT_CMAKE_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/mint")
 install(EXPORT mintTargets NAMESPACE mint:: DESTINATION "${MINT_CMAKE_INSTALL_DIR}" COMPONENT sdk)

@@ -9,7 +9,7 @@ project(acme_mint_plugins VERSION 0.1.0 LANGUAGES CXX)
 
 find_package(mint 0.3 REQUIRED)
 
-mint_add_plugin(acme_laser KIND sensor SOURCES acme_laser/acme_laser.cpp)
+mint_add_plugin(acme_laser KIND sensor SOURCES acme_laser/acme_laser.cpp LIBRARIES mint::sensor_model)
 mint_add_plugin(acme_square_stop KIND module SOURCES acme_square_stop/acme_square_stop.cpp)
 
 # A command of the acme package, `mint acme-stats RUN_DIR` (the program tools/acme/mint-acme-stats,
@@ -23,6 +23,6 @@ find_package(GTest QUIET)
 if(ACME_BUILD_TESTS AND GTest_FOUND)
   enable_testing()
   add_executable(acme_contract_test test/acme_contract_test.cpp acme_laser/acme_laser.cpp)
-  target_link_libraries(acme_contract_test PRIVATE mint::testkit GTest::gtest GTest::gtest_main)
+  target_link_libraries(acme_contract_test PRIVATE mint::testkit mint::sensor_model GTest::gtest GTest::gtest_main)
   add_test(NAME acme_contract_test COMMAND acme_contract_test)
 endif()

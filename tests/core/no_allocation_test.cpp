@@ -1,5 +1,5 @@
 // Proofs that the cycle-side calls do not allocate, with the counting operator new of
-// core/alloc_counter (mint_alloc_counter). First: the counter itself counts.
+// sdk/testkit/alloc_counter (mint::alloc_counter). First: the counter itself counts.
 #include <mint/core/event_queue.hpp>
 #include <mint/core/limits.hpp>
 #include <mint/core/recorder.hpp>

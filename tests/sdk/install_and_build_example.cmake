@@ -1,45 +1,20 @@
 # cmake -P script behind the sdk_install_example test (see CMakeLists.txt).
 cmake_minimum_required(VERSION 3.25)
 
-set(prefix "${WORK_DIR}/prefix")
+include("${CMAKE_CURRENT_LIST_DIR}/installed_mint.cmake")
 set(example_build "${WORK_DIR}/example-build")
-file(REMOVE_RECURSE "${WORK_DIR}")
-file(MAKE_DIRECTORY "${WORK_DIR}")
 
-function(step name)
-  cmake_parse_arguments(ARG "" "EXPECT" "COMMAND" ${ARGN})
-  message(STATUS "==> ${name}")
-  execute_process(COMMAND ${ARG_COMMAND} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
-                  WORKING_DIRECTORY "${WORK_DIR}")
-  message("${out}${err}")
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${name}: exit code ${rc}")
-  endif()
-  foreach(expected IN LISTS ARG_EXPECT)
-    string(FIND "${out}" "${expected}" at)
-    if(at EQUAL -1)
-      message(FATAL_ERROR "${name}: the output lacks '${expected}'")
-    endif()
-  endforeach()
-  set(step_output "${out}" PARENT_SCOPE)
-endfunction()
+# The components a plugin author needs (a plain `cmake --install` installs them all).
+install_mint(mint plugins tools sdk)
+expect_files("${prefix}" bin/mint include/mint/sdk/plugin.hpp include/mint/testkit/sensor_checks.hpp
+             lib/cmake/mint/mintConfig.cmake lib/cmake/mint/MintPlugin.cmake lib/mint/plugins/mint_robot_sim_kuka.so
+             lib/mint/tools/perpendicularity/mint-experiment lib/mint/tools/perpendicularity/mint-experiment.summary
+             lib/mint/plugins/mint_world_sim_plane.so include/mint/sdk/world.hpp include/mint/testkit/world_checks.hpp
+             include/mint/sensor_model/datasheet_sensor.hpp lib/libmint_sensor_model.a
+             share/mint/examples/CMakeLists.txt share/mint/examples/acme_laser/acme_laser.cpp)
 
-# The three components a plugin author needs (a plain `cmake --install` also installs the tools).
-foreach(component mint plugins tools sdk)
-  step("install ${component} into ${prefix}"
-       COMMAND ${CMAKE_COMMAND} --install "${MINT_BINARY_DIR}" --prefix "${prefix}" --component ${component})
-endforeach()
-foreach(f bin/mint include/mint/sdk/plugin.hpp include/mint/testkit/sensor_checks.hpp
-          lib/cmake/mint/mintConfig.cmake lib/cmake/mint/MintPlugin.cmake lib/mint/plugins/mint_robot_sim_kuka.so
-          lib/mint/tools/perpendicularity/mint-experiment lib/mint/tools/perpendicularity/mint-experiment.summary
-          lib/mint/plugins/mint_world_sim_plane.so include/mint/sdk/world.hpp include/mint/testkit/world_checks.hpp)
-  if(NOT EXISTS "${prefix}/${f}")
-    message(FATAL_ERROR "not installed: ${f}")
-  endif()
-endforeach()
-
-# A copy outside the source tree, as an author's own folder would be.
-file(COPY "${MINT_SOURCE_DIR}/sdk/examples/" DESTINATION "${WORK_DIR}/examples")
+# The installed examples, copied to a folder of the author's own.
+file(COPY "${prefix}/share/mint/examples/" DESTINATION "${WORK_DIR}/examples")
 step("configure the example against the installed package"
      COMMAND ${CMAKE_COMMAND} -S "${WORK_DIR}/examples" -B "${example_build}" -G "${GENERATOR}"
              -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DCMAKE_BUILD_TYPE=Release
@@ -64,9 +39,5 @@ step("an installed package command runs from the installed tree" COMMAND "${mint
      "${MINT_SOURCE_DIR}/configs/prototype_sim.yaml" --distances 150.2,148.8,150.4 EXPECT "deg")
 step("mint new-plugin writes a skeleton" COMMAND "${mint}" new-plugin sensor acme_probe --dir "${WORK_DIR}/acme_probe"
      EXPECT "CMakeLists.txt")
-foreach(f CMakeLists.txt acme_probe.cpp README.md test/acme_probe_contract_test.cpp)
-  if(NOT EXISTS "${WORK_DIR}/acme_probe/${f}")
-    message(FATAL_ERROR "new-plugin did not write ${f}")
-  endif()
-endforeach()
+expect_files("${WORK_DIR}/acme_probe" CMakeLists.txt acme_probe.cpp README.md test/acme_probe_contract_test.cpp)
 message(STATUS "sdk_install_example: all steps passed")

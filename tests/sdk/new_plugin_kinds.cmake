@@ -2,36 +2,11 @@
 # into a prefix, has the installed `mint new-plugin` write a skeleton of every kind, builds them
 # all out of tree against the installed package with warnings as errors, runs each skeleton's
 # own contract test and `mint plugin-check` on each built plugin.
-cmake_minimum_required(VERSION 3.25)
-
-set(prefix "${WORK_DIR}/prefix")
+include("${CMAKE_CURRENT_LIST_DIR}/installed_mint.cmake")
 set(skeletons "${WORK_DIR}/skeletons")
 set(build "${WORK_DIR}/skeletons-build")
-file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${skeletons}")
-
-function(step name)
-  cmake_parse_arguments(ARG "" "" "COMMAND;EXPECT" ${ARGN})
-  message(STATUS "==> ${name}")
-  execute_process(COMMAND ${ARG_COMMAND} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
-                  WORKING_DIRECTORY "${WORK_DIR}")
-  message("${out}${err}")
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${name}: exit code ${rc}")
-  endif()
-  foreach(expected IN LISTS ARG_EXPECT)
-    string(FIND "${out}" "${expected}" at)
-    if(at EQUAL -1)
-      message(FATAL_ERROR "${name}: the output lacks '${expected}'")
-    endif()
-  endforeach()
-endfunction()
-
-foreach(component mint plugins sdk)
-  step("install ${component}" COMMAND ${CMAKE_COMMAND} --install "${MINT_BINARY_DIR}" --prefix "${prefix}"
-                                      --component ${component})
-endforeach()
-set(mint "${prefix}/bin/mint")
+install_mint(mint plugins sdk)
 
 set(kinds sensor filter estimator compensator robot module world)
 # One folder per skeleton, as `mint new-plugin` writes it, and a parent project that builds all
@@ -40,11 +15,8 @@ set(parent "cmake_minimum_required(VERSION 3.25)\nproject(skeletons LANGUAGES CX
 foreach(kind IN LISTS kinds)
   step("mint new-plugin ${kind} acme_${kind}" COMMAND "${mint}" new-plugin ${kind} acme_${kind}
        --dir "${skeletons}/acme_${kind}" EXPECT "wrote" "acme_${kind}.cpp")
-  foreach(f CMakeLists.txt acme_${kind}.cpp README.md test/acme_${kind}_contract_test.cpp)
-    if(NOT EXISTS "${skeletons}/acme_${kind}/${f}")
-      message(FATAL_ERROR "new-plugin ${kind} did not write ${f}")
-    endif()
-  endforeach()
+  expect_files("${skeletons}/acme_${kind}" CMakeLists.txt acme_${kind}.cpp README.md
+               test/acme_${kind}_contract_test.cpp)
   string(APPEND parent "add_subdirectory(acme_${kind})\n")
 endforeach()
 file(WRITE "${skeletons}/CMakeLists.txt" "${parent}")

@@ -1,1 +1,1 @@
-mint_add_plugin(banner_q50 KIND sensor SOURCES banner_q50.cpp LIBRARIES mint_sensor_model)
+mint_add_plugin(banner_q50 KIND sensor SOURCES banner_q50.cpp LIBRARIES mint::sensor_model)

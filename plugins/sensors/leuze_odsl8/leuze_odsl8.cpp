@@ -4,33 +4,19 @@
 
 namespace {
 
-using mint::sensor_model::DeviceDescription;
-using mint::sensor_model::Figures;
 using mint::sensor_model::OutputKind;
 
-DeviceDescription leuze_odsl8() {
-  DeviceDescription d;
-  d.model = "Leuze ODSL 8";
-  //                near  far    resolution noise  linearity response
-  d.datasheet = Figures{20.0, 500.0, 0.1, 0.25, 1.5, 15.0};
-  // After the paper's calibration: systematic error removed, 0.254 mm repeatability (S1, S3).
-  d.paper = Figures{20.0, 500.0, 0.1, 0.254, 0.0, 15.0};
-  d.default_output = OutputKind::current;
-  d.supports_voltage = true;
-  d.supports_current = true;
-  d.rail_tolerance_v = 0.01;
-  d.default_adc_bits = 16;
-  return d;
-}
-
-const DeviceDescription kDevice = leuze_odsl8();
-
-class LeuzeOdsl8 final : public mint::sensor_model::DatasheetSensor {
- public:
-  static constexpr const auto& kParams = mint::sensor_model::kDatasheetSensorParams;
-  explicit LeuzeOdsl8(const mint::sdk::CreateContext& ctx) : DatasheetSensor(ctx, kDevice) {}
+constexpr mint::sensor_model::DeviceDescription kLeuzeOdsl8{
+    .model = "Leuze ODSL 8",
+    //            near  far    resolution noise  linearity response
+    .datasheet = {20.0, 500.0, 0.1, 0.25, 1.5, 15.0},
+    // After the paper's calibration: systematic error removed, 0.254 mm repeatability (S1, S3).
+    .paper = {20.0, 500.0, 0.1, 0.254, 0.0, 15.0},
+    .default_output = OutputKind::current,  // the W4 variant; 0-10 V variants exist too
+    .supports_current = true,
 };
 
 }  // namespace
 
-MINT_PLUGIN(LeuzeOdsl8, "leuze_odsl8", "0.1.0", "Leuze ODSL 8 laser distance sensor (datasheet model, 4-20 mA)")
+MINT_DATASHEET_SENSOR(LeuzeOdsl8, kLeuzeOdsl8, "leuze_odsl8", "0.1.0",
+                      "Leuze ODSL 8 laser distance sensor (datasheet model, 4-20 mA)")

@@ -4,36 +4,19 @@
 
 namespace {
 
-using mint::sensor_model::DeviceDescription;
-using mint::sensor_model::Figures;
-using mint::sensor_model::OutputKind;
-
-DeviceDescription wenglor_cp08() {
-  DeviceDescription d;
-  d.model = "Wenglor CP08MHT80";
-  //                near  far    resolution noise  linearity response
-  d.datasheet = Figures{50.0, 110.0, 0.002, 0.005, 0.010, 1.0};
-  // The paper measured no repeatability for this sensor: the paper preset is the datasheet.
-  d.paper = d.datasheet;
-  d.default_output = OutputKind::digital;
-  d.supports_voltage = true;
-  d.supports_current = true;
-  d.supports_digital = true;
-  d.digital_count_mm = 0.001;  // one count = 1 um
-  d.digital_max_code = 0x7FFFFFFF;
-  d.default_adc_bits = 16;
-  return d;
-}
-
-const DeviceDescription kDevice = wenglor_cp08();
-
-class WenglorCp08 final : public mint::sensor_model::DatasheetSensor {
- public:
-  static constexpr const auto& kParams = mint::sensor_model::kDatasheetSensorParams;
-  explicit WenglorCp08(const mint::sdk::CreateContext& ctx) : DatasheetSensor(ctx, kDevice) {}
+// The paper measured no repeatability for this sensor: no paper figures, the preset `paper` is
+// the datasheet.
+constexpr mint::sensor_model::DeviceDescription kWenglorCp08{
+    .model = "Wenglor CP08MHT80",
+    //            near  far    resolution noise  linearity response
+    .datasheet = {50.0, 110.0, 0.002, 0.005, 0.010, 1.0},
+    .default_output = mint::sensor_model::OutputKind::digital,
+    .supports_current = true,
+    .supports_digital = true,
+    .digital_count_mm = 0.001,  // one count = 1 um; code 0x7FFFFFFF = above range / no target
 };
 
 }  // namespace
 
-MINT_PLUGIN(WenglorCp08, "wenglor_cp08", "0.1.0",
-            "Wenglor CP08MHT80 laser distance sensor (datasheet model, digital 1 um)")
+MINT_DATASHEET_SENSOR(WenglorCp08, kWenglorCp08, "wenglor_cp08", "0.1.0",
+                      "Wenglor CP08MHT80 laser distance sensor (datasheet model, digital 1 um)")

@@ -20,11 +20,13 @@ TEST(AcmeLaser, MeetsTheSensorContract) {
 
 TEST(AcmeLaser, ReadsAFixedTargetWithinItsNoise) {
   mint::testkit::LocalHost host;
-  auto s = host.make<mint::sdk::DistanceSensor>(*mint_plugin_info(),
-                                                "{source: {kind: fixed, distance_mm: 120}, noise_std_mm: 0}");
+  auto s = host.make<mint::sdk::DistanceSensor>(
+      *mint_plugin_info(), "{source: {kind: fixed, distance_mm: 120}, noise_std_mm: 0, linearity_mm: 0, adc_bits: 0}");
   ASSERT_EQ(s->mount({"S1", mint::sdk::Pose::Identity(), mint::sdk::Pose::Identity()}), mint::sdk::Result::ok);
   ASSERT_EQ(s->activate(), mint::sdk::Result::ok);
   mint::sdk::DistanceSample out;
   ASSERT_EQ(s->sample(12'000'000, out), mint::sdk::Result::ok);
-  EXPECT_DOUBLE_EQ(out.distance_mm, 120.0);  // noise 0: the true distance on the 5 um grid
+  // No noise, no linearity error, an ideal input: the true distance on the 5 um grid, through
+  // the 4-20 mA output and back.
+  EXPECT_NEAR(out.distance_mm, 120.0, 1e-9);
 }

@@ -15,7 +15,7 @@ set(transport_src ${PROJECT_SOURCE_DIR}/sdk/src)  # the transports' pure headers
 
 mint_add_test(mint_transport_unit_tests
   SOURCES register_codec_test.cpp latest_sample_test.cpp serial_framing_test.cpp signal_decode_test.cpp
-  LIBRARIES mint::sdk mint_sensor_model Threads::Threads)
+  LIBRARIES mint::sdk mint::sensor_model Threads::Threads)
 target_include_directories(mint_transport_unit_tests PRIVATE ${transport_src})
 
 mint_add_test(mint_sensor_io_tests

@@ -133,7 +133,7 @@ Owned<T> owned_cast(Owned<Plugin>&& p) noexcept {
   T* t = dynamic_cast<T*>(p.get());
   if (!t) return Owned<T>(nullptr, PluginDeleter{});
   PluginDeleter d = p.get_deleter();
-  p.release();
+  (void)p.release();  // ownership moves to the returned handle, with the same deleter
   return Owned<T>(t, std::move(d));
 }
 

@@ -102,6 +102,6 @@ struct AllocationProbe {
 using CountAllocations = std::uint64_t (*)(void (*fn)(void*), void* context);
 
 inline constexpr const char* kNoAllocationCounter =
-    "no allocation counter in this program (tests: link mint_alloc_counter)";
+    "no allocation counter in this program (tests: link mint::alloc_counter)";
 
 }  // namespace mint::testkit

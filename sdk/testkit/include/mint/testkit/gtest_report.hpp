@@ -24,7 +24,7 @@ inline void expect_checks_passed(const CheckReport& report) {
 }
 
 #ifdef MINT_TESTKIT_HAS_ALLOC_COUNTER
-// The probe over the in-tree counter (core/alloc_counter); the test program must link `mint_alloc_counter`.
+// The probe over the SDK's counter (sdk/testkit/alloc_counter); the test program must link `mint::alloc_counter`.
 inline AllocationProbe alloc_counter_probe() {
   return {[] { mint::testing::AllocCounter::start(); },
           [] {

@@ -4,7 +4,7 @@
 //
 //   auto robot = host.make<sdk::RobotInterface>("sim_kuka", yaml);
 //   mint::testkit::RobotContractOptions opt;
-//   opt.allocations = mint::testkit::alloc_counter_probe();  // if the test links mint_alloc_counter
+//   opt.allocations = mint::testkit::alloc_counter_probe();  // if the test links mint::alloc_counter
 //   mint::testkit::check_robot_contract(*robot, opt);
 #include <mint/testkit/gtest_report.hpp>
 #include <mint/testkit/robot_checks.hpp>

@@ -3,7 +3,7 @@
 // thin wrapper over sensor_checks.hpp, which `mint plugin-check` runs without GoogleTest.
 //
 //   mint::testkit::SensorContractOptions opt;
-//   opt.allocations = mint::testkit::alloc_counter_probe();  // if the test links mint_alloc_counter
+//   opt.allocations = mint::testkit::alloc_counter_probe();  // if the test links mint::alloc_counter
 //   mint::testkit::check_sensor_contract(
 //       [&](double d) { return host.make<sdk::DistanceSensor>("leuze_odsl8",
 //           "{ source: { kind: fixed, distance_mm: " + std::to_string(d) + " } }"); }, opt);

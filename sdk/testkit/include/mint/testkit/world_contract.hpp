@@ -4,7 +4,7 @@
 //
 //   auto world = host.make<sdk::World>(info, "{plane: {xyz_mm: [0, 0, 700], abc_deg: [0, 0, 0]}}", "world");
 //   mint::testkit::WorldContractOptions opt;
-//   opt.allocations = mint::testkit::alloc_counter_probe();  // if the test links mint_alloc_counter
+//   opt.allocations = mint::testkit::alloc_counter_probe();  // if the test links mint::alloc_counter
 //   mint::testkit::check_world_contract(*world, host.services, opt);
 #include <mint/testkit/gtest_report.hpp>
 #include <mint/testkit/world_checks.hpp>

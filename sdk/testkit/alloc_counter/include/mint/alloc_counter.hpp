@@ -1,6 +1,6 @@
 #pragma once
 // Counts heap allocations made by the calling thread, to prove that cycle code does not
-// allocate. Link the static library `mint_alloc_counter`: it replaces the global operator
+// allocate. Link the static library `mint::alloc_counter` (CMake): it replaces the global operator
 // new/delete (every variant: plain, array, sized, aligned, nothrow) with malloc/free-based ones
 // that count while the calling thread has counting switched on.
 //

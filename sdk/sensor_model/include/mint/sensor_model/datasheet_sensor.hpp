@@ -2,7 +2,14 @@
 // A distance-sensor plugin built from a device description: reads the common parameters
 // (source, preset, overrides, output, adc_bits), owns the source and the datasheet model,
 // publishes <instance>.raw_mm, .true_mm, .status and .signal_<unit>.
-// Each sensor plugin (banner_q50, leuze_odsl8, wenglor_cp08) is this class with its own figures.
+// Each sensor plugin (banner_q50, leuze_odsl8, wenglor_cp08, sdk/examples/acme_laser, every
+// `mint new-plugin sensor` skeleton) is this class with its own figures:
+//
+//   constexpr mint::sensor_model::DeviceDescription kDevice{
+//       .model = "ACME AL-300", .datasheet = {30.0, 300.0, 0.005, 0.01, 0.06, 1.0},
+//       .default_output = mint::sensor_model::OutputKind::current, .supports_current = true};
+//   MINT_DATASHEET_SENSOR(AcmeLaser, kDevice, "acme_laser", "0.1.0", "ACME AL-300 laser, 30..300 mm")
+#include <mint/sdk/plugin.hpp>
 #include <mint/sdk/sensor.hpp>
 #include <mint/sdk/sources.hpp>
 #include <mint/sensor_model/datasheet_model.hpp>
@@ -15,11 +22,12 @@
 
 namespace mint::sensor_model {
 
-// What a device is, as its datasheet (and the paper) say.
+// What a device is, as its datasheet (and the paper) say. An aggregate: write it with designated
+// initializers, naming only what differs from the defaults below.
 struct DeviceDescription {
   const char* model = "";  // "Leuze ODSL 8", for the report
   Figures datasheet{};     // preset: datasheet
-  Figures paper{};         // preset: paper (the paper's measured repeatability)
+  Figures paper{};         // preset: paper (the paper's measured repeatability); unset = datasheet
   OutputKind default_output = OutputKind::voltage;
   bool supports_voltage = true;
   bool supports_current = false;
@@ -102,3 +110,16 @@ class DatasheetSensor : public sdk::DistanceSensor {
 };
 
 }  // namespace mint::sensor_model
+
+// A distance-sensor plugin that is its device description: the class CLASS (in an unnamed
+// namespace) built on DatasheetSensor with DEVICE, and its MINT_PLUGIN record. DEVICE must have
+// static storage (a namespace-scope constexpr DeviceDescription).
+#define MINT_DATASHEET_SENSOR(CLASS, DEVICE, NAME, VERSION, SUMMARY)                        \
+  namespace {                                                                               \
+  class CLASS final : public ::mint::sensor_model::DatasheetSensor {                        \
+   public:                                                                                  \
+    static constexpr const auto& kParams = ::mint::sensor_model::kDatasheetSensorParams;    \
+    explicit CLASS(const ::mint::sdk::CreateContext& ctx) : DatasheetSensor(ctx, DEVICE) {} \
+  };                                                                                        \
+  }                                                                                         \
+  MINT_PLUGIN(CLASS, NAME, VERSION, SUMMARY)

@@ -13,7 +13,7 @@ Figures choose_figures(const sdk::Params& p, const DeviceDescription& d, std::st
   if (preset == "datasheet") {
     f = d.datasheet;
   } else if (preset == "paper") {
-    f = d.paper;
+    f = d.paper.range_far_mm > 0.0 ? d.paper : d.datasheet;  // no paper figures: the datasheet's
   } else {
     p.fail("preset", "expected 'datasheet' or 'paper', got '" + preset + "'");
   }
