@@ -44,6 +44,8 @@ set_target_properties(mint_alloc_counter PROPERTIES EXPORT_NAME alloc_counter)
 
 # The datasheet model of a distance sensor (mint::sensor_model), for sensor plugins.
 add_subdirectory(sensor_model)
+# The SDK's tools: the Modbus TCP test server (`mint modbus-plane-server`).
+add_subdirectory(tools/modbus_test_server)
 
 # Install: libmint_sdk, the SDK and test-kit headers, and the CMake package for plugin authors.
 include(cmake/MintPackage.cmake)

@@ -22,6 +22,7 @@ set(mint_test_dirs
   sdk
   sdk/transport
   sdk/sensor_model
+  sdk/testkit
   plugins
   plugins/common/plane_math
   plugins/common/rsi_codec

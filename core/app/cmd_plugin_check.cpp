@@ -83,14 +83,11 @@ struct GivenEntry {
 
 bool looks_like_path(const std::string& s) { return s.find('/') != std::string::npos || s.ends_with(".so"); }
 
-// The YAML text of the params block with `source` replaced by a fixed distance (sensors).
-std::string with_fixed_source(const std::string& params_yaml, double distance_mm) {
+// The YAML text of the params block with `source` replaced by the kit's (sensors).
+std::string with_source(const std::string& params_yaml, const std::string& source_yaml) {
   YAML::Node node = YAML::Load(params_yaml);
   if (!node.IsMap()) node = YAML::Node(YAML::NodeType::Map);
-  YAML::Node source(YAML::NodeType::Map);
-  source["kind"] = "fixed";
-  source["distance_mm"] = distance_mm;
-  node["source"] = source;
+  node["source"] = YAML::Load(source_yaml);
   YAML::Emitter out;
   out << YAML::Flow << node;
   return out.c_str();
@@ -136,9 +133,10 @@ CheckReport kind_checks(const PluginCheckArgs& a, const sdk::PluginInfo& info, c
       testkit::SensorContractOptions opt;
       opt.allocations = allocation_probe();
       opt.strict_timing = true;
+      opt.services = &host.services();
       report = testkit::sensor_checks(
-          [&](double d) {
-            return make.template operator()<sdk::DistanceSensor>(with_fixed_source(a.params, d),
+          [&](const std::string& source) {
+            return make.template operator()<sdk::DistanceSensor>(with_source(a.params, source),
                                                                  "check" + std::to_string(instance++));
           },
           opt);

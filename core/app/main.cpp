@@ -10,6 +10,7 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <iostream>
 
 namespace {
@@ -58,12 +59,13 @@ int run_mint(int argc, char** argv) {
 int main(int argc, char** argv) {
   // A command reports its own errors; what escapes one (out of memory, a bug) still ends with a
   // message and the failure exit code, never with std::terminate's abort.
+  // (C stdio here: nothing in a handler may throw again.)
   try {
     return run_mint(argc, argv);
   } catch (const std::exception& e) {
-    fmt::print(std::cerr, "mint: error: {}\n", e.what());
+    std::fprintf(stderr, "mint: error: %s\n", e.what());
   } catch (...) {
-    fmt::print(std::cerr, "mint: error: unknown exception\n");
+    std::fputs("mint: error: unknown exception\n", stderr);
   }
   return mint::app::kExitFailure;
 }

@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cctype>
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -55,7 +56,7 @@ std::vector<PathStep> split_path(const Override& o) {
   return steps;
 }
 
-void apply_override(YAML::Node root, const Override& o) {
+void apply_override(const YAML::Node& root, const Override& o) {  // a node is a handle: edits reach the tree
   YAML::Node value;
   try {
     value = YAML::Load(o.value);
@@ -137,7 +138,7 @@ RunConfig build(const Params& root, const std::string& file) {
   const Params cycle = root.child_or_empty("cycle");
   cycle.reject_unknown_keys({"period_ms", "clock", "seed", "robot_timeout_ms", "watchdog_ms", "realtime"});
   const double period_ms = cycle.has("period_ms") ? cycle.number_in("period_ms", 0.5, 1000.0) : 12.0;
-  cfg.cycle.period_ns = static_cast<std::int64_t>(period_ms * 1e6 + 0.5);
+  cfg.cycle.period_ns = static_cast<std::int64_t>(std::llround(period_ms * 1e6));
   const std::string clock = cycle.string_or("clock", "offline");
   if (clock == "offline") cfg.cycle.clock = sdk::ClockKind::offline;
   else if (clock == "realtime") cfg.cycle.clock = sdk::ClockKind::realtime;

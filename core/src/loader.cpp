@@ -3,6 +3,8 @@
 
 #include <boost/dll/shared_library.hpp>
 
+#include <cxxabi.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
@@ -77,6 +79,46 @@ std::string dlopen_message(const std::exception& e, const fs::path& file) {
   const std::string file_prefix = file.string() + ": ";
   if (what.starts_with(file_prefix)) what.erase(0, file_prefix.size());
   return what;
+}
+
+// What an undefined symbol at load means for a plugin, and what to do. The build-id check that
+// names a differing compiler or C++ library ABI reads the plugin's record, which a library that
+// does not load never shows; so the symbol itself is read: a C++ name is demangled, a
+// std::string of the other libstdc++ ABI (_GLIBCXX_USE_CXX11_ABI) or an SDK function is named.
+std::string undefined_symbol_hint(const std::string& dlopen_text) {
+  constexpr std::string_view marker = "undefined symbol: ";
+  const auto at = dlopen_text.find(marker);
+  if (at == std::string::npos) return "";
+  std::string symbol = dlopen_text.substr(at + marker.size());
+  if (const auto end = symbol.find_first_of(" ,\t\n"); end != std::string::npos) symbol.resize(end);
+  std::string name = symbol;
+  int status = -1;
+  if (char* d = abi::__cxa_demangle(symbol.c_str(), nullptr, nullptr, &status); d && status == 0) {
+    name = d;
+    std::free(d);
+  }
+  std::string hint = name == symbol ? "" : " (" + name + ")";
+  const bool names_string =
+      name.find("std::") != std::string::npos &&
+      (name.find("basic_string") != std::string::npos || name.find("std::string") != std::string::npos ||
+       name.find("std::list") != std::string::npos);
+  const bool cxx11 = symbol.find("cxx11") != std::string::npos;
+  const int host_abi = _GLIBCXX_USE_CXX11_ABI;
+  if (names_string && cxx11 != (host_abi == 1)) {
+    hint += ": the plugin was built with _GLIBCXX_USE_CXX11_ABI=" + std::string(cxx11 ? "1" : "0") +
+            " and this mint with _GLIBCXX_USE_CXX11_ABI=" + std::to_string(host_abi) +
+            " (the C++ library's std::string differs): rebuild the plugin without overriding "
+            "_GLIBCXX_USE_CXX11_ABI (or with the same value as mint)";
+  } else if (name.find("mint::") != std::string::npos) {
+    hint += ": a function of the mint SDK this mint (SDK " + std::string(sdk::kSdkVersion) +
+            ") does not have: the plugin was built against another SDK version; rebuild it against this one "
+            "(find_package(mint) from this install)";
+  } else {
+    hint +=
+        ": the plugin needs a library that is not loaded, or one of another version: link it into the "
+        "plugin (target_link_libraries) or rebuild the plugin against this mint";
+  }
+  return hint;
 }
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
@@ -188,7 +230,8 @@ const PluginLoader::Entry& PluginLoader::open_entry(const fs::path& file) const 
       // RTLD_NOW: unresolved symbols fail here, and no lazy binding happens later in the cycle.
       library->load(key, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
     } catch (const std::exception& e) {
-      entry.problem = f + ": cannot be loaded: " + dlopen_message(e, key);
+      const std::string why = dlopen_message(e, key);
+      entry.problem = f + ": cannot be loaded: " + why + undefined_symbol_hint(why);
     }
     if (entry.problem.empty()) {
       if (!library->has("mint_plugin_info")) {
@@ -315,6 +358,9 @@ const sdk::PluginInfo& PluginLoader::find(sdk::PluginKind kind, std::string_view
       message += (i ? (i + 1 == others.size() ? " or '" : ", '") : "'") + others[i] + "'";
     message += "?";
   }
+  message +=
+      ". Another directory joins the search path with MINT_PLUGIN_PATH=DIR (':'-separated), "
+      "`plugin_path: [DIR]` in the configuration or --plugin-path DIR";
   throw LoadError(message);
 }
 

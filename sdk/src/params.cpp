@@ -374,7 +374,7 @@ void Params::reject_unknown_keys(const std::vector<std::string_view>& allowed) c
 }
 
 std::string Params::file_path(std::string_view key) const {
-  const std::string value = string(key);
+  std::string value = string(key);  // not const: returned by move
   const std::filesystem::path p(value);
   if (p.is_absolute() || node_->file.empty() || node_->file.front() == '<') return value;
   return (std::filesystem::path(node_->file).parent_path() / p).lexically_normal().string();

@@ -1,6 +1,6 @@
 // Distance sources: where a sensor plugin's raw reading comes from (sources.hpp).
 //   sim    - casts the sensor's beam into the simulated world (service "sim_world")
-//   fixed  - a constant true distance (bench tests, contract tests)
+//   fixed  - a constant true distance, or a constant wire signal (bench tests, contract tests)
 //   replay - a column of a recorded run.csv, loaded completely at construction
 //   modbus_tcp, serial - transports with an I/O thread (transport/)
 #include <mint/sdk/sources.hpp>
@@ -69,6 +69,46 @@ class FixedSource final : public DistanceSource {
  private:
   double distance_mm_;
 };
+
+// A constant wire signal (V, mA or counts), as a transport would deliver it: the sensor's output
+// stage decodes it (bench tests, the contract kit's output-stage check).
+class FixedSignalSource final : public DistanceSource {
+ public:
+  FixedSignalSource(const char* unit, double signal) : unit_(unit), signal_(signal) {}
+  Result mount(const SensorMount&) override { return Result::ok; }
+  Result read(TimeNs, SourceReading& out) noexcept override {
+    out.distance_mm = kNaN;
+    out.is_model_input = false;
+    out.kind = SourceKind::signal;
+    out.signal = signal_;
+    return Result::ok;
+  }
+  const char* signal_unit() const noexcept override { return unit_; }
+
+ private:
+  const char* unit_;
+  double signal_;
+};
+
+std::unique_ptr<DistanceSource> make_fixed(const Params& source) {
+  source.reject_unknown_keys({"kind", "distance_mm", "signal_V", "signal_mA", "signal_counts"});
+  const char* given = nullptr;
+  int count = 0;
+  for (const char* key : {"distance_mm", "signal_V", "signal_mA", "signal_counts"})
+    if (source.has(key)) {
+      given = key;
+      ++count;
+    }
+  if (count != 1)
+    source.fail("",
+                "a fixed source takes one of distance_mm (a true distance), signal_V, signal_mA or "
+                "signal_counts (a wire signal)");
+  const std::string key = given;
+  if (key == "distance_mm") return std::make_unique<FixedSource>(source.number("distance_mm"));
+  static constexpr const char* kUnits[] = {"V", "mA", "counts"};
+  const char* unit = key == "signal_V" ? kUnits[0] : key == "signal_mA" ? kUnits[1] : kUnits[2];
+  return std::make_unique<FixedSignalSource>(unit, source.number(key));
+}
 
 // One column of a CSV file, indexed by `time_s` (seconds) or by `tick`.
 class ReplaySource final : public DistanceSource {
@@ -186,10 +226,7 @@ std::unique_ptr<DistanceSource> make_source(const Params& source, const CreateCo
     if (source.is_map()) source.reject_unknown_keys({"kind"});
     return make_sim(source, ctx);
   }
-  if (kind == "fixed") {
-    source.reject_unknown_keys({"kind", "distance_mm"});
-    return std::make_unique<FixedSource>(source.number("distance_mm"));
-  }
+  if (kind == "fixed") return make_fixed(source);
   if (kind == "replay") return make_replay(source, ctx);
   if (kind == "modbus_tcp") return transport::make_modbus_tcp_source(source);
   if (kind == "serial") return transport::make_serial_source(source);

@@ -88,25 +88,31 @@ TEST(PluginLoader, FindsAGoodPluginAndReadsItsRecord) {
   EXPECT_EQ(&loader.open_file(kDir / "mint_sensor_good.so"), &info);
 }
 
+// How a "not found" says to extend the search path.
+const std::string kExtend =
+    ". Another directory joins the search path with MINT_PLUGIN_PATH=DIR (':'-separated), "
+    "`plugin_path: [DIR]` in the configuration or --plugin-path DIR";
+
 TEST(PluginLoader, NotFoundListsEveryDirectoryAndSuggestsNamesOfThatKind) {
   const fs::path missing = kDir / "no_such_subdirectory";
   PluginLoader loader({missing, kDir});
   EXPECT_EQ(load_error([&] { loader.find(PluginKind::sensor, "god"); }),
             "sensor plugin 'god' not found: no mint_sensor_god.so in " + missing.string() + " (no such directory), " +
-                kDir.string() + "; did you mean 'good' or 'throwing'?");
+                kDir.string() + "; did you mean 'good' or 'throwing'?" + kExtend);
   EXPECT_EQ(load_error([&] { loader.find(PluginKind::robot, "sim_kuka"); }),
             "robot plugin 'sim_kuka' not found: no mint_robot_sim_kuka.so in " + missing.string() +
-                " (no such directory), " + kDir.string() + "; no robot plugins were found there");
+                " (no such directory), " + kDir.string() + "; no robot plugins were found there" + kExtend);
   EXPECT_EQ(load_error([&] { loader.find(PluginKind::filter, "pas"); }),
             "filter plugin 'pas' not found: no mint_filter_pas.so in " + missing.string() + " (no such directory), " +
-                kDir.string() + "; did you mean 'pass'?");
+                kDir.string() + "; did you mean 'pass'?" + kExtend);
 }
 
 TEST(PluginLoader, EmptySearchPathIsSaid) {
   PluginLoader loader({});
   EXPECT_EQ(load_error([&] { loader.find(PluginKind::sensor, "good"); }),
             "sensor plugin 'good' not found: no mint_sensor_good.so in any directory (the plugin "
-            "search path is empty); no sensor plugins were found there");
+            "search path is empty); no sensor plugins were found there" +
+                kExtend);
 }
 
 TEST(PluginLoader, RefusesAnotherAbiVersionNamingBoth) {
@@ -163,7 +169,22 @@ TEST(PluginLoader, PassesOnTheDynamicLoadersWords) {
             file("mint_sensor_not_elf") + ": cannot be loaded: invalid ELF header");
   // RTLD_NOW: an unresolved symbol fails at load, not in the middle of a cycle.
   EXPECT_EQ(load_error([&] { loader.find(PluginKind::sensor, "unresolved"); }),
-            file("mint_sensor_unresolved") + ": cannot be loaded: undefined symbol: mint_test_missing_function");
+            file("mint_sensor_unresolved") +
+                ": cannot be loaded: undefined symbol: mint_test_missing_function: the plugin needs a library that "
+                "is not loaded, or one of another version: link it into the plugin (target_link_libraries) or "
+                "rebuild the plugin against this mint");
+}
+
+TEST(PluginLoader, AnUndefinedStringOfTheOtherCxxAbiIsExplained) {
+  // Built with _GLIBCXX_USE_CXX11_ABI=0: it calls sdk::Params::parse with the old std::string,
+  // which libmint_sdk does not define. The build-id check never runs: the library does not load.
+  PluginLoader loader({kDir});
+  const std::string e = load_error([&] { loader.find(PluginKind::sensor, "old_string_abi"); });
+  EXPECT_NE(e.find("cannot be loaded: undefined symbol: _Z"), std::string::npos) << e;
+  EXPECT_NE(e.find(" (mint::sdk::"), std::string::npos) << e;  // demangled
+  EXPECT_NE(e.find("the plugin was built with _GLIBCXX_USE_CXX11_ABI=0 and this mint with _GLIBCXX_USE_CXX11_ABI=1"),
+            std::string::npos)
+      << e;
 }
 
 TEST(PluginLoader, OpenFileOfAMissingFileOrADirectory) {
@@ -263,8 +284,9 @@ TEST(PluginLoader, ListShowsEveryFileWithItsProblemAndShadowedDuplicates) {
   for (const auto& r : records) files.push_back(r.file.filename().string());
   const std::vector<std::string> expected_files = {
       "mint_filter_pass.so", "mint_sensor_good.so", "mint_sensor_misnamed.so", "mint_sensor_no_symbol.so",
-      "mint_sensor_not_elf.so", "mint_sensor_other_build.so", "mint_sensor_throwing.so", "mint_sensor_unresolved.so",
-      "mint_sensor_wrong_abi.so", "mint_sensor_wrong_kind.so", "mint_sensor_wrong_size.so",
+      "mint_sensor_not_elf.so", "mint_sensor_old_string_abi.so", "mint_sensor_other_build.so",
+      "mint_sensor_throwing.so", "mint_sensor_unresolved.so", "mint_sensor_wrong_abi.so", "mint_sensor_wrong_kind.so",
+      "mint_sensor_wrong_size.so",
       // then the second directory
       "mint_filter_other.so", "mint_sensor_good.so"};
   EXPECT_EQ(files, expected_files);

@@ -70,12 +70,29 @@ TEST(Sources, FixedIsAConstantModelInput) {
   EXPECT_TRUE(r.is_model_input);
 }
 
+TEST(Sources, AFixedSignalIsAWireSignalInItsUnit) {
+  ContextHolder h;
+  for (const auto& [key, unit] : {std::pair{"signal_V", "V"}, {"signal_mA", "mA"}, {"signal_counts", "counts"}}) {
+    auto s = source_from(h, std::string("{ kind: fixed, ") + key + ": 12.25 }");
+    sdk::SourceReading r;
+    EXPECT_EQ(s->read(0, r), Result::ok);
+    EXPECT_EQ(r.kind, sdk::SourceKind::signal);
+    EXPECT_EQ(r.signal, 12.25);
+    EXPECT_TRUE(std::isnan(r.distance_mm));
+    EXPECT_FALSE(r.is_model_input);
+    EXPECT_STREQ(s->signal_unit(), unit);
+  }
+}
+
 TEST(Sources, KindsAndShapesAreChecked) {
   EXPECT_NE(error_of("fixd").find("a source given as a word must be 'sim'"), std::string::npos);
   EXPECT_NE(error_of("{ kind: laser }")
                 .find("unknown source kind 'laser' (expected sim, fixed, replay, modbus_tcp or serial)"),
             std::string::npos);
-  EXPECT_NE(error_of("{ kind: fixed }").find("distance_mm: missing required key"), std::string::npos);
+  const std::string one_of =
+      "a fixed source takes one of distance_mm (a true distance), signal_V, signal_mA or signal_counts (a wire signal)";
+  EXPECT_NE(error_of("{ kind: fixed }").find(one_of), std::string::npos);
+  EXPECT_NE(error_of("{ kind: fixed, distance_mm: 1, signal_mA: 12 }").find(one_of), std::string::npos);
   EXPECT_NE(error_of("{ kind: fixed, distance_mm: 1, file: x }").find("file: unknown key"), std::string::npos);
   EXPECT_NE(error_of("sim").find("source: sim needs a simulated world"), std::string::npos);
   EXPECT_NE(error_of("{ kind: sim }").find("source: sim needs a simulated world"), std::string::npos);

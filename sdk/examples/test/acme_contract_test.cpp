@@ -11,11 +11,16 @@ extern "C" const mint::sdk::PluginInfo* mint_plugin_info();
 TEST(AcmeLaser, MeetsTheSensorContract) {
   mint::testkit::LocalHost host;
   int n = 0;
-  mint::testkit::check_sensor_contract([&](double d) {
-    return host.make<mint::sdk::DistanceSensor>(*mint_plugin_info(),
-                                                "{source: {kind: fixed, distance_mm: " + std::to_string(d) + "}}",
-                                                "S" + std::to_string(n++));
-  });
+  mint::testkit::SensorContractOptions opt;
+  opt.services = &host.services;  // the step response through `source: sim`
+  mint::testkit::check_sensor_contract(
+      [&](const std::string& source) {
+        std::string params = "{source: ";
+        params += source;
+        params += "}";
+        return host.make<mint::sdk::DistanceSensor>(*mint_plugin_info(), params, "S" + std::to_string(n++));
+      },
+      opt);
 }
 
 TEST(AcmeLaser, ReadsAFixedTargetWithinItsNoise) {

@@ -101,6 +101,13 @@ sdk::SensorSpec DatasheetSensor::spec() const noexcept {
   s.noise_std_mm = f.noise_std_mm;
   s.response_time_ms = f.response_time_ms;
   s.max_sample_time_us = max_sample_time_us_;
+  s.linearity_mm = f.linearity_mm;
+  const OutputStage& out = model_->output();
+  s.signal_unit = out.unit;
+  s.signal_at_near = out.signal_at_near;
+  s.signal_at_far = out.signal_at_far;
+  s.signal_below_range = out.below_level;
+  s.signal_above_range = out.above_level;
   return s;
 }
 

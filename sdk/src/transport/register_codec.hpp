@@ -10,6 +10,7 @@
 // for a 4-20 mA input at 3.8 mA) gives a signal below signal_lo, which the sensor's output stage
 // then reads as its out-of-range level.
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string_view>
@@ -52,14 +53,11 @@ inline double decode_registers(const std::uint16_t* regs, Encoding e, WordOrder 
 inline void encode_registers(double value, Encoding e, WordOrder order, std::uint16_t* regs) noexcept {
   std::uint32_t word = 0;
   switch (e) {
-    case Encoding::u16: regs[0] = static_cast<std::uint16_t>(static_cast<std::int64_t>(value + 0.5)); return;
-    case Encoding::s16:
-      regs[0] = static_cast<std::uint16_t>(static_cast<std::int16_t>(value < 0 ? value - 0.5 : value + 0.5));
-      return;
-    case Encoding::u32: word = static_cast<std::uint32_t>(static_cast<std::int64_t>(value + 0.5)); break;
-    case Encoding::s32:
-      word = static_cast<std::uint32_t>(static_cast<std::int32_t>(value < 0 ? value - 0.5 : value + 0.5));
-      break;
+    // Rounded half away from zero (std::llround), then wrapped into the register's width.
+    case Encoding::u16: regs[0] = static_cast<std::uint16_t>(std::llround(value)); return;
+    case Encoding::s16: regs[0] = static_cast<std::uint16_t>(static_cast<std::int16_t>(std::llround(value))); return;
+    case Encoding::u32: word = static_cast<std::uint32_t>(std::llround(value)); break;
+    case Encoding::s32: word = static_cast<std::uint32_t>(static_cast<std::int32_t>(std::llround(value))); break;
     case Encoding::f32: word = std::bit_cast<std::uint32_t>(static_cast<float>(value)); break;
   }
   const auto hi = static_cast<std::uint16_t>(word >> 16);

@@ -21,6 +21,9 @@ mint_test_plugin(mint_sensor_wrong_kind wrong_kind.cpp)
 mint_test_plugin(mint_sensor_no_symbol no_symbol.cpp)
 mint_test_plugin(mint_sensor_other_build other_build.cpp)
 mint_test_plugin(mint_sensor_unresolved unresolved.cpp)
+# The other std::string: its SDK calls resolve to symbols libmint_sdk does not define.
+mint_test_plugin(mint_sensor_old_string_abi old_string_abi.cpp)
+target_compile_definitions(mint_test_plugin_mint_sensor_old_string_abi PRIVATE _GLIBCXX_USE_CXX11_ABI=0)
 mint_test_plugin(mint_sensor_misnamed misnamed.cpp)
 mint_test_plugin(mint_filter_pass pass_filter.cpp)
 

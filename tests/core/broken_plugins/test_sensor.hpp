@@ -14,7 +14,12 @@ class FixedSensor : public DistanceSensor {
       {"distance_mm", ParamType::number, true, "mm", nullptr, "the distance it reports", 0.0, 1000.0},
   };
   explicit FixedSensor(const CreateContext& ctx) : distance_mm_(ctx.params.number("distance_mm")) {}
-  SensorSpec spec() const noexcept override { return SensorSpec{0.0, 1000.0, 0.001, 0.0, 0.0, 50.0}; }
+  SensorSpec spec() const noexcept override {
+    SensorSpec s;
+    s.range_far_mm = 1000.0;
+    s.resolution_mm = 0.001;
+    return s;
+  }
 
  protected:
   Result on_mount(const SensorMount&) override { return Result::ok; }

@@ -264,8 +264,11 @@ TEST(SensorPlugins, AllMeetTheSensorContract) {
     int n = 0;
     testkit::SensorContractOptions opt;
     opt.allocations = testkit::alloc_counter_probe();
+    opt.services = &host.services;
     testkit::check_sensor_contract(
-        [&](double d) { return host.make<sdk::DistanceSensor>(plugin, fixed(d), "contract" + std::to_string(n++)); },
+        [&](const std::string& source) {
+          return host.make<sdk::DistanceSensor>(plugin, "{source: " + source + "}", "contract" + std::to_string(n++));
+        },
         opt);
   }
 }

@@ -1,15 +1,7 @@
 # Tests of sdk/src/transport: sensor transports (source: modbus_tcp, serial): the register codec, the lock-free hand-off,
 # the serial framing, both sources against a loopback Modbus TCP test server and a
 # pseudo-terminal pair, the sensors decoding their wire signal, and a closed loop through Modbus.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(MODBUS REQUIRED IMPORTED_TARGET libmodbus>=3.1)
-
-add_library(mint_modbus_test_server STATIC modbus_test_server.cpp)
-target_link_libraries(mint_modbus_test_server PUBLIC PkgConfig::MODBUS Threads::Threads PRIVATE mint_warnings)
-
-# The test server as a program, for runs by hand (docs/sensors.md).
-add_executable(mint-modbus-plane-server modbus_plane_server.cpp)
-target_link_libraries(mint-modbus-plane-server PRIVATE mint_modbus_test_server mint_warnings)
+# The Modbus TCP test server (mint_modbus_test_server) is the SDK's, in sdk/tools/modbus_test_server.
 
 set(transport_src ${PROJECT_SOURCE_DIR}/sdk/src)  # the transports' pure headers
 

@@ -23,7 +23,7 @@ bool fit_plane(std::span<const sdk::Vec3> points, PlaneFitResult& out) {
   // computeDirect) keeps the small eigenvector accurate when two eigenvalues are far apart.
   const Eigen::SelfAdjointEigenSolver<sdk::Mat3> solver(cov);
   if (solver.info() != Eigen::Success) return false;
-  const sdk::Vec3 lambda = solver.eigenvalues();  // ascending
+  const sdk::Vec3& lambda = solver.eigenvalues();  // ascending
   out.centroid = centroid;
   out.normal = solver.eigenvectors().col(0).normalized();
   out.rms_residual_mm = std::sqrt(std::max(lambda(0), 0.0));

@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <csignal>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 
@@ -21,9 +22,7 @@ mint::rsi::UdpEndpoint endpoint_or_throw(const std::string& text, const char* wh
   return *e;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run_rsi_sim(int argc, char** argv) {
   using mint::rsi_sim::SimOptions;
   SimOptions o;
   std::string target = "127.0.0.1:49152", bind, json_file, limit_action = "clamp";
@@ -115,4 +114,15 @@ int main(int argc, char** argv) {
     std::cerr << "mint-rsi-sim: " << e.what() << "\n";
     return 2;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run_rsi_sim(argc, argv);
+  } catch (...) {  // what escaped even the error report (C stdio: it cannot throw again)
+    std::fputs("mint-rsi-sim: unexpected error\n", stderr);
+  }
+  return 2;
 }

@@ -17,13 +17,23 @@ struct SensorMount {
 };
 
 // The static figures a sensor declares (from its datasheet and configuration).
+// What a sensor declares of itself: its datasheet, as the contract checks (sdk/testkit) hold
+// it to. Every figure is checked against what the sensor does.
 struct SensorSpec {
-  double range_near_mm = 0.0;  // measuring range, nearest distance
-  double range_far_mm = 0.0;   // measuring range, farthest distance
-  double resolution_mm = 0.0;
-  double noise_std_mm = 0.0;  // repeatability as one standard deviation
-  double response_time_ms = 0.0;
+  double range_near_mm = 0.0;        // measuring range, nearest distance
+  double range_far_mm = 0.0;         // measuring range, farthest distance
+  double resolution_mm = 0.0;        // the smallest step of a reading (device and receiving input)
+  double noise_std_mm = 0.0;         // repeatability as one standard deviation
+  double response_time_ms = 0.0;     // time constant of a first-order response; 0 = immediate
   double max_sample_time_us = 50.0;  // the longest sample() may take (contract-checked)
+  double linearity_mm = 0.0;         // the largest deterministic error over the range
+  // The output stage a wire signal (a source of kind signal: modbus_tcp, or `fixed` with
+  // signal_V / signal_mA / signal_counts) is decoded through; "" = read as distances only.
+  const char* signal_unit = "";      // "V", "mA" or "counts"; a string with static storage
+  double signal_at_near = kNaN;      // the signal at range_near_mm
+  double signal_at_far = kNaN;       // the signal at range_far_mm
+  double signal_below_range = kNaN;  // what the device outputs for a target too near
+  double signal_above_range = kNaN;  // ... too far, or no target at all
 };
 
 class DistanceSensor : public Plugin {

@@ -6,6 +6,7 @@
 //
 //   source: sim                                   # the simulated world (needs a sim robot)
 //   source: { kind: fixed, distance_mm: 100.0 }  # a constant distance
+//   source: { kind: fixed, signal_mA: 12.0 }     # a constant wire signal (signal_V, _counts)
 //   source: { kind: replay, file: runs/p/run.csv, column: perp.S1.raw_mm }
 //   source: { kind: modbus_tcp, host: 192.168.0.10, port: 502, unit_id: 1, register: 0,
 //             register_type: input, encoding: s16, raw_range: [0, 32767],

@@ -7,13 +7,13 @@
 #include <cstdint>
 
 #define MINT_SDK_VERSION_MAJOR 0
-#define MINT_SDK_VERSION_MINOR 3
+#define MINT_SDK_VERSION_MINOR 4
 #define MINT_SDK_VERSION_PATCH 0
-#define MINT_SDK_VERSION_STRING "0.3.0"
+#define MINT_SDK_VERSION_STRING "0.4.0"
 
 namespace mint::sdk {
 
-inline constexpr std::uint32_t kAbiVersion = 3;
+inline constexpr std::uint32_t kAbiVersion = 4;
 inline constexpr const char* kSdkVersion = MINT_SDK_VERSION_STRING;
 
 }  // namespace mint::sdk

@@ -241,9 +241,9 @@ TEST(DrillingFeed, ClaimsZAlongTheToolAxisInItsPivotFrame) {
 
 TEST(DrillingFeed, MeetsTheModuleContract) {
   mint::testing::PluginHost host;
-  host.channels.add("perp.square");
   testkit::ModuleContractOptions opt;
   opt.allocations = testkit::alloc_counter_probe();
+  opt.inputs = {{"perp.square", 1.0}};  // square: the feed runs during the checks
   testkit::check_module_contract({[&] {
                                     return host.make<sdk::Module>(
                                         "drilling_feed",
@@ -253,6 +253,8 @@ TEST(DrillingFeed, MeetsTheModuleContract) {
                                   },
                                   &host.channels, "drill"},
                                  opt);
+  // The input was the kit's, held at 1 for the whole check; the module only read it.
+  EXPECT_EQ(host.channels.get(host.channels.find("perp.square")), 1.0);
 }
 
 }  // namespace

@@ -137,7 +137,7 @@ Plate initial_plate(const std::vector<sdk::Beam>& beams, const std::vector<Plate
   Eigen::MatrixXd P(3, static_cast<Eigen::Index>(spots.size()));
   for (std::size_t k = 0; k < spots.size(); ++k) P.col(static_cast<Eigen::Index>(k)) = spots[k] - centroid;
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(P, Eigen::ComputeThinU);
-  const auto sv = svd.singularValues();
+  const auto& sv = svd.singularValues();
   if (!(sv(1) > 1e-6 * std::max(sv(0), 1e-12)))
     throw PoseSetError(
         "the spots of the nominal beams are all on one line in BASE: the plate's "
@@ -204,7 +204,7 @@ double check_rank(const Eigen::MatrixXd& Jm, const std::vector<std::string>& nam
     if (!(scale(j) > 0)) scale(j) = 1.0;
   const Eigen::MatrixXd Js = Jm * scale.cwiseInverse().asDiagonal();
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(Js, Eigen::ComputeThinV);
-  const auto sv = svd.singularValues();
+  const auto& sv = svd.singularValues();
   const double rel = sv(sv.size() - 1) / sv(0);
   if (!(rel >= rank_tolerance)) {
     const Eigen::VectorXd v = svd.matrixV().col(sv.size() - 1);

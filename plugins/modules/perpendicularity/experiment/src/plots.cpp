@@ -33,7 +33,7 @@ void write_value(std::ostream& out, double v) {
 
 // Writes every script next to the plots (so `gnuplot -e ... fig9.gp` can be re-run by hand).
 fs::path install_scripts(const fs::path& plot_dir) {
-  const fs::path dir = plot_dir / "scripts";
+  fs::path dir = plot_dir / "scripts";  // not const: returned by move
   fs::create_directories(dir);
   for (const char* name : {"common.gp", "fig9.gp", "fig10.gp", "fig11.gp", "overlay.gp"}) {
     std::ofstream(dir / name, std::ios::binary) << embedded_script(name);

@@ -42,7 +42,7 @@ struct DeviceDescription {
 // The parameters every datasheet sensor takes (the plugin's kParams).
 inline constexpr sdk::ParamSpec kDatasheetSensorParams[] = {
     {"source", sdk::ParamType::any, true, "", nullptr,
-     "where the reading comes from: sim | {kind: fixed, distance_mm} | "
+     "where the reading comes from: sim | {kind: fixed, distance_mm | signal_V | signal_mA | signal_counts} | "
      "{kind: replay, file, column, index} | {kind: modbus_tcp, host, port, unit_id, register, "
      "register_type, encoding, word_order, raw_range, signal_range_V|_mA|_counts, poll_ms, timeout_ms, "
      "max_age_ms} | {kind: serial, device, baud, stop_bits, protocol, max_age_ms} (docs/sensors.md)"},

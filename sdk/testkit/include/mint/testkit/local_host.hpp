@@ -9,6 +9,9 @@
 // The parameters are validated against the plugin's schema first, as the mint host does, and
 // handed over with the schema attached (absent keys read as its defaults). The
 // host cannot create sub-plugins (a module's sensors): create() throws ConfigError.
+//
+// make_class<T>() creates an object of a plugin class directly, without its MINT_PLUGIN record:
+// several plugin classes can be tested in one program (e.g. variants of one sensor).
 #include <mint/sdk/plugin.hpp>
 
 #include <spdlog/sinks/null_sink.h>
@@ -37,14 +40,20 @@ class LocalHost final : public sdk::PluginFactory {
 
   sdk::Owned<sdk::Plugin> create_from(const sdk::PluginInfo& info, const std::string& yaml_params,
                                       const std::string& instance) {
-    names_.push_back(instance);
-    params_.push_back(sdk::validate(sdk::Params::parse(yaml_params, "<test>"), info.params, info.param_count));
-    const sdk::CreateContext ctx{names_.back(), params_.back(), *logger, events,    services,
-                                 channels,      *this,          cycle,   cycle.seed};
+    const sdk::CreateContext ctx = context(info.params, info.param_count, yaml_params, instance);
     char error[1024] = {0};
     sdk::Plugin* p = info.create(ctx, error, sizeof error);
     if (!p) throw std::runtime_error(std::string(info.name) + " failed to create: " + error);
     return sdk::Owned<sdk::Plugin>(p, sdk::PluginDeleter{nullptr, info.destroy});
+  }
+
+  // An object of the plugin class T (constructor T(const CreateContext&), parameters in
+  // T::kParams), made here: no plugin record, no loader. A constructor that throws throws here.
+  template <class T>
+  sdk::Owned<T> make_class(const std::string& yaml_params = "{}", const std::string& instance = "under_test") {
+    const sdk::CreateContext ctx =
+        context(sdk::detail::param_table<T>(), sdk::detail::param_count<T>(), yaml_params, instance);
+    return sdk::Owned<T>(new T(ctx), sdk::PluginDeleter{nullptr, [](sdk::Plugin* p) { delete p; }});
   }
 
   template <class T>
@@ -60,6 +69,15 @@ class LocalHost final : public sdk::PluginFactory {
   }
 
  private:
+  // The context of one creation; its name and params live as long as this host.
+  sdk::CreateContext context(const sdk::ParamSpec* schema, std::size_t schema_size, const std::string& yaml_params,
+                             const std::string& instance) {
+    names_.push_back(instance);
+    params_.push_back(sdk::validate(sdk::Params::parse(yaml_params, "<test>"), schema, schema_size));
+    return sdk::CreateContext{names_.back(), params_.back(), *logger, events,    services,
+                              channels,      *this,          cycle,   cycle.seed};
+  }
+
   std::deque<sdk::Params> params_;
   std::deque<std::string> names_;
 };

@@ -17,6 +17,8 @@
 #include <exception>
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace mint::testkit {
 
@@ -26,13 +28,17 @@ struct ModuleContractOptions {
   sdk::RobotLimits limits{0.5, 0.0087, 2};  // announced to the module in the CycleContext
   AllocationProbe allocations{};
   double claim_tolerance = 1e-6;  // mm or rad outside the claims that still counts as rounding
+  // Channels of other modules this one reads, e.g. {{"perp.square", 1.0}}: created (or set) in
+  // the channel table before the module is created and held for the whole check, as
+  // `mint plugin-check --channel perp.square=1` does. They are not the module's own channels.
+  std::vector<std::pair<std::string, double>> inputs;
 };
 
-// Makes the module under test. `channels` is the table the factory's CreateContext uses and
-// `instance` the instance name it creates the module with.
+// Makes the module under test. `channels` is the table the factory's CreateContext uses (the
+// checks add the options' inputs to it) and `instance` the instance name it creates the module with.
 struct ModuleUnderTest {
   std::function<sdk::Owned<sdk::Module>()> make;
-  const sdk::Channels* channels = nullptr;
+  sdk::Channels* channels = nullptr;
   std::string instance;
 };
 
@@ -193,6 +199,17 @@ inline CheckReport module_checks(const ModuleUnderTest& mut, const ModuleContrac
   using namespace mint::sdk;
   CheckReport report;
   Owned<Module> m(nullptr, PluginDeleter{});
+  if (!opt.inputs.empty()) {
+    Check c(report, "its input channels are there");
+    if (!c.expect(mut.channels != nullptr, "inputs given but no channel table (ModuleUnderTest::channels)"))
+      return report;
+    for (const auto& [name, value] : opt.inputs) {
+      ChannelId id = mut.channels->find(name);
+      if (id == kNoChannel) id = mut.channels->add(name);
+      mut.channels->set(id, value);
+    }
+    c.note(str(opt.inputs.size(), " input channels set"));
+  }
   const std::size_t channels_before = mut.channels ? mut.channels->size() : 0;
   {
     Check c(report, "the factory makes the module");

@@ -6,6 +6,9 @@
 //   mint::testkit::ModuleUnderTest mut{[&] { return host.make<sdk::Module>("drilling_feed", yaml, "drill"); },
 //                                      &host.channels, "drill"};
 //   mint::testkit::check_module_contract(mut);
+//
+// A module that reads other modules' channels gets them through the options, as
+// `mint plugin-check --channel` does: opt.inputs = {{"perp.square", 1.0}}.
 #include <mint/testkit/gtest_report.hpp>
 #include <mint/testkit/module_checks.hpp>
 

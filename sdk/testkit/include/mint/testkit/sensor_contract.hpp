@@ -2,11 +2,15 @@
 // Contract checks any distance-sensor plugin can be run against (GoogleTest, header-only): a
 // thin wrapper over sensor_checks.hpp, which `mint plugin-check` runs without GoogleTest.
 //
+//   mint::testkit::LocalHost host;
 //   mint::testkit::SensorContractOptions opt;
 //   opt.allocations = mint::testkit::alloc_counter_probe();  // if the test links mint::alloc_counter
+//   opt.services = &host.services;                           // for the step response through `sim`
 //   mint::testkit::check_sensor_contract(
-//       [&](double d) { return host.make<sdk::DistanceSensor>("leuze_odsl8",
-//           "{ source: { kind: fixed, distance_mm: " + std::to_string(d) + " } }"); }, opt);
+//       [&](const std::string& source) {
+//         return host.make<mint::sdk::DistanceSensor>(*mint_plugin_info(), "{source: " + source + "}");
+//       },
+//       opt);
 //
 // What is checked: see sensor_checks.hpp. sample()'s duration is recorded as the test property
 // worst_sample_time_us, never asserted (no timing assertions in unit tests).
@@ -15,7 +19,7 @@
 
 namespace mint::testkit {
 
-inline void check_sensor_contract(const SensorAtDistance& make, const SensorContractOptions& opt = {}) {
+inline void check_sensor_contract(const SensorWithSource& make, const SensorContractOptions& opt = {}) {
   SensorContractOptions o = opt;
   o.strict_timing = false;
   const CheckReport report = sensor_checks(make, o);
