@@ -18,7 +18,7 @@ esac
 
 files=()
 while IFS= read -r -d '' f; do files+=("$f"); done \
-  < <(git ls-files -z -- '*.cpp' '*.hpp' '*.h' '*.cc' '*.cxx' '*.hxx')
+  < <(git ls-files -z --cached --others --exclude-standard -- '*.cpp' '*.hpp' '*.h' '*.cc' '*.cxx' '*.hxx')
 [ ${#files[@]} -gt 0 ] || { echo "format.sh: no tracked C++ files" >&2; exit 2; }
 
 if [ "$mode" = apply ]; then

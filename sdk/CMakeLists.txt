@@ -5,6 +5,7 @@ add_library(mint_sdk SHARED
   src/plugin.cpp
   src/sources.cpp
   src/csv.cpp
+  src/run_directory.cpp
   src/step_limit.cpp
   src/transport/modbus_tcp_source.cpp
   src/transport/serial_source.cpp

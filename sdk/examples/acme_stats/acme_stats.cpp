@@ -1,8 +1,9 @@
 // mint-acme-stats: `mint acme-stats RUN_DIR [--module NAME]`, a command of the acme package. Reads
-// RUN_DIR/run.csv and prints how many ticks the acme_square_stop module held (waited) and how
-// many it acted (asked for the stop). An example of a package bringing its own command: it needs
+// the run directory with the SDK's reader (mint/sdk/run_directory.hpp) and prints how many ticks
+// the acme_square_stop module held (waited) and how many it acted (asked for the stop), from
+// run.csv, and how the run ended, from summary.json. An example of a package bringing its own command: it needs
 // no change to mint, only a program named mint-<command> that `mint` finds (mint_add_extension).
-#include <mint/sdk/csv.hpp>
+#include <mint/sdk/run_directory.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -31,10 +32,12 @@ int main(int argc, char** argv) {
     else return usage();
   }
   if (dir.empty()) return usage();
-  const std::string file = dir + "/run.csv";
   try {
-    // The SDK's CSV reader: numeric columns, errors located as file:line:column.
-    const mint::sdk::CsvColumns run = mint::sdk::read_csv_columns(file);
+    // The SDK's run directory: run.csv's numeric columns (errors located as file:line:column)
+    // and summary.json's values by key.
+    const mint::sdk::RunDirectory run_dir(dir);
+    const mint::sdk::CsvColumns& run = run_dir.columns();
+    const std::string file = run_dir.run_csv().string();
     const auto* acted = run.find(module + ".acted");
     const auto* square_run = run.find(module + ".square_run");
     if (!acted || !square_run) {
@@ -48,10 +51,13 @@ int main(int argc, char** argv) {
       else ++held;
       longest = std::max(longest, static_cast<long>((*square_run)[i]));
     }
-    std::printf("%s: %zu ticks: held %ld, acted %ld; longest square run %ld cycles\n", module.c_str(), run.rows(), held,
-                n_acted, longest);
+    std::printf("%s: %zu ticks: held %ld, acted %ld; longest square run %ld cycles; run ended: %s\n", module.c_str(),
+                run.rows(), held, n_acted, longest, run_dir.summary_text({"stop_reason"}).c_str());
   } catch (const mint::sdk::CsvError& e) {
     std::cerr << "mint acme-stats: error: " << e.what() << " (a run directory of `mint run`?)\n";
+    return 1;
+  } catch (const mint::sdk::RunDirectoryError& e) {
+    std::cerr << "mint acme-stats: error: " << e.what() << "\n";
     return 1;
   }
   return 0;

@@ -130,8 +130,9 @@ TEST(SensorKit, AnOffsetOf2_5MmFailsTheBiasCheck) {
   const auto report = run_kit<Offset>();
   SCOPED_TRACE(messages(report));
   // Also the mid-range reading and the decoded wire signals are 2.5 mm off: three checks fail.
-  EXPECT_EQ(failed(report), (std::vector<std::string>{"a mid-range target reads valid, near the truth, with status and time",
-                                                      kBias, kStage}));
+  EXPECT_EQ(failed(report),
+            (std::vector<std::string>{"a mid-range target reads valid, near the truth, with status and time", kBias,
+                                      kStage}));
 }
 
 TEST(SensorKit, TwiceTheDeclaredNoiseFailsTheNoiseCheck) {
