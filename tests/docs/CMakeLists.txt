@@ -10,3 +10,4 @@ add_test(NAME docs.repository_is_self_contained
 # Defaults come from ParamSpec::default_value, listed in their own column, not in help texts.
 add_test(NAME docs.schema_lists_defaults
          COMMAND ${CMAKE_COMMAND} -DMINT=$<TARGET_FILE:mint> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_schema_defaults.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/snippets.cmake)

@@ -4,6 +4,7 @@
 // a package ships (`mint acme-stats RUN_DIR`) and for tools that compare runs. Off the cycle: it
 // allocates and throws.
 //
+// Example, compiled by the test docs.snippets (in a function):
 //   const mint::sdk::RunDirectory run("runs/acme");
 //   const std::vector<double>& acted = run.columns().column("stop.acted");
 //   const double valid = run.summary_number({"plugins", "perp", "S1.samples_valid"});

@@ -5,6 +5,7 @@
 // Each sensor plugin (banner_q50, leuze_odsl8, wenglor_cp08, sdk/examples/acme_laser, every
 // `mint new-plugin sensor` skeleton) is this class with its own figures:
 //
+// Example, compiled by the test docs.snippets (at file scope):
 //   constexpr mint::sensor_model::DeviceDescription kDevice{
 //       .model = "ACME AL-300", .datasheet = {30.0, 300.0, 0.005, 0.01, 0.06, 1.0},
 //       .default_output = mint::sensor_model::OutputKind::current, .supports_current = true};

@@ -2,7 +2,9 @@
 // Contract test kit for compensator plugins (header-only, GoogleTest): a thin wrapper over
 // compensator_checks.hpp, which `mint plugin-check` runs without GoogleTest.
 //
-//   auto c = host.make<sdk::Compensator>("my_compensator", "{max_step_deg: 0.1}");
+// Example, compiled by the test docs.snippets (in a function):
+//   mint::testkit::LocalHost host;  // the plugin's source compiled into the test
+//   auto c = host.make<mint::sdk::Compensator>(*mint_plugin_info(), "{max_step_deg: 0.1}");
 //   mint::testkit::expect_compensator_contract(*c, mint::sdk::deg2rad(0.1));
 #include <mint/testkit/compensator_checks.hpp>
 #include <mint/testkit/gtest_report.hpp>

@@ -2,7 +2,9 @@
 // Contract test kit for estimator plugins (header-only, GoogleTest): a thin wrapper over
 // estimator_checks.hpp, which `mint plugin-check` runs without GoogleTest.
 //
-//   auto est = host.make<sdk::Estimator>("my_estimator", "{}");
+// Example, compiled by the test docs.snippets (in a function):
+//   mint::testkit::LocalHost host;  // the plugin's source compiled into the test
+//   auto est = host.make<mint::sdk::Estimator>(*mint_plugin_info(), "{}");
 //   mint::testkit::expect_estimator_contract(*est, mint::testkit::orthogonal_layout(20, 20));
 #include <mint/testkit/estimator_checks.hpp>
 #include <mint/testkit/gtest_report.hpp>

@@ -2,7 +2,9 @@
 // Creates plugin objects straight from an info record linked into the test program (compile the
 // plugin's source into the test too): no loader, no search path. For out-of-tree plugin tests.
 //
-//   extern "C" const mint::sdk::PluginInfo* mint_plugin_info();
+// In a test program that compiles the plugin's source and declares
+// `extern "C" const mint::sdk::PluginInfo* mint_plugin_info();`:
+// Example, compiled by the test docs.snippets (in a function):
 //   mint::testkit::LocalHost host;
 //   auto s = host.make<mint::sdk::DistanceSensor>(*mint_plugin_info(), "{source: {kind: fixed, distance_mm: 80}}");
 //

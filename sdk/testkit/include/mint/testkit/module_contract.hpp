@@ -2,13 +2,17 @@
 // Contract test kit for module plugins (header-only, GoogleTest): a thin wrapper over
 // module_checks.hpp, which `mint plugin-check` runs without GoogleTest.
 //
-//   mint::testing::PluginHost host;
-//   mint::testkit::ModuleUnderTest mut{[&] { return host.make<sdk::Module>("drilling_feed", yaml, "drill"); },
-//                                      &host.channels, "drill"};
-//   mint::testkit::check_module_contract(mut);
-//
 // A module that reads other modules' channels gets them through the options, as
-// `mint plugin-check --channel` does: opt.inputs = {{"perp.square", 1.0}}.
+// `mint plugin-check --channel` does (opt.inputs).
+//
+// Example, compiled by the test docs.snippets (in a function):
+//   mint::testkit::LocalHost host;  // the plugin's source compiled into the test
+//   mint::testkit::ModuleContractOptions opt;
+//   opt.inputs = {{"perp.square", 1.0}};
+//   mint::testkit::ModuleUnderTest mut{
+//       [&] { return host.make<mint::sdk::Module>(*mint_plugin_info(), "{depth_mm: 2}", "drill"); },
+//       &host.channels, "drill"};
+//   mint::testkit::check_module_contract(mut, opt);
 #include <mint/testkit/gtest_report.hpp>
 #include <mint/testkit/module_checks.hpp>
 

@@ -2,7 +2,9 @@
 // Contract checks any robot-interface plugin can be run against (GoogleTest, header-only): a
 // thin wrapper over robot_checks.hpp, which `mint plugin-check` runs without GoogleTest.
 //
-//   auto robot = host.make<sdk::RobotInterface>("sim_kuka", yaml);
+// Example, compiled by the test docs.snippets (in a function):
+//   mint::testkit::LocalHost host;  // the plugin's source compiled into the test
+//   auto robot = host.make<mint::sdk::RobotInterface>(*mint_plugin_info(), "{max_step_rotation_deg: 0.5}");
 //   mint::testkit::RobotContractOptions opt;
 //   opt.allocations = mint::testkit::alloc_counter_probe();  // if the test links mint::alloc_counter
 //   mint::testkit::check_robot_contract(*robot, opt);

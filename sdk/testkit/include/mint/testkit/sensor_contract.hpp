@@ -2,7 +2,8 @@
 // Contract checks any distance-sensor plugin can be run against (GoogleTest, header-only): a
 // thin wrapper over sensor_checks.hpp, which `mint plugin-check` runs without GoogleTest.
 //
-//   mint::testkit::LocalHost host;
+// Example, compiled by the test docs.snippets (in a function):
+//   mint::testkit::LocalHost host;  // the plugin's source compiled into the test
 //   mint::testkit::SensorContractOptions opt;
 //   opt.allocations = mint::testkit::alloc_counter_probe();  // if the test links mint::alloc_counter
 //   opt.services = &host.services;                           // for the step response through `sim`

@@ -2,7 +2,9 @@
 // Contract checks any world plugin can be run against (GoogleTest, header-only): a thin wrapper
 // over world_checks.hpp, which `mint plugin-check` runs without GoogleTest.
 //
-//   auto world = host.make<sdk::World>(info, "{plane: {xyz_mm: [0, 0, 700], abc_deg: [0, 0, 0]}}", "world");
+// Example, compiled by the test docs.snippets (in a function):
+//   mint::testkit::LocalHost host;  // the plugin's source compiled into the test
+//   auto world = host.make<mint::sdk::World>(*mint_plugin_info(), "{plane: {xyz_mm: [0, 0, 700]}}", "world");
 //   mint::testkit::WorldContractOptions opt;
 //   opt.allocations = mint::testkit::alloc_counter_probe();  // if the test links mint::alloc_counter
 //   mint::testkit::check_world_contract(*world, host.services, opt);
