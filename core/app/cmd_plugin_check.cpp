@@ -4,6 +4,7 @@
 #include "commands.hpp"
 
 #include <mint/alloc_counter.hpp>
+#include <mint/core/arbitration.hpp>
 #include <mint/core/config.hpp>
 #include <mint/core/loader.hpp>
 #include <mint/core/plugin_host.hpp>
@@ -257,6 +258,34 @@ struct ModuleContext {
   }
 };
 
+// With --config: the module's claims against the configuration's other modules, refused as
+// `mint check` and `mint run` refuse them. The whole configuration is created in a host of its
+// own (world, robot, every module in order), so that each module's own claims() are asked.
+void check_claims_in_context(CheckReport& report, const core::RunConfig& cfg, core::PluginLoader& loader,
+                             const std::string& instance) {
+  Check c(report, "its claims do not collide with the other modules of the configuration");
+  try {
+    auto log = core::default_logger();
+    core::PluginHost host(loader, sdk::CycleInfo{}, log);
+    std::vector<sdk::Owned<sdk::Plugin>> plugins;  // the world and the robot first: destroyed last
+    if (auto w = core::create_world(host, cfg)) plugins.push_back(std::move(w));
+    plugins.push_back(host.create(sdk::PluginKind::robot, cfg.robot.plugin, cfg.robot.instance, cfg.robot.params));
+    std::vector<sdk::DofSet> claims;
+    std::string mine;
+    for (const auto& m : cfg.modules) {
+      plugins.push_back(host.create(sdk::PluginKind::module, m.plugin, m.instance, m.params));
+      const auto* module = dynamic_cast<const sdk::Module*>(plugins.back().get());
+      claims.push_back(m.claims.value_or(module ? module->claims() : sdk::DofSet::all()));
+      if (m.instance == instance) mine = core::to_string(claims.back());
+    }
+    core::check_claims(cfg.modules, claims);
+    c.note(str("claims ", mine, "; ", cfg.modules.size() - 1, " other module(s) in ", cfg.file));
+    while (!plugins.empty()) plugins.pop_back();
+  } catch (const std::exception& e) {
+    c.expect(false, e.what());
+  }
+}
+
 // --params-file FILE into a.params. False (message printed) when it cannot be read.
 bool read_params_file(PluginCheckArgs& a) {
   if (a.params_file.empty()) return true;
@@ -358,6 +387,7 @@ int check_found_plugin(const PluginCheckArgs& a, FoundPlugin& found, ModuleConte
   for (auto& r : kind_checks(a, info, host, context.given)) report.push_back(r);
   // The context's plugins use the host's services and channels: gone before it, modules first.
   while (!context.plugins.empty()) context.plugins.pop_back();
+  if (context.cfg) check_claims_in_context(report, *context.cfg, *found.loader, context.given.instance);
   return kExitOk;
 }
 

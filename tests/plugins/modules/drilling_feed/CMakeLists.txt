@@ -13,5 +13,5 @@ add_dependencies(mint_drilling_sim_tests mint_robot_sim_kuka mint_world_sim_plan
 # `mint plugin-check` on a module that reads another module's channel: --channel and --config.
 add_test(NAME plugin_check_module_context
          COMMAND ${CMAKE_COMMAND} -DMINT=$<TARGET_FILE:mint> -DMINT_SOURCE_DIR=${PROJECT_SOURCE_DIR}
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/plugin_check_context.cmake)
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/plugin_check_context.cmake)
 set_tests_properties(plugin_check_module_context PROPERTIES TIMEOUT 120 LABELS "sdk")
