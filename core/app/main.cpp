@@ -49,7 +49,7 @@ int run_mint(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return mint::cli::exit_on_parse_error(app, e);
   }
   return action ? action() : mint::app::kExitFailure;
 }

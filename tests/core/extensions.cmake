@@ -51,4 +51,21 @@ expect("mint no-such-command" "${err}" "'no-such-command' is not a mint command"
 # A built-in name is never an extension: `mint run --help` is mint's own.
 run_mint(ARGS run --help RESULT rc OUT out ERR err)
 expect("mint run --help" "${out}" "run the cycle and record every tick")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "mint run --help: exit code ${rc}, expected 0")
+endif()
+
+# A command line that is wrong ends with exit code 2 and CLI11's message, for a built-in and for
+# a package's command (CLI11's own codes, 105, 106 ..., never reach the user).
+foreach(args "run" "run --no-such-option" "experiment --no-such-option" "plugin-check")
+  separate_arguments(argv UNIX_COMMAND "${args}")
+  run_mint(ARGS ${argv} RESULT rc OUT out ERR err)
+  if(NOT rc EQUAL 2)
+    message(FATAL_ERROR "mint ${args}: exit code ${rc}, expected 2\n${out}${err}")
+  endif()
+  string(LENGTH "${err}" err_length)
+  if(err_length EQUAL 0)
+    message(FATAL_ERROR "mint ${args}: exit code 2 without a message")
+  endif()
+endforeach()
 message(STATUS "core.extensions: all steps passed")

@@ -21,7 +21,7 @@ int extension_main(int argc, char** argv, const char* name, RegisterCommand regi
   try {
     app.parse(args);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return exit_on_parse_error(app, e);
   }
   return action ? action() : kExitFailure;
 }

@@ -109,7 +109,7 @@ int run_rsi_sim(int argc, char** argv) {
     if (!json_file.empty()) std::ofstream(json_file) << json;
     return summary.stop_reason == "error" ? 1 : 0;
   } catch (const CLI::Error& e) {
-    return app.exit(e);
+    return app.exit(e) == 0 ? 0 : 2;  // 2: the command line is wrong (as every mint command)
   } catch (const std::exception& e) {
     std::cerr << "mint-rsi-sim: " << e.what() << "\n";
     return 2;

@@ -13,7 +13,14 @@ namespace mint::cli {
 // Exit codes shared by all commands.
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;      // the run or check failed
-inline constexpr int kExitConfigError = 2;  // the configuration or a plugin could not be loaded
+inline constexpr int kExitConfigError = 2;  // the configuration, a plugin or the command line is wrong
+
+// A command line CLI11 refused: its message printed (help and --version too), and the exit code
+// mint promises (0 for --help and --version, kExitConfigError otherwise) instead of CLI11's own
+// codes (105, 106, ...).
+inline int exit_on_parse_error(const CLI::App& app, const CLI::ParseError& e) {
+  return app.exit(e) == 0 ? kExitOk : kExitConfigError;
+}
 
 // A subcommand's action, set when it is registered and run after parsing.
 using Action = std::function<int()>;
