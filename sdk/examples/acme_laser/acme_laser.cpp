@@ -9,8 +9,10 @@ namespace acme {
 
 constexpr mint::sensor_model::DeviceDescription kAcmeLaser{
     .model = "ACME AL-300",
-    //            near  far    resolution noise linearity response (mm, ms)
-    .datasheet = {30.0, 300.0, 0.005, 0.01, 0.06, 1.0},
+    // Repeatability "20 um (2 sigma)" on the datasheet: the model takes one sigma.
+    //            near  far    resolution repeatability, 1 sigma                                  linearity response
+    .datasheet = {30.0, 300.0, 0.005, mint::sensor_model::one_sigma(0.02, mint::sensor_model::Repeatability::two_sigma),
+                  0.06, 1.0},
     .default_output = mint::sensor_model::OutputKind::current,  // 4-20 mA over the range
     .supports_voltage = false,
     .supports_current = true,

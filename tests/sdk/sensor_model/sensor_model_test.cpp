@@ -216,3 +216,12 @@ TEST(DatasheetModel, RejectsInconsistentFigures) {
   f.noise_std_mm = -1.0;
   EXPECT_THROW(DatasheetModel(f, sensor_model::voltage_0_10(0.01, 16), 1), std::invalid_argument);
 }
+
+TEST(DatasheetModel, RepeatabilityAsStatedBecomesOneSigma) {
+  using mint::sensor_model::one_sigma;
+  using mint::sensor_model::Repeatability;
+  static_assert(one_sigma(0.02, Repeatability::two_sigma) == 0.01);  // usable in a constexpr table
+  EXPECT_EQ(one_sigma(0.01, Repeatability::one_sigma), 0.01);
+  EXPECT_EQ(one_sigma(0.03, Repeatability::three_sigma), 0.01);
+  EXPECT_EQ(one_sigma(0.06, Repeatability::peak_to_peak), 0.01);
+}

@@ -25,6 +25,21 @@ struct Figures {
   double response_time_ms = 0.0;  // time constant of the first-order response; 0 = immediate
 };
 
+// How a datasheet states repeatability: as one standard deviation, at 2 sigma (about 95 %), at
+// 3 sigma (99.7 %), or as a peak-to-peak band (taken as +-3 sigma). Figures::noise_std_mm is
+// one standard deviation: write `one_sigma(0.02, Repeatability::two_sigma)` for "20 um (2 sigma)".
+enum class Repeatability : std::uint8_t { one_sigma, two_sigma, three_sigma, peak_to_peak };
+
+constexpr double one_sigma(double repeatability_mm, Repeatability stated) noexcept {
+  switch (stated) {
+    case Repeatability::one_sigma: return repeatability_mm;
+    case Repeatability::two_sigma: return repeatability_mm / 2.0;
+    case Repeatability::three_sigma: return repeatability_mm / 3.0;
+    case Repeatability::peak_to_peak: return repeatability_mm / 6.0;
+  }
+  return repeatability_mm;
+}
+
 enum class OutputKind : std::uint8_t { voltage, current, digital };
 
 constexpr const char* to_string(OutputKind k) noexcept {
