@@ -5,6 +5,8 @@
 #include <mint/core/runtime.hpp>
 #include <mint/sdk/module.hpp>
 
+#include <mint/sdk/run_directory.hpp>
+
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -162,6 +164,15 @@ TEST_P(SensorFaults, DetectedHeldRecovered) {
   const SensorCase c = GetParam();
   const RunOutput r = run(std::string("sensor_") + c.kind, {sensor_fault(c.kind, c.length, c.extra)});
   expect_held_by_module(r, std::string("sensor x ") + c.kind, c.code, c.latency, kOnset + c.last_faulty_offset);
+  // summary.json names the cause (not only the code of the perp.fault column), and a throwing
+  // sample() is counted as the sensor's own fault.
+  const mint::sdk::RunDirectory dir(std::filesystem::path(r.result.summary).parent_path());
+  // The perpendicularity module's names of its fault codes 0..7 (docs/safety.md).
+  const char* const kCauses[] = {"none", "dropout", "not_finite", "out_of_range", "stuck", "jump", "stale", "device"};
+  const std::string cause = kCauses[static_cast<int>(c.code)];
+  EXPECT_GT(dir.summary_number({"plugins", "perp", "fault_cycles_" + cause}), 0.0) << cause;
+  EXPECT_EQ(dir.summary_number({"plugins", "perp", "S2.sample_threw"}),
+            std::string(c.kind) == "throw" ? static_cast<double>(c.length) : 0.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -21,6 +21,39 @@ const char* to_string(FaultCode c) noexcept {
   return "unknown";
 }
 
+// One literal per code: an event carries no text of its own (no allocation in the cycle).
+#define MINT_FAULT_MESSAGES(NAME, CODE)                                                            \
+  static_assert(static_cast<int>(FaultCode::NAME) == CODE);                                        \
+  case FaultCode::NAME:                                                                            \
+    return onset ? "fault " #NAME " (" #CODE "): zero correction until it clears (docs/safety.md)" \
+                 : "fault " #NAME " (" #CODE ") cleared after {} clean cycles";
+
+namespace {
+
+const char* fault_message(FaultCode c, bool onset) noexcept {
+  switch (c) {
+    MINT_FAULT_MESSAGES(dropout, 1)
+    MINT_FAULT_MESSAGES(not_finite, 2)
+    MINT_FAULT_MESSAGES(out_of_range, 3)
+    MINT_FAULT_MESSAGES(stuck, 4)
+    MINT_FAULT_MESSAGES(jump, 5)
+    MINT_FAULT_MESSAGES(stale, 6)
+    MINT_FAULT_MESSAGES(device, 7)
+    MINT_FAULT_MESSAGES(filter, 8)
+    MINT_FAULT_MESSAGES(estimator, 9)
+    MINT_FAULT_MESSAGES(compensator, 10)
+    case FaultCode::none: break;
+  }
+  return onset ? "fault: zero correction until it clears" : "fault cleared after {} clean cycles";
+}
+
+}  // namespace
+
+#undef MINT_FAULT_MESSAGES
+
+const char* fault_onset_message(FaultCode c) noexcept { return fault_message(c, true); }
+const char* fault_cleared_message(FaultCode c) noexcept { return fault_message(c, false); }
+
 void SensorFaultDetector::reset() noexcept {
   last_mm_ = sdk::kNaN;
   last_stamp_ns_ = 0;

@@ -26,6 +26,10 @@ enum class FaultCode : std::uint8_t {
 };
 
 const char* to_string(FaultCode c) noexcept;
+// The log lines of a fault's onset and of its end ("{}": the clean cycles it took), literals for
+// the cycle's event queue: "fault out_of_range (3): ...".
+const char* fault_onset_message(FaultCode c) noexcept;
+const char* fault_cleared_message(FaultCode c) noexcept;
 
 struct DetectorSettings {
   double range_near_mm = 0;  // the sensor's measuring range

@@ -99,7 +99,9 @@ class Perpendicularity final : public sdk::Module {
       if (const auto r = sensor->mount(mount); sdk::failed(r))
         s.entry.fail("", "sensor " + s.name + " refused its mount (" + std::string(sdk::to_string(r)) + ")");
       sensors_.push_back(std::move(sensor));
+      sensor_instances_.push_back(inst);  // stable: the source of the sensor's fault events
     }
+    sample_threw_.assign(sensors_.size(), 0);
     const auto beams = layout_.beams();
 
     if (p.has("filter")) {
@@ -184,6 +186,10 @@ class Perpendicularity final : public sdk::Module {
     sink.number("square_cycles_total", static_cast<double>(square_total_));
     sink.number("fault_cycles", static_cast<double>(fault_cycles_));
     sink.number("faults", static_cast<double>(fault_onsets_));
+    // The fault cycles by cause, by name (the `<module>.fault` column holds the code).
+    for (std::size_t c = 1; c < fault_cycles_by_code_.size(); ++c)
+      sink.number(std::string("fault_cycles_") + to_string(static_cast<FaultCode>(c)),
+                  static_cast<double>(fault_cycles_by_code_[c]));
     // Each sensor's own figures (statuses, a transport's reads, timeouts, reconnects, stale
     // reads) under its name: "S1.samples_valid", "S1.source_timeouts".
     struct Prefixed final : sdk::ReportSink {
@@ -196,6 +202,7 @@ class Perpendicularity final : public sdk::Module {
     for (std::size_t i = 0; i < sensors_.size(); ++i) {
       Prefixed sub(sink, layout_.sensors[i].name + ".");
       sensors_[i]->report(sub);
+      sub.number("sample_threw", static_cast<double>(sample_threw_[i]));  // the sensor plugin's fault
     }
   }
 
@@ -263,6 +270,7 @@ class Perpendicularity final : public sdk::Module {
   void sample_sensors(const sdk::CycleContext& ctx, Tick& t) {
     for (std::size_t i = 0; i < sensors_.size(); ++i) {
       const sdk::Result sr = sensors_[i]->sample(ctx.now_ns, raw_[i]);
+      if (sr == sdk::Result::plugin_threw) ++sample_threw_[i];  // the sensor's fault, counted as its own
       const FaultCode f = detectors_[i].check(raw_[i], sr, ctx.now_ns);
       if (f != FaultCode::none) {
         raw_[i].status = sdk::Validity::fault;
@@ -368,18 +376,19 @@ class Perpendicularity final : public sdk::Module {
       out.state = sdk::ModuleState::fault;
       t.increment.setZero();
       ++fault_cycles_;
+      ++fault_cycles_by_code_[static_cast<std::size_t>(fault)];
       if (t.fault != FaultCode::none) fault_sensor_ = t.fault_sensor;
     } else {
       fault_sensor_ = 0;
     }
     if (was == FaultCode::none && fault != FaultCode::none) {
       ++fault_onsets_;
-      events_.post({ctx.now_ns, sdk::EventLevel::warn, name_.c_str(),
-                    "fault {} (sensor {}, 0 = none): zero correction until it clears", static_cast<double>(fault),
-                    static_cast<double>(t.fault_sensor)});
+      // From the sensor that caused it (its instance name), else from the module.
+      const char* source = t.fault_sensor > 0 ? sensor_instances_[t.fault_sensor - 1].c_str() : name_.c_str();
+      events_.post({ctx.now_ns, sdk::EventLevel::warn, source, fault_onset_message(fault)});
     } else if (was != FaultCode::none && fault == FaultCode::none) {
-      events_.post({ctx.now_ns, sdk::EventLevel::info, name_.c_str(), "fault {} cleared after {} clean cycles",
-                    static_cast<double>(was), static_cast<double>(recover_cycles_)});
+      events_.post({ctx.now_ns, sdk::EventLevel::info, name_.c_str(), fault_cleared_message(was),
+                    static_cast<double>(recover_cycles_)});
     }
   }
 
@@ -480,6 +489,9 @@ class Perpendicularity final : public sdk::Module {
   int recover_cycles_ = 5;
   std::size_t fault_sensor_ = 0;
   std::uint64_t fault_cycles_ = 0, fault_onsets_ = 0;
+  std::array<std::uint64_t, static_cast<std::size_t>(FaultCode::compensator) + 1> fault_cycles_by_code_{};
+  std::vector<std::uint64_t> sample_threw_;    // per sensor: sample() threw
+  std::vector<std::string> sensor_instances_;  // "perp.S1", ...
   std::uint64_t cycles_ = 0, invalid_cycles_ = 0, estimator_failures_ = 0, square_total_ = 0;
 
   EstimateChannels est_ch_, raw_ch_;
