@@ -358,8 +358,9 @@ const sdk::PluginInfo& PluginLoader::find(sdk::PluginKind kind, std::string_view
       message += (i ? (i + 1 == others.size() ? " or '" : ", '") : "'") + others[i] + "'";
     message += "?";
   }
+  message += message.ends_with('?') ? " " : ". ";
   message +=
-      ". Another directory joins the search path with MINT_PLUGIN_PATH=DIR (':'-separated), "
+      "Another directory joins the search path with MINT_PLUGIN_PATH=DIR (':'-separated), "
       "`plugin_path: [DIR]` in the configuration or --plugin-path DIR";
   throw LoadError(message);
 }

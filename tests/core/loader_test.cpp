@@ -89,22 +89,24 @@ TEST(PluginLoader, FindsAGoodPluginAndReadsItsRecord) {
 }
 
 // How a "not found" says to extend the search path.
-const std::string kExtend =
-    ". Another directory joins the search path with MINT_PLUGIN_PATH=DIR (':'-separated), "
+const std::string kExtendText =
+    "Another directory joins the search path with MINT_PLUGIN_PATH=DIR (':'-separated), "
     "`plugin_path: [DIR]` in the configuration or --plugin-path DIR";
+const std::string kExtend = ". " + kExtendText;      // after a sentence
+const std::string kExtendAsked = " " + kExtendText;  // after "did you mean ...?"
 
 TEST(PluginLoader, NotFoundListsEveryDirectoryAndSuggestsNamesOfThatKind) {
   const fs::path missing = kDir / "no_such_subdirectory";
   PluginLoader loader({missing, kDir});
   EXPECT_EQ(load_error([&] { loader.find(PluginKind::sensor, "god"); }),
             "sensor plugin 'god' not found: no mint_sensor_god.so in " + missing.string() + " (no such directory), " +
-                kDir.string() + "; did you mean 'good' or 'throwing'?" + kExtend);
+                kDir.string() + "; did you mean 'good' or 'throwing'?" + kExtendAsked);
   EXPECT_EQ(load_error([&] { loader.find(PluginKind::robot, "sim_kuka"); }),
             "robot plugin 'sim_kuka' not found: no mint_robot_sim_kuka.so in " + missing.string() +
                 " (no such directory), " + kDir.string() + "; no robot plugins were found there" + kExtend);
   EXPECT_EQ(load_error([&] { loader.find(PluginKind::filter, "pas"); }),
             "filter plugin 'pas' not found: no mint_filter_pas.so in " + missing.string() + " (no such directory), " +
-                kDir.string() + "; did you mean 'pass'?" + kExtend);
+                kDir.string() + "; did you mean 'pass'?" + kExtendAsked);
 }
 
 TEST(PluginLoader, EmptySearchPathIsSaid) {
