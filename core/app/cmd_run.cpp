@@ -11,6 +11,7 @@ void add_run_command(CLI::App& app, Action& action) {
     std::string clock, duration, out = "runs/last";
     std::uint64_t cycles = 0;
     bool quiet = false;
+    bool allow_faulty = false;
   };
   auto a = std::make_shared<RunArgs>();
   auto* cmd = app.add_subcommand("run", "run the cycle and record every tick");
@@ -20,6 +21,8 @@ void add_run_command(CLI::App& app, Action& action) {
   cmd->add_option("--cycles", a->cycles, "stop after N cycles");
   cmd->add_option("--out", a->out, "output directory (run.csv, summary.json)");
   cmd->add_flag("--quiet", a->quiet, "no log lines");
+  cmd->add_flag("--allow-faulty-run", a->allow_faulty,
+                "exit 0 even when a module was in fault on more than half of its ticks (else exit 3)");
   cmd->callback([&action, a] {
     action = [a] {
       SessionTweaks tw;
@@ -34,7 +37,8 @@ void add_run_command(CLI::App& app, Action& action) {
       return with_runtime(a->cfg, tw, [&](core::Runtime& rt) {
         const auto r = rt.run(opt);
         print_run_result(r);
-        return r.stop_reason == "interrupted" || r.rows_dropped == 0 ? kExitOk : kExitFailure;
+        if (r.stop_reason != "interrupted" && r.rows_dropped != 0) return kExitFailure;
+        return faulty_run_status(r, a->allow_faulty);
       });
     };
   });

@@ -186,6 +186,8 @@ Cycle::Flow Cycle::modules() noexcept {
     stats_.modules[i].add(static_cast<double>(took_ns) * 1e-3);
     t_module_ = tn;
     const CoreFault f = check_module(i, r, took_ns);
+    ++faults_[i].ticks;
+    if (f != CoreFault::none || out.state == sdk::ModuleState::fault) ++faults_[i].faulty_ticks;
     if (f != CoreFault::none) {
       // A plugin fault: counted, logged off the cycle, the whole tick commands nothing.
       tick_fault_ = f;

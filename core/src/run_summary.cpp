@@ -66,7 +66,9 @@ nlohmann::json counters_json(const RunConfig& cfg, const RunResult& res) {
                                   {"threw", f.threw},
                                   {"errors", f.errors},
                                   {"overruns", f.overruns},
-                                  {"deactivated", f.deactivated}};
+                                  {"deactivated", f.deactivated},
+                                  {"ticks", f.ticks},
+                                  {"faulty_ticks", f.faulty_ticks}};
   for (const auto& a : res.arbitration)
     j["arbitration"][a.name] = {{"claims", a.claims},
                                 {"masked_ticks", a.masked_ticks},
@@ -114,6 +116,12 @@ void write_summary(const CycleParts& parts, const Cycle& cycle, const Recorder& 
   add_stages(parts, cycle.stats(), j, res);
   add_reports(parts, j);
   std::ofstream(res.summary) << j.dump(2) << "\n";
+}
+
+const ModuleFaults* mostly_faulty_module(const std::vector<ModuleFaults>& modules) noexcept {
+  for (const auto& m : modules)
+    if (m.ticks > 0 && 2 * m.faulty_ticks > m.ticks) return &m;
+  return nullptr;
 }
 
 }  // namespace mint::core

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 #include <csignal>
+#include <cstdio>
 
 namespace mint::cli {
 
@@ -28,6 +29,22 @@ void print_run_result(const core::RunResult& r) {
     fmt::print("  {:<28} p50 {:>8.2f} us  p99 {:>8.2f} us  max {:>9.2f} us\n", s.name, s.p50_us, s.p99_us, s.max_us);
   fmt::print("rows: {} written, {} dropped\n", r.rows_written, r.rows_dropped);
   fmt::print("wrote {} and {}\n", r.csv.string(), r.summary.string());
+}
+
+int faulty_run_status(const core::RunResult& r, bool allowed) {
+  const core::ModuleFaults* m = core::mostly_faulty_module(r.module_faults);
+  if (!m) return kExitOk;
+  std::fflush(stdout);  // the run's figures first: this is the last line
+  fmt::print(stderr,
+             "mint: the run did nothing useful: module '{}' was in fault on {} of its {} ticks (a sensor or "
+             "plugin fault, not a hold: summary.json module_faults.{} and plugins.{} say which)",
+             m->name, m->faulty_ticks, m->ticks, m->name, m->name);
+  if (allowed) {
+    fmt::print(stderr, "; accepted (--allow-faulty-run)\n");
+    return kExitOk;
+  }
+  fmt::print(stderr, "; exit status {} (--allow-faulty-run accepts such a run)\n", kExitFaultyRun);
+  return kExitFaultyRun;
 }
 
 void install_stop_signals() {

@@ -50,7 +50,13 @@ struct ModuleFaults {
   FaultPolicy policy = FaultPolicy::hold;
   std::uint64_t threw = 0, errors = 0, overruns = 0;
   bool deactivated = false;
+  std::uint64_t ticks = 0;         // update() calls
+  std::uint64_t faulty_ticks = 0;  // of them in fault: a plugin fault (above) or ModuleState::fault
 };
+
+// The module that was in fault on more than half of its ticks (the run did nothing useful), or
+// nullptr. A module that holds because it is square or waits is not in fault.
+const ModuleFaults* mostly_faulty_module(const std::vector<ModuleFaults>& modules) noexcept;
 
 // What the core removed from one module's increments because it lay outside the module's
 // claims (counted when above arbitration.hpp's thresholds).

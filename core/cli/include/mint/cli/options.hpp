@@ -14,6 +14,7 @@ namespace mint::cli {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;      // the run or check failed
 inline constexpr int kExitConfigError = 2;  // the configuration, a plugin or the command line is wrong
+inline constexpr int kExitFaultyRun = 3;    // the run completed with a module in fault on most ticks
 
 // A command line CLI11 refused: its message printed (help and --version too), and the exit code
 // mint promises (0 for --help and --version, kExitConfigError otherwise) instead of CLI11's own

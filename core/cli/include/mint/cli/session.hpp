@@ -27,6 +27,9 @@ int reporting_errors(const std::function<int()>& body);
 
 // The end-of-run lines of `mint run` (stop reason, cycles, timing, rows, files).
 void print_run_result(const core::RunResult& r);
+// kExitFaultyRun (and a message naming the module) when a module was in fault on more than half
+// of its ticks and `allowed` is false; kExitOk otherwise.
+int faulty_run_status(const core::RunResult& r, bool allowed);
 
 // SIGINT/SIGTERM set the flag that `stop_flag()` returns (RunOptions::stop_flag): the run stops
 // at the next tick boundary with a zero correction and Stop, and its files are flushed.
