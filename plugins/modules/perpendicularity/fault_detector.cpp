@@ -23,7 +23,7 @@ const char* to_string(FaultCode c) noexcept {
 
 // One literal per code: an event carries no text of its own (no allocation in the cycle).
 #define MINT_FAULT_MESSAGES(NAME, CODE)                                                            \
-  static_assert(static_cast<int>(FaultCode::NAME) == CODE);                                        \
+  static_assert(static_cast<int>(FaultCode::NAME) == (CODE));                                      \
   case FaultCode::NAME:                                                                            \
     return onset ? "fault " #NAME " (" #CODE "): zero correction until it clears (docs/safety.md)" \
                  : "fault " #NAME " (" #CODE ") cleared after {} clean cycles";
