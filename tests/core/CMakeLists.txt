@@ -12,6 +12,9 @@ mint_add_test(mint_core_tests
 target_compile_definitions(mint_core_tests PRIVATE MINT_TEST_PLUGIN_DIR="${MINT_TEST_PLUGIN_DIR}")
 add_dependencies(mint_core_tests ${MINT_TEST_PLUGIN_TARGETS})
 
+# `mint rt-check`'s measurement, verdict and system checks (core/src/rt_check.cpp, rt_system*.cpp).
+mint_add_test(mint_rt_check_tests SOURCES rt_check_test.cpp LIBRARIES mint_core mint_alloc_counter)
+
 # The recorder's fast number formatting gives exactly std::to_chars' text (its speed:
 # mint_recorder_bench below).
 mint_add_test(mint_recorder_format_tests SOURCES recorder_format_test.cpp LIBRARIES mint_core)
