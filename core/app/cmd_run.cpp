@@ -1,14 +1,20 @@
-// mint run: run the cycle, record every tick to DIR/run.csv, write DIR/summary.json.
+// mint run: run the cycle, record every tick to DIR/run.csv, write DIR/summary.json. DIR is
+// --out, or a new folder per run under --run-root (run_dir.hpp), or the configuration's record:.
 #include "commands.hpp"
 
+#include <mint/cli/run_dir.hpp>
+
 #include <fmt/core.h>
+
+#include <ctime>
 
 namespace mint::app {
 
 void add_run_command(CLI::App& app, Action& action) {
   struct RunArgs {
     ConfigOptions cfg;
-    std::string clock, duration, out = "runs/last";
+    std::string clock, duration;
+    RunDirChoice dir;
     std::uint64_t cycles = 0;
     bool quiet = false;
     bool allow_faulty = false;
@@ -19,7 +25,12 @@ void add_run_command(CLI::App& app, Action& action) {
   cmd->add_option("--clock", a->clock, "override cycle.clock")->check(CLI::IsMember({"realtime", "robot", "offline"}));
   cmd->add_option("--duration", a->duration, "stop after this long (10s, 500ms, 2min)")->check(duration_validator());
   cmd->add_option("--cycles", a->cycles, "stop after N cycles");
-  cmd->add_option("--out", a->out, "output directory (run.csv, summary.json)");
+  cmd->add_option("--out", a->dir.out, "output directory (run.csv, summary.json); default: record.dir, else runs/last");
+  cmd->add_option("--run-root", a->dir.run_root, "a new output directory per run: DIR/<UTC time>/, DIR/latest")
+      ->type_name("DIR");
+  cmd->add_option("--keep", a->dir.keep,
+                  "with a run root: keep only the newest N runs (default: record.keep, else all)")
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("--quiet", a->quiet, "no log lines");
   cmd->add_flag("--allow-faulty-run", a->allow_faulty,
                 "exit 0 even when a module was in fault on more than half of its ticks (else exit 3)");
@@ -28,13 +39,14 @@ void add_run_command(CLI::App& app, Action& action) {
       SessionTweaks tw;
       if (!a->clock.empty()) tw.clock = parse_clock(a->clock);
       core::RunOptions opt;
-      opt.out_dir = a->out;
       if (!a->duration.empty()) opt.stop_after.duration_s = parse_duration_s(a->duration);
       if (a->cycles > 0) opt.stop_after.cycles = a->cycles;
       opt.quiet = a->quiet;
       install_stop_signals();
       opt.stop_flag = stop_flag();
       return with_runtime(a->cfg, tw, [&](core::Runtime& rt) {
+        const auto& c = rt.config();
+        opt.out_dir = choose_run_dir(a->dir, {c.record_dir, c.record_root, c.record_keep}, std::time(nullptr));
         const auto r = rt.run(opt);
         print_run_result(r);
         if (r.stop_reason != "interrupted" && r.rows_dropped != 0) return kExitFailure;

@@ -202,8 +202,19 @@ RunConfig build(const Params& root, const std::string& file) {
   }
 
   const Params record = root.child_or_empty("record");
-  record.reject_unknown_keys({"dir"});
+  record.reject_unknown_keys({"dir", "root", "keep"});
   if (record.has("dir")) cfg.record_dir = record.file_path("dir");
+  if (record.has("root")) {
+    if (record.has("dir"))
+      record.fail("root", "record.dir (one fixed folder) and record.root (a new folder per run) exclude each other");
+    cfg.record_root = record.file_path("root");
+  }
+  if (record.has("keep")) {
+    if (!record.has("root")) record.fail("keep", "record.keep rotates the run folders under record.root; set root");
+    const std::int64_t keep = record.integer("keep");
+    if (keep < 1) record.fail("keep", "keep at least the newest run (1), got " + std::to_string(keep));
+    cfg.record_keep = static_cast<std::size_t>(keep);
+  }
 
   if (root.has("plugin_path")) {
     const Params pp = root.child("plugin_path");

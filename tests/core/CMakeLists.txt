@@ -15,6 +15,9 @@ add_dependencies(mint_core_tests ${MINT_TEST_PLUGIN_TARGETS})
 # `mint rt-check`'s measurement, verdict and system checks (core/src/rt_check.cpp, rt_system*.cpp).
 mint_add_test(mint_rt_check_tests SOURCES rt_check_test.cpp LIBRARIES mint_core mint_alloc_counter)
 
+# core/cli (tests/core/cli/): where `mint run` writes (--out, --run-root, rotation).
+mint_add_test(mint_cli_tests SOURCES cli/run_dir_test.cpp LIBRARIES mint::cli)
+
 # The recorder's fast number formatting gives exactly std::to_chars' text (its speed:
 # mint_recorder_bench below).
 mint_add_test(mint_recorder_format_tests SOURCES recorder_format_test.cpp LIBRARIES mint_core)
@@ -127,3 +130,11 @@ add_test(NAME core.names_no_module
 add_test(NAME core.faulty_run_exit
          COMMAND ${CMAKE_COMMAND} -DMINT=$<TARGET_FILE:mint> -DROOT=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/faulty-run -P ${CMAKE_CURRENT_SOURCE_DIR}/faulty_run_exit.cmake)
+
+# SIGTERM (what `systemctl stop` sends) ends `mint run` as Ctrl-C does: exit 0, "interrupted",
+# every row in run.csv, summary.json, Stop to the controller over RSI; no colour codes in logs
+# that go to a file or the journal.
+add_test(NAME core.sigterm_ends_a_run_like_ctrl_c
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sigterm_run.sh $<TARGET_FILE:mint> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/sigterm $<TARGET_FILE:mint-rsi-sim>)
+set_tests_properties(core.sigterm_ends_a_run_like_ctrl_c PROPERTIES TIMEOUT 120)

@@ -147,3 +147,21 @@ TEST(Config, WorldBlockIsOptionalAndLocated) {
                               {{"world.params.stop_at_pattern_end", "false"}});
   EXPECT_FALSE(o.world->params.boolean("stop_at_pattern_end"));
 }
+
+TEST(Config, RecordIsOneFixedFolderOrARootWithRotation) {
+  const auto fixed = parse_config(std::string(kGood) + "record: { dir: out/last }\n", "/etc/mint/cfg.yaml");
+  EXPECT_EQ(fixed.record_dir, "/etc/mint/out/last");  // relative to the config file
+  EXPECT_TRUE(fixed.record_root.empty());
+  const auto rooted =
+      parse_config(std::string(kGood) + "record: { root: /var/lib/mint/cell1, keep: 50 }\n", "/etc/mint/cfg.yaml");
+  EXPECT_EQ(rooted.record_root, "/var/lib/mint/cell1");
+  EXPECT_EQ(rooted.record_keep, 50u);
+  EXPECT_TRUE(rooted.record_dir.empty());
+  EXPECT_EQ(error_of(std::string(kGood) + "record: { dir: a, root: b }\n"),
+            "cfg.yaml:13:20: record.root: record.dir (one fixed folder) and record.root (a new folder per run) "
+            "exclude each other");
+  EXPECT_EQ(error_of(std::string(kGood) + "record: { dir: a, keep: 3 }\n"),
+            "cfg.yaml:13:26: record.keep: record.keep rotates the run folders under record.root; set root");
+  EXPECT_EQ(error_of(std::string(kGood) + "record: { root: a, keep: 0 }\n"),
+            "cfg.yaml:13:27: record.keep: keep at least the newest run (1), got 0");
+}

@@ -71,7 +71,9 @@ struct RunConfig {
   std::optional<PluginEntry> world;  // `world:` (optional): a simulated world, created first
   PluginEntry robot;
   std::vector<PluginEntry> modules;
-  std::string record_dir;  // empty: not set in the file
+  std::string record_dir;       // record.dir: the run's fixed folder; empty: not set in the file
+  std::string record_root;      // record.root: a new folder <root>/<UTC time>/ per run; empty: not set
+  std::size_t record_keep = 0;  // record.keep: run folders kept under record_root; 0 = all
   std::vector<std::filesystem::path> plugin_path;
 };
 
