@@ -4,6 +4,9 @@ file(GLOB core_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp"
 add_library(mint_core STATIC ${core_sources})
 target_include_directories(mint_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mint_core PUBLIC mint::sdk yaml-cpp nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt Boost::headers Threads::Threads ${CMAKE_DL_LIBS} PRIVATE mint_warnings)
+set(MINT_SITE_PLUGIN_DIR "/usr/local/lib/mint/plugins" CACHE PATH
+    "Folder of out-of-tree plugins every mint searches last (a packaged mint in /usr finds plugins installed with the default prefix)")
+target_compile_definitions(mint_core PRIVATE MINT_SITE_PLUGIN_DIR="${MINT_SITE_PLUGIN_DIR}")
 target_compile_definitions(mint_core PUBLIC MINT_PLUGIN_RELATIVE_DIR="../${MINT_PLUGIN_INSTALL_DIR}"
                                             MINT_BUILD_PLUGIN_DIR="${MINT_PLUGIN_OUTPUT_DIR}")
 

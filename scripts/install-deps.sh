@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# Installs the Debian packages mint needs to build, test and plot. Safe to run again.
+# Installs the Debian packages mint needs to build, test and plot, and to make and check its
+# Debian packages (scripts/package.sh: dpkg-dev for dpkg-shlibdeps, lintian; systemd for
+# systemd-analyze verify). Safe to run again.
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
@@ -8,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
   clang-format
+  dpkg-dev lintian systemd
 )
 missing=()
 for p in "${packages[@]}"; do

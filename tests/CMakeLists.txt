@@ -38,6 +38,7 @@ set(mint_test_dirs
   plugins/modules/perpendicularity/calibration
   plugins/modules/drilling_feed
   configs
+  packaging
   docs)
 # Google Benchmark programs (*_bench.cpp; names end in _bench, not run by ctest) sit beside the
 # tests of what they measure.

@@ -206,6 +206,9 @@ std::vector<fs::path> PluginLoader::default_search_path(const std::vector<fs::pa
     }
   }
   for (const auto& p : extra) add(p);
+  // Out-of-tree plugins installed site-wide (`cmake --install` with the default /usr/local
+  // prefix), found by a packaged mint in /usr without an environment variable.
+  add(MINT_SITE_PLUGIN_DIR);
   return out;
 }
 

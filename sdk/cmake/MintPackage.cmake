@@ -1,6 +1,8 @@
 # Install rules of the SDK and the CMake package (find_package(mint)). Included from
-# sdk/CMakeLists.txt after the targets exist. Components: mint (the command), plugins, sdk;
-# `cmake --install build` without --component installs them all.
+# sdk/CMakeLists.txt after the targets exist. Components: mint (the command and libmint_sdk's
+# shared library, which it links), plugins, tools, data and service (packaging/CMakeLists.txt),
+# sdk (headers, the library's namelink, the CMake package); `cmake --install build` without
+# --component installs them all. The Debian packages: mint = all but sdk, mint-dev = sdk.
 include(CMakePackageConfigHelpers)
 
 # The SemVer in sdk/include/mint/sdk/version.hpp is the project's version: one number to bump.
@@ -22,7 +24,7 @@ endif()
 set_target_properties(mint_sdk PROPERTIES EXPORT_NAME sdk)
 set_target_properties(mint_testkit PROPERTIES EXPORT_NAME testkit)
 install(TARGETS mint_sdk mint_testkit mint_sensor_model mint_alloc_counter EXPORT mintTargets
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT sdk NAMELINK_COMPONENT sdk
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT mint NAMELINK_COMPONENT sdk
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT sdk
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY "${CMAKE_CURRENT_LIST_DIR}/../include/" "${CMAKE_CURRENT_LIST_DIR}/../testkit/include/"

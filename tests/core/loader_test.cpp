@@ -342,7 +342,7 @@ TEST(PluginLoader, FirstDirectoryWinsInFind) {
   EXPECT_EQ(loader.file_of(info), first.path / "mint_sensor_good.so");
 }
 
-TEST(PluginLoader, DefaultSearchPathIsExeDirThenEnvironmentThenExtra) {
+TEST(PluginLoader, DefaultSearchPathIsExeDirThenEnvironmentThenExtraThenSiteFolder) {
   const char* old = std::getenv("MINT_PLUGIN_PATH");
   const std::string saved = old ? old : "";
   ::setenv("MINT_PLUGIN_PATH", "/opt/a::/opt/b/", 1);
@@ -352,7 +352,7 @@ TEST(PluginLoader, DefaultSearchPathIsExeDirThenEnvironmentThenExtra) {
 
   const fs::path exe_dir = fs::read_symlink("/proc/self/exe").parent_path();
   const std::vector<fs::path> expected = {(exe_dir / MINT_PLUGIN_RELATIVE_DIR).lexically_normal(), "/opt/a", "/opt/b/",
-                                          "/x/y"};
+                                          "/x/y", "/usr/local/lib/mint/plugins"};
   EXPECT_EQ(path, expected);
   // In the build tree the exe-relative directory is where the real plugins are built.
   EXPECT_EQ(fs::weakly_canonical(path[0]), fs::weakly_canonical(MINT_BUILD_PLUGIN_DIR));

@@ -51,7 +51,9 @@ class PluginLoader {
 
   // <dir of /proc/self/exe>/MINT_PLUGIN_RELATIVE_DIR (for a package's command in
   // <libdir>/mint/tools/<package>/: <libdir>/mint/plugins), then each entry of $MINT_PLUGIN_PATH
-  // (':'-separated, empty entries ignored), then `extra`; exact duplicates are dropped.
+  // (':'-separated, empty entries ignored), then `extra`, then the site-wide folder of
+  // out-of-tree plugins MINT_SITE_PLUGIN_DIR (/usr/local/lib/mint/plugins); exact duplicates
+  // are dropped.
   static std::vector<std::filesystem::path> default_search_path(const std::vector<std::filesystem::path>& extra = {});
 
   const std::vector<std::filesystem::path>& search_path() const;

@@ -1,0 +1,78 @@
+# What an installed mint brings besides the programs and libraries (configurations and patterns
+# in <datadir>/mint, the documents, the systemd unit mint@.service), and the Debian packages made
+# from the same install rules (`cpack -G DEB`, scripts/package.sh, docs/deployment.md):
+#   mint_<version>_amd64.deb      components mint, plugins, tools, data, service
+#   mint-dev_<version>_amd64.deb  component sdk (headers, CMake package, test kits)
+set(MINT_DATA_DIR "${CMAKE_INSTALL_DATADIR}/mint")
+set(MINT_DOC_DIR "${CMAKE_INSTALL_FULL_DATADIR}/doc/mint")
+set(MINT_SYSTEMD_UNIT_DIR "lib/systemd/system" CACHE STRING
+    "Where mint@.service is installed, relative to the prefix (/usr: /usr/lib/systemd/system)")
+
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/configs/" DESTINATION "${MINT_DATA_DIR}/configs" COMPONENT data)
+install(FILES "${PROJECT_SOURCE_DIR}/README.md" "${PROJECT_SOURCE_DIR}/CHANGELOG.md"
+        DESTINATION "${CMAKE_INSTALL_DATADIR}/doc/mint" COMPONENT data)
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/docs/" DESTINATION "${CMAKE_INSTALL_DATADIR}/doc/mint/docs" COMPONENT data)
+
+configure_file(systemd/mint@.service.in "${CMAKE_CURRENT_BINARY_DIR}/mint@.service" @ONLY)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/mint@.service" DESTINATION "${MINT_SYSTEMD_UNIT_DIR}" COMPONENT service)
+
+# --- Debian packages ---------------------------------------------------------------------------
+# Debian wants a copyright file and a compressed changelog in each package's doc folder.
+string(TIMESTAMP MINT_CHANGELOG_DATE "%a, %d %b %Y %H:%M:%S +0000" UTC)
+configure_file(debian/changelog.in "${CMAKE_CURRENT_BINARY_DIR}/changelog" @ONLY)
+find_program(GZIP_PROGRAM gzip)
+if(GZIP_PROGRAM)
+  foreach(pkg mint mint-dev)
+    set(out "${CMAKE_CURRENT_BINARY_DIR}/${pkg}/changelog.Debian.gz")
+    file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/${pkg}")
+    execute_process(COMMAND ${GZIP_PROGRAM} -9nc "${CMAKE_CURRENT_BINARY_DIR}/changelog" OUTPUT_FILE "${out}")
+  endforeach()
+  install(FILES "${CMAKE_CURRENT_BINARY_DIR}/mint/changelog.Debian.gz" debian/copyright
+          DESTINATION "${CMAKE_INSTALL_DATADIR}/doc/mint" COMPONENT data)
+  install(FILES "${CMAKE_CURRENT_BINARY_DIR}/mint-dev/changelog.Debian.gz" debian/copyright
+          DESTINATION "${CMAKE_INSTALL_DATADIR}/doc/mint-dev" COMPONENT sdk)
+endif()
+install(FILES debian/mint.lintian-overrides DESTINATION "${CMAKE_INSTALL_DATADIR}/lintian/overrides" RENAME mint
+        COMPONENT data)
+
+set(CPACK_PACKAGE_NAME mint)
+set(CPACK_PACKAGE_VENDOR "the mint authors")
+set(CPACK_PACKAGE_CONTACT "the mint authors <mint@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_PACKAGE_VERSION "${PROJECT_VERSION}")
+set(CPACK_RESOURCE_FILE_LICENSE "${PROJECT_SOURCE_DIR}/LICENSE")
+set(CPACK_PACKAGING_INSTALL_PREFIX "${CMAKE_INSTALL_PREFIX}")
+set(CPACK_STRIP_FILES ON)
+set(CPACK_GENERATOR DEB)
+set(CPACK_DEB_COMPONENT_INSTALL ON)
+set(CPACK_COMPONENTS_GROUPING ONE_PER_GROUP)
+set(CPACK_COMPONENTS_ALL mint plugins tools data service sdk)
+
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS ON)
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME mint)
+set(CPACK_DEBIAN_DEV_PACKAGE_NAME mint-dev)
+set(CPACK_DEBIAN_RUNTIME_DESCRIPTION "${PROJECT_DESCRIPTION}
+ mint closes the loop between an industrial robot (KUKA over RSI) and the
+ measuring modules on its end-effector: the mint command, its plugins and
+ their commands, configurations and patterns under /usr/share/mint, the
+ systemd unit mint@.service and the documents.")
+set(CPACK_DEBIAN_DEV_DESCRIPTION "${PROJECT_DESCRIPTION} (SDK)
+ Headers, CMake package (find_package(mint)) and contract test kits to build
+ mint plugins and commands out of tree.")
+# The SDK's headers use Eigen and spdlog (mintConfig.cmake finds them); the test kits GoogleTest.
+set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS
+    "mint (= ${PROJECT_VERSION}), libeigen3-dev (>= 3.4), libspdlog-dev, libfmt-dev, cmake (>= 3.25)")
+set(CPACK_DEBIAN_DEV_PACKAGE_SUGGESTS "libgtest-dev")
+
+# After include(CPack): the component functions append to the CPack configuration it wrote.
+include(CPack)
+cpack_add_component_group(runtime)
+cpack_add_component_group(dev)
+foreach(component mint plugins tools data service)
+  cpack_add_component(${component} GROUP runtime)
+endforeach()
+cpack_add_component(sdk GROUP dev)

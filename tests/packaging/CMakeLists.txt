@@ -1,0 +1,11 @@
+# Tests of packaging/ (the Debian packages, mint@.service). The packages come from their own build
+# (scripts/package.sh: a second build of the tree, prefix /usr), so ctest only checks packages
+# that are already there: configure with -DMINT_CHECK_PACKAGES_DIR=<dir with the .deb files>
+# to get the test packaging.check_packages (lintian, unpacked run without environment, unit).
+# Not in CI (.ci/run); scripts/package.sh runs the same script after building.
+set(MINT_CHECK_PACKAGES_DIR "" CACHE PATH "Folder of mint_*.deb and mint-dev_*.deb for packaging.check_packages")
+if(MINT_CHECK_PACKAGES_DIR)
+  add_test(NAME packaging.check_packages
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_packages.sh ${MINT_CHECK_PACKAGES_DIR})
+  set_tests_properties(packaging.check_packages PROPERTIES TIMEOUT 300 LABELS package)
+endif()

@@ -1,0 +1,91 @@
+#!/usr/bin/env bash
+# Checks the Debian packages in DIR (scripts/package.sh builds them):
+#  1. lintian: no error on either package (warnings are printed);
+#  2. the declared dependencies (shlibdeps) name the libraries mint links;
+#  3. both unpacked (dpkg-deb -x) into a scratch root, the unpacked mint runs from there with an
+#     empty environment: `mint plugins` finds every plugin, `mint help` the packages' commands,
+#     `mint check` and a short offline `mint run` of an installed configuration, `mint rt-check`;
+#  4. systemd-analyze verify on the installed unit mint@.service.
+#   check_packages.sh DIR
+set -uo pipefail
+dir="$1"
+scratch="$(mktemp -d)"
+trap 'rm -rf "$scratch"' EXIT
+problems=0
+fail() { echo "check_packages.sh: FAIL: $*" >&2; problems=$((problems + 1)); }
+ok() { echo "check_packages.sh: ok: $*"; }
+
+shopt -s nullglob
+runtime=("$dir"/mint_*_*.deb)
+dev=("$dir"/mint-dev_*_*.deb)
+[[ ${#runtime[@]} -eq 1 && ${#dev[@]} -eq 1 ]] || { echo "check_packages.sh: expected one mint_*.deb and one mint-dev_*.deb in $dir" >&2; exit 1; }
+echo "packages: ${runtime[0]##*/} ($(du -k "${runtime[0]}" | cut -f1) kB), ${dev[0]##*/} ($(du -k "${dev[0]}" | cut -f1) kB)"
+
+# 1. lintian
+if command -v lintian > /dev/null; then
+  if lintian --fail-on error "${runtime[0]}" "${dev[0]}" > "$scratch/lintian.txt" 2>&1; then
+    ok "lintian: no error ($(grep -c '^W: ' "$scratch/lintian.txt") warnings)"
+  else
+    fail "lintian reports errors"
+  fi
+  cat "$scratch/lintian.txt"
+else
+  echo "check_packages.sh: lintian not installed (scripts/install-deps.sh): skipped" >&2
+fi
+
+# 2. dependencies
+depends="$(dpkg-deb -f "${runtime[0]}" Depends)"
+echo "mint Depends: $depends"
+for lib in libyaml-cpp libspdlog libfmt libmodbus libc6 libstdc++6; do
+  [[ "$depends" == *"$lib"* ]] || fail "mint does not depend on $lib"
+done
+echo "mint-dev Depends: $(dpkg-deb -f "${dev[0]}" Depends)"
+
+# 3. unpacked, run from there with no environment
+r="$scratch/root"
+dpkg-deb -x "${runtime[0]}" "$r"
+dpkg-deb -x "${dev[0]}" "$r"
+mint="$r/usr/bin/mint"
+run() { env -i "$mint" "$@"; }
+plugins="$(run plugins 2>&1)" || fail "mint plugins: $plugins"
+files=("$r"/usr/lib/*/mint/plugins/mint_*.so "$r"/usr/lib/mint/plugins/mint_*.so)
+[[ ${#files[@]} -ge 10 ]] || fail "only ${#files[@]} plugin files in the package"
+missing=0
+for f in "${files[@]}"; do grep -qF "$f" <<< "$plugins" || { fail "mint plugins does not list $f"; missing=1; }; done
+[[ $missing -eq 0 ]] && ok "mint plugins: all ${#files[@]} plugins of the package, from the unpacked folder"
+grep -q "problem\|error" <<< "$plugins" && fail "mint plugins reports a problem:\n$plugins"
+help="$(run help 2>&1)"
+grep -q "experiment" <<< "$help" && grep -q "rsi-sim" <<< "$help" && ok "mint help: the packages' commands" \
+  || fail "mint help lacks the packages' commands:\n$help"
+cfg="$r/usr/share/mint/configs/prototype_sim.yaml"
+run check "$cfg" > "$scratch/check.txt" 2>&1 && ok "mint check $cfg" || { fail "mint check"; cat "$scratch/check.txt"; }
+run run "$cfg" --cycles 500 --quiet --out "$scratch/run" > "$scratch/run.txt" 2>&1 \
+  && [[ $(wc -l < "$scratch/run/run.csv") -eq 501 ]] && ok "mint run (offline, 500 cycles) from the unpacked package" \
+  || { fail "mint run"; cat "$scratch/run.txt"; }
+run rt-check --duration 1s --period-ms 4 --json > "$scratch/rt.json" 2> "$scratch/rt.err"
+python3 -c "import json,sys; j=json.load(open(sys.argv[1])); assert j['cycles']>100; print('rt-check:', j['verdicts'][0]['verdict'], '-', j['verdicts'][0]['reason'])" "$scratch/rt.json" \
+  && ok "mint rt-check --json" || fail "mint rt-check: $(cat "$scratch/rt.err")"
+[[ -f "$r/usr/include/mint/sdk/plugin.hpp" && -f "$r/usr/lib/$(ls "$r/usr/lib" | grep -m1 linux-gnu)/cmake/mint/mintConfig.cmake" ]] \
+  && ok "mint-dev: headers and CMake package" || fail "mint-dev lacks headers or the CMake package"
+
+# 4. the unit
+unit="$(find "$r" -name 'mint@.service' | head -1)"
+if [[ -z "$unit" ]]; then
+  fail "no mint@.service in the package"
+elif command -v systemd-analyze > /dev/null; then
+  # verify checks that ExecStart's program exists: point it at the unpacked one.
+  mkdir -p "$scratch/units"
+  sed "s#ExecStart=/usr/bin/mint#ExecStart=$mint#" "$unit" > "$scratch/units/mint@.service"
+  # A template is verified as an instance (mint@i.service). Any line printed is a problem: an
+  # unknown or unparsable setting is only a warning to systemd.
+  if systemd-analyze verify --man=no "$scratch/units/mint@.service" > "$scratch/verify.txt" 2>&1 \
+      && [[ ! -s "$scratch/verify.txt" ]]; then
+    ok "systemd-analyze verify mint@.service: nothing to report"
+  else
+    fail "systemd-analyze verify mint@.service:"
+  fi
+  cat "$scratch/verify.txt"
+fi
+
+[[ $problems -eq 0 ]] && echo "check_packages.sh: all checks passed" || echo "check_packages.sh: $problems problems" >&2
+exit $((problems > 0))
