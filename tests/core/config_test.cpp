@@ -158,10 +158,10 @@ TEST(Config, RecordIsOneFixedFolderOrARootWithRotation) {
   EXPECT_EQ(rooted.record_keep, 50u);
   EXPECT_TRUE(rooted.record_dir.empty());
   EXPECT_EQ(error_of(std::string(kGood) + "record: { dir: a, root: b }\n"),
-            "cfg.yaml:13:20: record.root: record.dir (one fixed folder) and record.root (a new folder per run) "
+            "cfg.yaml:13:25: record.root: record.dir (one fixed folder) and record.root (a new folder per run) "
             "exclude each other");
   EXPECT_EQ(error_of(std::string(kGood) + "record: { dir: a, keep: 3 }\n"),
-            "cfg.yaml:13:26: record.keep: record.keep rotates the run folders under record.root; set root");
+            "cfg.yaml:13:25: record.keep: record.keep rotates the run folders under record.root; set root");
   EXPECT_EQ(error_of(std::string(kGood) + "record: { root: a, keep: 0 }\n"),
-            "cfg.yaml:13:27: record.keep: keep at least the newest run (1), got 0");
+            "cfg.yaml:13:26: record.keep: keep at least the newest run (1), got 0");
 }
