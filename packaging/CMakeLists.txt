@@ -17,27 +17,29 @@ configure_file(systemd/mint@.service.in "${CMAKE_CURRENT_BINARY_DIR}/mint@.servi
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/mint@.service" DESTINATION "${MINT_SYSTEMD_UNIT_DIR}" COMPONENT service)
 
 # --- Debian packages ---------------------------------------------------------------------------
-# Debian wants a copyright file and a compressed changelog in each package's doc folder.
+# Debian wants a copyright file and a compressed changelog in each package's doc folder (a native
+# package: changelog.gz).
+# The Maintainer field and the changelog's signature: who builds the packages (scripts/package.sh
+# passes git's user.name and user.email); lintian refuses the made-up default host.
+set(MINT_PACKAGE_CONTACT "the mint authors <mint@localhost>" CACHE STRING "Maintainer of the Debian packages: Name <email>")
 string(TIMESTAMP MINT_CHANGELOG_DATE "%a, %d %b %Y %H:%M:%S +0000" UTC)
 configure_file(debian/changelog.in "${CMAKE_CURRENT_BINARY_DIR}/changelog" @ONLY)
 find_program(GZIP_PROGRAM gzip)
 if(GZIP_PROGRAM)
   foreach(pkg mint mint-dev)
-    set(out "${CMAKE_CURRENT_BINARY_DIR}/${pkg}/changelog.Debian.gz")
+    set(out "${CMAKE_CURRENT_BINARY_DIR}/${pkg}/changelog.gz")
     file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/${pkg}")
     execute_process(COMMAND ${GZIP_PROGRAM} -9nc "${CMAKE_CURRENT_BINARY_DIR}/changelog" OUTPUT_FILE "${out}")
   endforeach()
-  install(FILES "${CMAKE_CURRENT_BINARY_DIR}/mint/changelog.Debian.gz" debian/copyright
+  install(FILES "${CMAKE_CURRENT_BINARY_DIR}/mint/changelog.gz" debian/copyright
           DESTINATION "${CMAKE_INSTALL_DATADIR}/doc/mint" COMPONENT data)
-  install(FILES "${CMAKE_CURRENT_BINARY_DIR}/mint-dev/changelog.Debian.gz" debian/copyright
+  install(FILES "${CMAKE_CURRENT_BINARY_DIR}/mint-dev/changelog.gz" debian/copyright
           DESTINATION "${CMAKE_INSTALL_DATADIR}/doc/mint-dev" COMPONENT sdk)
 endif()
-install(FILES debian/mint.lintian-overrides DESTINATION "${CMAKE_INSTALL_DATADIR}/lintian/overrides" RENAME mint
-        COMPONENT data)
 
 set(CPACK_PACKAGE_NAME mint)
 set(CPACK_PACKAGE_VENDOR "the mint authors")
-set(CPACK_PACKAGE_CONTACT "the mint authors <mint@localhost>")
+set(CPACK_PACKAGE_CONTACT "${MINT_PACKAGE_CONTACT}")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
 set(CPACK_PACKAGE_VERSION "${PROJECT_VERSION}")
 set(CPACK_RESOURCE_FILE_LICENSE "${PROJECT_SOURCE_DIR}/LICENSE")
@@ -55,14 +57,16 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS ON)
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME mint)
 set(CPACK_DEBIAN_DEV_PACKAGE_NAME mint-dev)
-set(CPACK_DEBIAN_RUNTIME_DESCRIPTION "${PROJECT_DESCRIPTION}
- mint closes the loop between an industrial robot (KUKA over RSI) and the
- measuring modules on its end-effector: the mint command, its plugins and
- their commands, configurations and patterns under /usr/share/mint, the
- systemd unit mint@.service and the documents.")
-set(CPACK_DEBIAN_DEV_DESCRIPTION "${PROJECT_DESCRIPTION} (SDK)
- Headers, CMake package (find_package(mint)) and contract test kits to build
- mint plugins and commands out of tree.")
+# CPack writes the synopsis (CPACK_PACKAGE_DESCRIPTION_SUMMARY), then these lines, indented.
+set(CPACK_DEBIAN_RUNTIME_DESCRIPTION "mint closes the loop between an industrial robot (KUKA over RSI) and the
+measuring modules on its end-effector: the mint command, its plugins and
+their commands, configurations and patterns under /usr/share/mint, the
+systemd unit mint@.service and the documents.")
+set(CPACK_DEBIAN_DEV_DESCRIPTION "The SDK of mint: headers, CMake package (find_package(mint)) and contract
+test kits to build mint plugins and commands out of tree.")
+# libmint_sdk is a public shared library in /usr/lib: ldconfig runs from a trigger.
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/triggers" "activate-noawait ldconfig\n")
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_CONTROL_EXTRA "${CMAKE_CURRENT_BINARY_DIR}/triggers")
 # The SDK's headers use Eigen and spdlog (mintConfig.cmake finds them); the test kits GoogleTest.
 set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS
     "mint (= ${PROJECT_VERSION}), libeigen3-dev (>= 3.4), libspdlog-dev, libfmt-dev, cmake (>= 3.25)")

@@ -29,7 +29,11 @@ done
 if [[ $check_only -eq 0 ]]; then
   launcher=()
   command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_INSTALL_PREFIX=/usr \
+  contact=()
+  if name="$(git -C "$root" config user.name)" && email="$(git -C "$root" config user.email)"; then
+    contact=(-DMINT_PACKAGE_CONTACT="$name <$email>")
+  fi
+  cmake -S "$root" -B "$build" -G Ninja "${contact[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_INSTALL_PREFIX=/usr \
     -DMINT_BUILD_TESTS=OFF -DMINT_BUILD_BENCHMARKS=OFF -DMINT_WERROR=ON "${launcher[@]}"
   cmake --build "$build" -j"${JOBS:-$(nproc)}"
   mkdir -p "$out"

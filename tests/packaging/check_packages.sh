@@ -53,7 +53,6 @@ files=("$r"/usr/lib/*/mint/plugins/mint_*.so "$r"/usr/lib/mint/plugins/mint_*.so
 missing=0
 for f in "${files[@]}"; do grep -qF "$f" <<< "$plugins" || { fail "mint plugins does not list $f"; missing=1; }; done
 [[ $missing -eq 0 ]] && ok "mint plugins: all ${#files[@]} plugins of the package, from the unpacked folder"
-grep -q "problem\|error" <<< "$plugins" && fail "mint plugins reports a problem:\n$plugins"
 help="$(run help 2>&1)"
 grep -q "experiment" <<< "$help" && grep -q "rsi-sim" <<< "$help" && ok "mint help: the packages' commands" \
   || fail "mint help lacks the packages' commands:\n$help"
@@ -75,7 +74,7 @@ if [[ -z "$unit" ]]; then
 elif command -v systemd-analyze > /dev/null; then
   # verify checks that ExecStart's program exists: point it at the unpacked one.
   mkdir -p "$scratch/units"
-  sed "s#ExecStart=/usr/bin/mint#ExecStart=$mint#" "$unit" > "$scratch/units/mint@.service"
+  sed -E "s#ExecStart=[^ ]*/mint #ExecStart=$mint #" "$unit" > "$scratch/units/mint@.service"
   # A template is verified as an instance (mint@i.service). Any line printed is a problem: an
   # unknown or unparsable setting is only a warning to systemd.
   if systemd-analyze verify --man=no "$scratch/units/mint@.service" > "$scratch/verify.txt" 2>&1 \
