@@ -4,7 +4,12 @@
 # read a fixed 150 mm each (a square surface), so the module measures zero tilt and sends zero
 # increments (within the dead zones) while the link, IPOC echo and statistics are exercised.
 #   mint run configs/rsi_external.yaml --out runs/rsi_external
-#   mint run configs/rsi_external.yaml --set robot.params.listen=192.168.10.2:59152 --duration 60s
+#   mint run configs/rsi_external.yaml --set robot.params.listen=192.168.10.2:59152 \
+#            --set robot.params.controller=192.168.10.1 --duration 60s
+# mint is a server at the cell: when the controller stops sending (KRL program stopped), the
+# silence is logged and mint keeps waiting; a restarted RSI program is answered as a new session
+# (docs/rsi.md, "The link"). Ctrl-C ends it. Off loopback, name the controller's host
+# (`controller:`) or say `any`.
 # Replace the sources with { kind: replay, file: ..., column: ... } to play recorded distances.
 # Do not give the sensors unequal fixed distances on a real robot: a fixed source does not change
 # when the robot turns, so mint would keep turning it (up to the limits below).
@@ -24,7 +29,7 @@ robot:
   params:
     listen: "127.0.0.1:49152"
     sen_type: ImFree                      # SENTYPE of the controller's ethernet XML
-    controller: auto
+    controller: auto                      # loopback only; on a network the controller's IP (or any)
     max_step_rotation_deg: 0.1
     max_step_translation_mm: 0.5
     late_limit: 100

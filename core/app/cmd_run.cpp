@@ -32,8 +32,11 @@ void add_run_command(CLI::App& app, Action& action) {
       install_stop_signals();
       opt.stop_flag = stop_flag();
       return with_runtime(a->cfg, tw, [&](core::Runtime& rt) {
+        if (const std::string end = rt.missing_end(opt); !end.empty())
+          rt.config().root.child_or_empty("cycle").fail("", end);  // refused at once, exit 2
         const auto r = rt.run(opt);
         print_run_result(r);
+        if (r.robot_link_ended) return kExitFailure;  // the controller went away: say so to a script
         return r.stop_reason == "interrupted" || r.rows_dropped == 0 ? kExitOk : kExitFailure;
       });
     };

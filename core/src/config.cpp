@@ -6,6 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <fstream>
@@ -136,7 +137,8 @@ RunConfig build(const Params& root, const std::string& file) {
 
   // cycle
   const Params cycle = root.child_or_empty("cycle");
-  cycle.reject_unknown_keys({"period_ms", "clock", "seed", "robot_timeout_ms", "watchdog_ms", "realtime"});
+  cycle.reject_unknown_keys({"period_ms", "clock", "seed", "robot_timeout_ms", "watchdog_ms", "realtime",
+                             "stop_after_cycles", "stop_after_s"});
   const double period_ms = cycle.has("period_ms") ? cycle.number_in("period_ms", 0.5, 1000.0) : 12.0;
   cfg.cycle.period_ns = static_cast<std::int64_t>(std::llround(period_ms * 1e6));
   const std::string clock = cycle.string_or("clock", "offline");
@@ -163,6 +165,12 @@ RunConfig build(const Params& root, const std::string& file) {
     rt.fail("priority", "SCHED_FIFO priority must be in [0, 99] (0 = leave the scheduler alone)");
   cfg.cycle.realtime.cpu = static_cast<int>(rt.integer_or("cpu", -1));
   cfg.cycle.realtime.lock_memory = rt.boolean_or("lock_memory", false);
+  if (cycle.has("stop_after_cycles")) {
+    const auto n = cycle.integer("stop_after_cycles");
+    if (n < 1) cycle.fail("stop_after_cycles", "expected at least 1 cycle");
+    cfg.cycle.stop_after_cycles = static_cast<std::uint64_t>(n);
+  }
+  if (cycle.has("stop_after_s")) cfg.cycle.stop_after_s = cycle.number_in("stop_after_s", 1e-3, 1e9);
 
   // limits: all six required
   const Params limits = root.child("limits");
@@ -202,8 +210,15 @@ RunConfig build(const Params& root, const std::string& file) {
   }
 
   const Params record = root.child_or_empty("record");
-  record.reject_unknown_keys({"dir"});
+  record.reject_unknown_keys({"dir", "max_bytes"});
   if (record.has("dir")) cfg.record_dir = record.file_path("dir");
+  if (record.has("max_bytes")) {
+    const std::string text = record.string("max_bytes");
+    const auto bytes = parse_byte_size(text);
+    if (!bytes || *bytes == 0)
+      record.fail("max_bytes", "expected a size in bytes such as 500000000, 500MB or 2GiB, got '" + text + "'");
+    cfg.record_max_bytes = *bytes;
+  }
 
   if (root.has("plugin_path")) {
     const Params pp = root.child("plugin_path");
@@ -238,6 +253,41 @@ const char* to_string(sdk::ClockKind c) noexcept {
   return "unknown";
 }
 
+std::optional<std::uint64_t> parse_byte_size(std::string_view text) {
+  std::size_t i = 0;
+  std::uint64_t n = 0;
+  bool digits = false;
+  while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) {
+    const std::uint64_t d = static_cast<std::uint64_t>(text[i] - '0');
+    if (n > (~0ull - d) / 10) return std::nullopt;
+    n = n * 10 + d;
+    digits = true;
+    ++i;
+  }
+  if (!digits) return std::nullopt;
+  while (i < text.size() && text[i] == ' ') ++i;
+  std::string_view unit = text.substr(i);
+  if (!unit.empty() && (unit.back() == 'B' || unit.back() == 'b')) unit.remove_suffix(1);
+  std::uint64_t factor = 1;
+  if (!unit.empty()) {
+    const bool binary = unit.size() == 2 && unit[1] == 'i';
+    if (unit.size() != 1 && !binary) return std::nullopt;
+    const std::uint64_t base = binary ? 1024 : 1000;
+    int power = 0;
+    switch (unit[0]) {
+      case 'k':
+      case 'K': power = 1; break;
+      case 'M': power = 2; break;
+      case 'G': power = 3; break;
+      case 'T': power = 4; break;
+      default: return std::nullopt;
+    }
+    for (int p = 0; p < power; ++p) factor *= base;
+  }
+  if (n > ~0ull / factor) return std::nullopt;
+  return n * factor;
+}
+
 Override parse_override(const std::string& text) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0) throw ConfigError("--set", 0, 0, text, "expected key.path=value");
@@ -249,8 +299,17 @@ RunConfig parse_config(const std::string& yaml_text, const std::string& file_nam
   Params root = Params::parse(yaml_text, file_name);
   if (!overrides.empty()) {
     YAML::Node node = *static_cast<const YAML::Node*>(root.native());
-    for (const auto& o : overrides) apply_override(node, o);
-    root = Params::wrap(&node, file_name, "");
+    std::vector<std::pair<std::string, std::string>> given;  // key path as Params names it, value
+    for (const auto& o : overrides) {
+      apply_override(node, o);
+      std::string path;
+      for (const PathStep& st : split_path(o))
+        path += st.index >= 0 ? "[" + std::to_string(st.index) + "]" : (path.empty() ? "" : ".") + st.key;
+      given.emplace_back(std::move(path), o.value);
+    }
+    // The last --set of a path wins, so it is the one an error names.
+    std::reverse(given.begin(), given.end());
+    root = Params::wrap(&node, file_name, "").with_overrides(std::move(given));
   }
   return build(root, file_name);
 }

@@ -30,6 +30,11 @@ CycleStats::CycleStats(std::uint64_t max_cycles, std::size_t module_count)
 }
 
 namespace {
+// On the robot's clock the core asks for a packet at most this long at a time, then looks at its
+// stop flag: Ctrl-C and SIGTERM end a mint that waits for its controller at once.
+constexpr std::int64_t kReceiveSliceNs = 50'000'000;
+constexpr std::int64_t kReceiveBackstopNs = 1'000'000'000;
+
 double period_s_of(const RunConfig& cfg) { return static_cast<double>(cfg.cycle.period_ns) * 1e-9; }
 
 // A module without budget_us gets one period on a real clock and none offline (there wall time
@@ -50,8 +55,16 @@ Cycle::Cycle(const CycleParts& parts, const CoreChannels& channels, const RunOpt
       recorder_(recorder),
       watchdog_(watchdog),
       length_(RunLength::of(options.stop_after, period_s_of(parts.cfg))),
-      receive_allowance_ns_(cfg_.cycle.watchdog_ns +
-                            (cfg_.cycle.clock == sdk::ClockKind::robot ? cfg_.cycle.robot_timeout_ns : 0)),
+      receive_wait_ns_(cfg_.cycle.clock == sdk::ClockKind::robot
+                           ? std::min<std::int64_t>(cfg_.cycle.robot_timeout_ns, kReceiveSliceNs)
+                           : cfg_.cycle.robot_timeout_ns),
+      // On the robot's clock receive() waits for the controller, which is no work of the cycle's:
+      // the watchdog does not time that wait. A receive() must return within what it is given
+      // (±1 ms, tested for the RSI robot); the allowance only catches a robot plugin that never does.
+      receive_allowance_ns_(cfg_.cycle.clock == sdk::ClockKind::robot && parts.robot.paces_cycle()
+                                ? receive_wait_ns_ + kReceiveBackstopNs
+                                : cfg_.cycle.watchdog_ns +
+                                      (cfg_.cycle.clock == sdk::ClockKind::robot ? cfg_.cycle.robot_timeout_ns : 0)),
       stats_(length_.max_cycles, parts.modules.size()),
       stopping_module_(parts.modules.size()),
       scheduler_(mono_, cfg_.cycle.period_ns),
@@ -88,7 +101,10 @@ std::uint64_t Cycle::run() {
     if (begin_tick() == Flow::end) break;
     const Flow received = receive();
     if (received == Flow::end) break;
-    if (received == Flow::skip) continue;
+    if (received == Flow::skip) {
+      --tick_;  // no packet, no tick (the loop's ++ gives this tick's number back)
+      continue;
+    }
     if (world() == Flow::end) break;
     if (modules() == Flow::end) break;
     arbitration();
@@ -121,17 +137,20 @@ Cycle::Flow Cycle::begin_tick() {
 Cycle::Flow Cycle::receive() {
   t_start_ = mono_.now_ns();
   watchdog_.arm(stage_names_.front().c_str(), receive_allowance_ns_);
-  const sdk::Result rr = parts_.robot.receive(cfg_.cycle.robot_timeout_ns, state_);
+  const sdk::Result rr = parts_.robot.receive(receive_wait_ns_, state_);
   t_received_ = mono_.now_ns();
+  if (cfg_.cycle.clock == sdk::ClockKind::robot) watchdog_.disarm();  // the wait is over either way
   if (watchdog_.tripped()) return Flow::end;
   if (rr == sdk::Result::stopped) {
-    res_.stop_reason = "robot stopped (" + cfg_.robot.instance + ")";
+    const char* why = parts_.robot.stop_reason();
+    res_.robot_link_ended = why != nullptr;
+    res_.stop_reason = why ? std::string(why) : "robot stopped (" + cfg_.robot.instance + ")";
     return Flow::end;
   }
   if (cfg_.cycle.clock == sdk::ClockKind::robot && rr == sdk::Result::timeout) {
     // The robot paces the loop: no packet, no cycle. There is nothing to answer, so the
-    // modules are not run and nothing is sent or recorded; the tick still counts toward the
-    // run's length so a controller that never comes cannot hold the run forever.
+    // modules are not run, nothing is sent or recorded and the tick does not count; the
+    // robot's link says what a silence means (keep waiting, or end the run).
     ++res_.robot_timeouts;
     return Flow::skip;
   }

@@ -73,7 +73,8 @@ class Cycle {
         Recorder& recorder, Watchdog& watchdog);
 
   // Runs ticks from 0 until the run's length or until a stage ends the run; returns the ticks
-  // run (a tick that ends the run after recording counts).
+  // run (a tick that ends the run after recording counts). On the robot's clock a receive()
+  // without a packet is no tick: it does not count toward the length.
   std::uint64_t run();
 
   const RunLength& length() const noexcept { return length_; }
@@ -112,7 +113,8 @@ class Cycle {
   Recorder& recorder_;
   Watchdog& watchdog_;
   const RunLength length_;
-  const std::int64_t receive_allowance_ns_;
+  const std::int64_t receive_wait_ns_;       // what receive() is given to wait
+  const std::int64_t receive_allowance_ns_;  // the watchdog's allowance for receive()
 
   // Per run.
   CycleStats stats_;

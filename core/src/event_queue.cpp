@@ -63,7 +63,16 @@ bool EventQueue::try_pop(sdk::Event& out) noexcept {
 
 std::string EventQueue::format_message(const sdk::Event& e) {
   const char* source = e.source ? e.source : "";
-  const char* message = e.message ? e.message : "";
+  std::string message = e.message ? e.message : "";
+  // {text}: the event's own short text, braces doubled so fmt prints them as they are.
+  if (const auto at = message.find("{text}"); at != std::string::npos) {
+    std::string t;
+    for (const char* c = e.text; c < e.text + sdk::kEventTextChars && *c; ++c) {
+      t += *c;
+      if (*c == '{' || *c == '}') t += *c;
+    }
+    message.replace(at, 6, t);
+  }
   std::string text;
   try {
     text = fmt::format(fmt::runtime(message), e.a, e.b);

@@ -365,6 +365,21 @@ const sdk::PluginInfo& PluginLoader::find(sdk::PluginKind kind, std::string_view
   throw LoadError(message);
 }
 
+namespace {
+// "FILE:LINE:COL: ..." (a ConfigError's text) or "--set key=value: ...".
+bool starts_with_location(const std::string& text) {
+  if (text.rfind("--set ", 0) == 0) return true;
+  std::size_t i = text.find(':');
+  if (i == std::string::npos || i == 0) return false;
+  for (int field = 0; field < 2; ++field) {
+    const std::size_t start = ++i;
+    while (i < text.size() && text[i] >= '0' && text[i] <= '9') ++i;
+    if (i == start || i >= text.size() || text[i] != ':') return false;
+  }
+  return true;
+}
+}  // namespace
+
 sdk::Owned<sdk::Plugin> PluginLoader::create(const sdk::PluginInfo& info, const sdk::CreateContext& ctx) {
   const Entry* e = entry_of(info);
   if (!e) throw LoadError(std::string("plugin '") + text_or_empty(info.name) + "' was not opened by this loader");
@@ -392,7 +407,13 @@ sdk::Owned<sdk::Plugin> PluginLoader::create(const sdk::PluginInfo& info, const 
   } catch (...) {
     throw LoadError(prefix + "unknown exception");
   }
-  if (!object) throw LoadError(prefix + (error[0] ? std::string(error) : std::string("no message")));
+  if (!object) {
+    // A configuration error the plugin found: the user's place first (file:line:col: key:
+    // message, or --set key=value: message), as editors and CI annotators expect; who said it after.
+    const std::string text = error[0] ? std::string(error) : std::string("no message");
+    if (starts_with_location(text)) throw LoadError(text + " (plugin '" + info.name + "', " + e->file.string() + ")");
+    throw LoadError(prefix + text);
+  }
   std::shared_ptr<void> hold = attached ? std::shared_ptr<void>(e->library) : std::shared_ptr<void>(keep);
   return sdk::Owned<sdk::Plugin>(object, sdk::PluginDeleter{std::move(hold), info.destroy});
 }

@@ -1,5 +1,6 @@
 #include <mint/core/recorder.hpp>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <chrono>
@@ -9,6 +10,7 @@
 #include <system_error>
 
 #include <fcntl.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 namespace mint::core {
@@ -104,11 +106,29 @@ char* Recorder::RowFormatter::format(char* out, const double* row) noexcept {
   return out;
 }
 
-Recorder::Recorder(const std::filesystem::path& csv_file, std::vector<std::string> columns, std::size_t queue_rows)
+Recorder::FreeSpace Recorder::free_space(const std::filesystem::path& dir) noexcept {
+  struct statvfs st {};
+  if (::statvfs(dir.c_str(), &st) != 0) return {};
+  const std::uint64_t unit = st.f_frsize ? st.f_frsize : st.f_bsize;
+  return {static_cast<std::uint64_t>(st.f_bavail) * unit, static_cast<std::uint64_t>(st.f_blocks) * unit};
+}
+
+Recorder::Limits Recorder::default_limits(const std::filesystem::path& dir) {
+  const FreeSpace fs = free_space(dir);
+  Limits l;
+  if (fs.total == 0) return l;  // unknown file system: nothing to base a limit on
+  l.max_bytes = std::max<std::uint64_t>(fs.available / 2, 1);
+  l.min_free_bytes = std::clamp<std::uint64_t>(fs.total / 20, 16ull << 20, 1ull << 30);
+  return l;
+}
+
+Recorder::Recorder(const std::filesystem::path& csv_file, std::vector<std::string> columns, std::size_t queue_rows,
+                   Limits limits)
     : file_(csv_file),
       columns_(std::move(columns)),
       ring_(queue_rows == 0 ? throw std::invalid_argument("Recorder queue_rows must be at least 1") : queue_rows,
-            columns_.empty() ? throw std::invalid_argument("Recorder needs at least one column") : columns_.size()) {
+            columns_.empty() ? throw std::invalid_argument("Recorder needs at least one column") : columns_.size()),
+      limits_(std::move(limits)) {
   fd_ = ::open(file_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) throw std::runtime_error("cannot open " + file_.string() + " for writing: " + std::strerror(errno));
   std::string header;
@@ -122,6 +142,7 @@ Recorder::Recorder(const std::filesystem::path& csv_file, std::vector<std::strin
     ::close(fd_);
     throw std::runtime_error("cannot write " + file_.string() + ": " + why);
   }
+  bytes_.store(header.size(), std::memory_order_release);
   try {
     writer_ = std::thread([this] { writer_loop(); });
   } catch (...) {
@@ -166,8 +187,26 @@ bool Recorder::write_out(const char* data, std::size_t size, std::uint64_t rows)
     error_ = "cannot write " + file_.string() + ": " + std::strerror(errno);
     ok = false;
   }
-  if (ok) written_.fetch_add(rows, std::memory_order_release);
+  if (ok) {
+    bytes_.fetch_add(size, std::memory_order_release);
+    written_.fetch_add(rows, std::memory_order_release);
+  }
   return ok;
+}
+
+void Recorder::stop_recording(std::string why) {
+  if (stopped_.load(std::memory_order_relaxed)) return;
+  {
+    std::lock_guard lock(mutex_);
+    stop_reason_ = why;
+  }
+  stopped_.store(true, std::memory_order_release);
+  if (limits_.on_stop) limits_.on_stop(why);
+}
+
+std::string Recorder::stop_reason() const {
+  std::lock_guard lock(mutex_);
+  return stop_reason_;
 }
 
 void Recorder::writer_loop() {
@@ -180,7 +219,18 @@ void Recorder::writer_loop() {
   std::uint64_t buffered_rows = 0;
   auto last_flush = clock::now();
   const auto flush_period = std::chrono::milliseconds(kFlushPeriodMs);
+  const std::filesystem::path dir = file_.has_parent_path() ? file_.parent_path() : std::filesystem::path(".");
   auto flush = [&] {
+    if (used > 0 && limits_.min_free_bytes > 0 && !stopped_.load(std::memory_order_relaxed)) {
+      const FreeSpace fs = free_space(dir);
+      if (fs.total > 0 && fs.available < limits_.min_free_bytes + used) {
+        not_recorded_.fetch_add(buffered_rows, std::memory_order_release);
+        stop_recording("the file system of " + dir.string() + " has " + std::to_string(fs.available >> 20) +
+                       " MiB free, less than the " + std::to_string(limits_.min_free_bytes >> 20) + " MiB kept free");
+        used = 0;
+        buffered_rows = 0;
+      }
+    }
     write_out(buffer.data(), used, buffered_rows);
     used = 0;
     buffered_rows = 0;
@@ -191,9 +241,21 @@ void Recorder::writer_loop() {
     // Read the stop flag before draining: rows pushed before close() are then all visible.
     const bool stopping = stopping_.load(std::memory_order_acquire);
     while (!paused_.load(std::memory_order_acquire) && ring_.try_pop(row.data())) {
+      if (stopped_.load(std::memory_order_relaxed)) {
+        not_recorded_.fetch_add(1, std::memory_order_release);
+        continue;
+      }
       char* end = formatter.format(buffer.data() + used, row.data());
       *end++ = '\n';
-      used = static_cast<std::size_t>(end - buffer.data());
+      const auto row_end = static_cast<std::size_t>(end - buffer.data());
+      if (limits_.max_bytes > 0 && bytes_.load(std::memory_order_relaxed) + row_end > limits_.max_bytes) {
+        // This row would take the file past its limit: write what is complete, then no more.
+        flush();
+        not_recorded_.fetch_add(1, std::memory_order_release);
+        stop_recording("run.csv reached record.max_bytes (" + std::to_string(limits_.max_bytes) + " bytes)");
+        continue;
+      }
+      used = row_end;
       ++buffered_rows;
       if (used >= kWriteChunkBytes || clock::now() - last_flush >= flush_period) flush();
     }

@@ -33,6 +33,18 @@ std::vector<std::string> prepare_output(const std::filesystem::path& out_dir, co
   return columns;
 }
 
+Recorder::Limits recorder_limits(const RunConfig& cfg, const std::filesystem::path& out_dir, spdlog::logger& log) {
+  Recorder::Limits l = Recorder::default_limits(out_dir);
+  if (cfg.record_max_bytes) l.max_bytes = *cfg.record_max_bytes;
+  const bool from_file = cfg.record_max_bytes.has_value();
+  l.on_stop = [&log, from_file, max = l.max_bytes](const std::string& why) {
+    log.error(
+        "RECORDING STOPPED: {}{}; the run goes on without run.csv rows from here (summary.json: recording)", why,
+        from_file ? "" : fmt::format(" (default limit {} MB: half the free space at the start)", max / 1'000'000));
+  };
+  return l;
+}
+
 Housekeeping::Housekeeping(EventQueue& events, spdlog::logger& log) : events_(events), log_(log) {
   thread_ = std::thread([this] {
     while (run_.load(std::memory_order_acquire)) {

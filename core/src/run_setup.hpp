@@ -20,6 +20,10 @@ CoreChannels add_core_channels(sdk::Channels& channels, const std::vector<std::s
 std::vector<std::string> prepare_output(const std::filesystem::path& out_dir, const sdk::Channels& channels,
                                         RunResult& result);
 
+// The recorder's limits: record.max_bytes or half the free space, and the free space kept; the
+// stop is logged once, as an error, from the writer thread.
+Recorder::Limits recorder_limits(const RunConfig& cfg, const std::filesystem::path& out_dir, spdlog::logger& log);
+
 // Turns cycle events into log lines every 20 ms, off the real-time path; drains once more and
 // joins on stop() (or destruction).
 class Housekeeping {

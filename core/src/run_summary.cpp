@@ -32,6 +32,11 @@ void collect(const Cycle& cycle, const Recorder& recorder, const EventQueue& eve
   res.missed_cycles = cycle.scheduler().missed_cycles();
   res.rows_written = recorder.rows_written();
   res.rows_dropped = recorder.rows_dropped();
+  res.recording_stopped = recorder.stopped_recording();
+  res.recording_stop_reason = recorder.stop_reason();
+  res.rows_not_recorded = recorder.rows_not_recorded();
+  res.record_max_bytes = recorder.limits().max_bytes;
+  res.bytes_recorded = recorder.bytes_written();
   res.events_dropped = events.dropped();
   const auto jit = cycle.stats().jitter.summary();
   res.jitter_p50_us = jit.p50;
@@ -75,6 +80,11 @@ nlohmann::json counters_json(const RunConfig& cfg, const RunResult& res) {
   j["rows_written"] = res.rows_written;
   j["rows_dropped"] = res.rows_dropped;
   j["events_dropped"] = res.events_dropped;
+  j["recording"] = {{"stopped", res.recording_stopped},
+                    {"reason", res.recording_stop_reason},
+                    {"rows_not_recorded", res.rows_not_recorded},
+                    {"max_bytes", res.record_max_bytes},
+                    {"bytes", res.bytes_recorded}};
   return j;
 }
 

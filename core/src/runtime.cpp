@@ -108,15 +108,35 @@ std::vector<std::string> Runtime::describe() const {
   return out;
 }
 
+std::string Runtime::missing_end(const RunOptions& opt) const {
+  const Impl& m = *impl_;
+  const RunConfig& c = m.cfg;
+  if (c.cycle.clock != sdk::ClockKind::offline) return "";
+  if (opt.stop_after.cycles || opt.stop_after.duration_s || c.cycle.stop_after_cycles || c.cycle.stop_after_s)
+    return "";
+  if (m.world && m.world->ends_run()) return "";
+  if (m.robot->ends_run()) return "";
+  for (const auto& mod : m.modules)
+    if (mod->ends_run()) return "";
+  return "this offline run has no end and would fill the disk: give it one with --cycles N or --duration 60s, "
+         "with cycle.stop_after_cycles or cycle.stop_after_s in the file, or with a plugin that ends it (a world whose "
+         "pattern ends the run, a module that stops when its job is done)";
+}
+
 // Set-up, the cycle's loop, shutdown, summary. The stages themselves are in cycle.cpp.
-RunResult Runtime::run(const RunOptions& opt) {
+RunResult Runtime::run(const RunOptions& options) {
   Impl& m = *impl_;
   RunResult res;
+  RunOptions opt = options;  // the file's length when the command line gives none
+  if (!opt.stop_after.cycles && !opt.stop_after.duration_s) {
+    opt.stop_after.cycles = m.cfg.cycle.stop_after_cycles;
+    opt.stop_after.duration_s = m.cfg.cycle.stop_after_s;
+  }
   if (opt.quiet) m.log->set_level(spdlog::level::warn);
   const CycleParts parts = m.parts();
   const CoreChannels core_channels = add_core_channels(m.channels, m.module_names);
   std::vector<std::string> columns = prepare_output(opt.out_dir, m.channels, res);
-  Recorder recorder(res.csv, std::move(columns));
+  Recorder recorder(res.csv, std::move(columns), 16384, recorder_limits(m.cfg, opt.out_dir, *m.log));
   Housekeeping housekeeping(m.events, *m.log);
   Watchdog watchdog(watchdog_poll_ns(m.cfg), 1'000'000'000, watchdog_trip(parts, res), watchdog_no_return(*m.log));
   activate_plugins(parts);

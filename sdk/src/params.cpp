@@ -21,6 +21,8 @@ struct ParamsNode {
   int column = 0;                    // 1-based; 0 unknown
   const ParamSpec* specs = nullptr;  // the schema attached by with_schema(), if any
   std::size_t spec_count = 0;
+  // Key paths set on the command line, with their text (with_overrides()); shared by children.
+  std::shared_ptr<const std::vector<std::pair<std::string, std::string>>> overrides = nullptr;
 };
 }  // namespace detail
 
@@ -104,6 +106,28 @@ ConfigError::ConfigError(std::string file, int line, int column, std::string key
       line_(line),
       column_(column) {}
 
+namespace {
+// A ConfigError at `path`; a path at or below a `--set` override names the override instead of
+// the file (its value has no place in the file: yaml-cpp marks it 1:1).
+[[noreturn]] void throw_at(const detail::ParamsNode& n, int line, int col, const std::string& path,
+                           const std::string& problem) {
+  if (n.overrides) {
+    for (const auto& [o, value] : *n.overrides) {
+      const bool below = path.size() > o.size() && path.compare(0, o.size(), o) == 0 &&
+                         (path[o.size()] == '.' || path[o.size()] == '[');
+      if (path == o || below) throw ConfigError("--set " + o + "=" + value, 0, 0, below ? path : "", problem);
+    }
+  }
+  throw ConfigError(n.file, line, col, path, problem);
+}
+}  // namespace
+
+Params Params::with_overrides(std::vector<std::pair<std::string, std::string>> path_value) const {
+  auto n = std::make_shared<detail::ParamsNode>(*node_);
+  n->overrides = std::make_shared<const std::vector<std::pair<std::string, std::string>>>(std::move(path_value));
+  return Params(std::move(n));
+}
+
 Params::Params()
     : Params(std::make_shared<detail::ParamsNode>(
           detail::ParamsNode{YAML::Node(YAML::NodeType::Map), "", "", 0, 0, nullptr, 0})) {}
@@ -182,19 +206,20 @@ void Params::fail(std::string_view key, const std::string& problem) const {
       if (kv.first.Scalar() == key) {
         int line = 0, col = 0;
         mark_of(kv.second, line, col);
-        throw ConfigError(node_->file, line, col, join_path(node_->path, key), problem);
+        throw_at(*node_, line, col, join_path(node_->path, key), problem);
       }
     }
   }
-  throw ConfigError(node_->file, node_->line, node_->column, key.empty() ? node_->path : join_path(node_->path, key),
-                    problem);
+  throw_at(*node_, node_->line, node_->column, key.empty() ? node_->path : join_path(node_->path, key), problem);
 }
 
 Params Params::child(std::string_view key) const {
   if (node_->node.IsMap()) {
     for (const auto& kv : node_->node) {
       if (kv.first.Scalar() == key) {
-        return wrap(&kv.second, node_->file, join_path(node_->path, key));
+        Params c = wrap(&kv.second, node_->file, join_path(node_->path, key));
+        const_cast<detail::ParamsNode&>(*c.node_).overrides = node_->overrides;
+        return c;
       }
     }
   }
@@ -206,6 +231,7 @@ Params Params::child(std::string_view key) const {
     n->path = join_path(node_->path, key);
     n->line = node_->line;
     n->column = node_->column;
+    n->overrides = node_->overrides;
     return Params(std::move(n));
   }
   if (!node_->node.IsMap()) fail("", std::string("expected a map, got ") + kind_name(node_->node));
@@ -238,6 +264,7 @@ Params Params::child_or_empty(std::string_view key) const {
   n->path = join_path(node_->path, key);
   n->line = node_->line;
   n->column = node_->column;
+  n->overrides = node_->overrides;
   return Params(std::move(n));
 }
 
@@ -245,7 +272,9 @@ Params Params::at(std::size_t index) const {
   if (!node_->node.IsSequence()) fail("", std::string("expected a list, got ") + kind_name(node_->node));
   if (index >= node_->node.size()) fail("", "index " + std::to_string(index) + " out of range");
   const YAML::Node e = node_->node[index];
-  return wrap(&e, node_->file, node_->path + "[" + std::to_string(index) + "]");
+  Params c = wrap(&e, node_->file, node_->path + "[" + std::to_string(index) + "]");
+  const_cast<detail::ParamsNode&>(*c.node_).overrides = node_->overrides;
+  return c;
 }
 
 std::vector<Params> Params::list(std::string_view key) const {
@@ -367,8 +396,8 @@ void Params::reject_unknown_keys(const std::vector<std::string_view>& allowed) c
       for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
       int line = 0, col = 0;
       mark_of(kv.first, line, col);
-      throw ConfigError(node_->file, line, col, join_path(node_->path, k),
-                        "unknown key (allowed here: " + (list.empty() ? std::string("none") : list) + ")");
+      throw_at(*node_, line, col, join_path(node_->path, k),
+               "unknown key (allowed here: " + (list.empty() ? std::string("none") : list) + ")");
     }
   }
 }

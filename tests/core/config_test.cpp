@@ -115,7 +115,25 @@ TEST(Config, OverridesAreAppliedAndValidatedLikeTheFile) {
   EXPECT_EQ(error_of(kGood, {{"modules[3].params.a", "1"}}),
             "--set: modules[3].params.a: 'modules' has 1 entries, no [3]");
   EXPECT_EQ(error_of(kGood, {{"cycle.clock.x", "1"}}), "--set: cycle.clock.x: 'cycle.clock' is not a map");
-  EXPECT_NE(error_of(kGood, {{"cycle.bogus", "1"}}).find("cycle.bogus: unknown key"), std::string::npos);
+  EXPECT_EQ(error_of(kGood, {{"cycle.bogus", "1"}}).rfind("--set cycle.bogus=1: unknown key", 0), 0u);
+}
+
+// An override's value has no place in the file: its errors name the --set that gave it.
+TEST(Config, AnOverrideErrorNamesTheSet) {
+  EXPECT_EQ(error_of(kGood, {{"cycle.period_ms", "-3"}}),
+            "--set cycle.period_ms=-3: value -3 out of range [0.5, 1000]");
+  EXPECT_EQ(error_of(kGood, {{"cycle.clock", "fast"}}),
+            "--set cycle.clock=fast: expected realtime, robot or offline, got 'fast'");
+  // Below an override that sets a whole map: the key inside it is named too.
+  EXPECT_EQ(error_of(kGood, {{"cycle.realtime", "{ priority: 200 }"}}),
+            "--set cycle.realtime={ priority: 200 }: cycle.realtime.priority: SCHED_FIFO priority must be in [0, 99] "
+            "(0 = leave the scheduler alone)");
+  // A list index as the path names it; the last --set of a path wins.
+  EXPECT_EQ(error_of(kGood, {{"cycle.seed", "1"}, {"cycle.seed", "-1"}}),
+            "--set cycle.seed=-1: the seed must not be negative");
+  // Errors elsewhere still name the file.
+  EXPECT_EQ(error_of(replace(kGood, "robot: { plugin: sim_kuka,", "robot: {"), {{"cycle.seed", "3"}}),
+            "cfg.yaml:10:8: robot.plugin: missing required key");
 }
 
 TEST(Config, OverrideSyntax) {
@@ -146,4 +164,37 @@ TEST(Config, WorldBlockIsOptionalAndLocated) {
   const auto o = parse_config(std::string(kGood) + "world: { plugin: sim_plane, params: { plane: {} } }\n", "cfg.yaml",
                               {{"world.params.stop_at_pattern_end", "false"}});
   EXPECT_FALSE(o.world->params.boolean("stop_at_pattern_end"));
+}
+
+TEST(Config, ByteSizesTakeDecimalAndBinarySuffixes) {
+  using mint::core::parse_byte_size;
+  EXPECT_EQ(parse_byte_size("1000000"), 1'000'000u);
+  EXPECT_EQ(parse_byte_size("1MB"), 1'000'000u);
+  EXPECT_EQ(parse_byte_size("1 MB"), 1'000'000u);
+  EXPECT_EQ(parse_byte_size("500kB"), 500'000u);
+  EXPECT_EQ(parse_byte_size("500k"), 500'000u);
+  EXPECT_EQ(parse_byte_size("2GiB"), 2ull << 30);
+  EXPECT_EQ(parse_byte_size("3Mi"), 3ull << 20);
+  EXPECT_EQ(parse_byte_size("1T"), 1'000'000'000'000u);
+  EXPECT_EQ(parse_byte_size("12B"), 12u);
+  EXPECT_FALSE(parse_byte_size(""));
+  EXPECT_FALSE(parse_byte_size("MB"));
+  EXPECT_FALSE(parse_byte_size("1.5MB"));
+  EXPECT_FALSE(parse_byte_size("1XB"));
+  EXPECT_FALSE(parse_byte_size("99999999999999999999"));
+  EXPECT_FALSE(parse_byte_size("20000000TB"));
+}
+
+TEST(Config, RecordMaxBytesAndTheRunLengthAreRead) {
+  const auto c = parse_config(std::string(kGood) + "record: { max_bytes: 1MB }\n", "cfg.yaml",
+                              {{"cycle.stop_after_cycles", "500"}, {"cycle.stop_after_s", "2.5"}});
+  EXPECT_EQ(c.record_max_bytes, 1'000'000u);
+  EXPECT_EQ(c.cycle.stop_after_cycles, 500u);
+  EXPECT_EQ(c.cycle.stop_after_s, 2.5);
+  EXPECT_EQ(parse_config(std::string(kGood) + "record: { max_bytes: 4096 }\n", "cfg.yaml").record_max_bytes, 4096u);
+  EXPECT_FALSE(parse_config(kGood, "cfg.yaml").record_max_bytes.has_value());
+  EXPECT_NE(error_of(std::string(kGood) + "record: { max_bytes: lots }\n")
+                .find("record.max_bytes: expected a size in bytes such as 500000000, 500MB or 2GiB, got 'lots'"),
+            std::string::npos);
+  EXPECT_NE(error_of(kGood, {{"cycle.stop_after_cycles", "0"}}).find("expected at least 1 cycle"), std::string::npos);
 }

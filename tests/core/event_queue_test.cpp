@@ -55,6 +55,21 @@ TEST(EventQueue, AMessageFmtCannotFormatIsLoggedAsWritten) {
   EXPECT_EQ(EventQueue::format_message(Event{0, EventLevel::info, nullptr, nullptr, 1.0, 2.0}), "");
 }
 
+// {text}: a short text of the moment travels by value in the event (a peer, a reason's name),
+// cut to fit, braces in it printed as they are.
+TEST(EventQueue, TheEventsOwnTextReplacesTextInTheMessage) {
+  Event e{0, EventLevel::info, "robot", "session {1} from {text}, IPOC {0}", 1200.0, 2.0};
+  e.set_text("127.0.0.1:40000");
+  EXPECT_EQ(EventQueue::format_message(e), "robot: session 2 from 127.0.0.1:40000, IPOC 1200");
+  e.message = "reason {text}";
+  e.set_text("a{b}");
+  EXPECT_EQ(EventQueue::format_message(e), "robot: reason a{b}");
+  e.set_text(std::string(500, 'x'));
+  EXPECT_EQ(EventQueue::format_message(e), "robot: reason " + std::string(mint::sdk::kEventTextChars - 1, 'x'));
+  e.message = "no text here {}";
+  EXPECT_EQ(EventQueue::format_message(e), "robot: no text here 1200");
+}
+
 TEST(EventQueue, AFullQueueDropsCountsAndReportsOnce) {
   EventQueue q(5);
   EXPECT_EQ(q.capacity(), 8u);  // rounded up to a power of two

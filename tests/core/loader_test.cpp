@@ -245,9 +245,9 @@ TEST(PluginLoader, AFailingConstructorsMessageReachesTheLoadError) {
   const auto& info = loader.find(PluginKind::sensor, "throwing");
   ContextHolder c("{distance_mm: 1}");
   EXPECT_EQ(load_error([&] { loader.create(info, c.ctx); }),
-            file("mint_sensor_throwing") +
-                ": plugin 'throwing' failed to create: cell.yaml:12:7: "
-                "modules[0].params.sensors[2].params.port: cannot open /dev/ttyMINT9: no such device");
+            "cell.yaml:12:7: modules[0].params.sensors[2].params.port: cannot open /dev/ttyMINT9: no such device "
+            "(plugin 'throwing', " +
+                file("mint_sensor_throwing") + ")");
 }
 
 TEST(PluginLoader, ACreatedObjectKeepsItsLibraryLoadedAfterTheLoaderIsGone) {

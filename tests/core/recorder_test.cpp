@@ -225,3 +225,70 @@ TEST(Recorder, RefusesNoColumnsOrNoQueue) {
   EXPECT_THROW(Recorder(f.path, {}), std::invalid_argument);
   EXPECT_THROW(Recorder(f.path, {"time_s"}, 0), std::invalid_argument);
 }
+
+// record.max_bytes: the file stops growing at the limit, on a whole row; the rows after it are
+// counted, push() keeps succeeding (the loop goes on) and the stop is reported once.
+TEST(Recorder, StopsRecordingAtMaxBytesOnAWholeRowAndSaysItOnce) {
+  FileCleanup f{temp_file("max_bytes")};
+  int told = 0;
+  std::string why;
+  Recorder::Limits limits;
+  limits.max_bytes = 1'000'000;
+  limits.on_stop = [&](const std::string& w) {
+    ++told;
+    why = w;
+  };
+  Recorder r(f.path, {"time_s", "a", "b"}, 1024, limits);
+  const int n = 100'000;  // ~2.3 MB of rows
+  for (int k = 0; k < n; ++k) {
+    const double row[3] = {k * 0.012, 1.0 / (k + 1), double(k)};
+    ASSERT_TRUE(r.push_wait(row));
+  }
+  r.close();
+  const auto size = fs::file_size(f.path);
+  EXPECT_LE(size, 1'000'000u);
+  EXPECT_GT(size, 1'000'000u - 64);  // stopped at the row that would have crossed it
+  EXPECT_EQ(r.bytes_written(), size);
+  EXPECT_TRUE(r.stopped_recording());
+  EXPECT_EQ(told, 1);
+  EXPECT_EQ(why, "run.csv reached record.max_bytes (1000000 bytes)");
+  EXPECT_EQ(r.stop_reason(), why);
+  EXPECT_EQ(r.rows_dropped(), 0u);
+  EXPECT_EQ(r.rows_written() + r.rows_not_recorded(), static_cast<std::uint64_t>(n));
+  const std::string text = read_text(f.path);
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(text.back(), '\n');  // whole rows only
+  EXPECT_EQ(lines_of(text).size(), r.rows_written() + 1);
+}
+
+// Less free space than the reserve: recording stops at the first flush, before writing it.
+TEST(Recorder, StopsRecordingBeforeTheDiskIsFull) {
+  FileCleanup f{temp_file("free_space")};
+  int told = 0;
+  Recorder::Limits limits;
+  limits.min_free_bytes = ~0ull / 4;  // more than any disk has free
+  limits.on_stop = [&](const std::string&) { ++told; };
+  Recorder r(f.path, {"time_s", "k"}, 64, limits);
+  for (int k = 0; k < 500; ++k) {
+    const double row[2] = {double(k), double(k)};
+    ASSERT_TRUE(r.push_wait(row));
+  }
+  r.close();
+  EXPECT_TRUE(r.stopped_recording());
+  EXPECT_EQ(told, 1);
+  EXPECT_NE(r.stop_reason().find("MiB kept free"), std::string::npos) << r.stop_reason();
+  EXPECT_EQ(r.rows_written(), 0u);
+  EXPECT_EQ(r.rows_not_recorded(), 500u);
+  EXPECT_EQ(lines_of(read_text(f.path)).size(), 1u);  // the header
+}
+
+TEST(Recorder, DefaultLimitsAreAFractionOfTheFreeSpace) {
+  const auto dir = fs::temp_directory_path();
+  const Recorder::FreeSpace fs_now = Recorder::free_space(dir);
+  ASSERT_GT(fs_now.total, 0u);
+  const Recorder::Limits l = Recorder::default_limits(dir);
+  EXPECT_GT(l.max_bytes, 0u);
+  EXPECT_LE(l.max_bytes, fs_now.available / 2 + (64ull << 20));  // half of what was free (it moves a little)
+  EXPECT_GE(l.min_free_bytes, 16ull << 20);
+  EXPECT_LE(l.min_free_bytes, 1ull << 30);
+}

@@ -1,12 +1,16 @@
 // The whole runtime with the in-tree plugins: closed-loop behaviour, determinism, no
 // allocation in the cycle, other periods and clocks.
 #include <mint/alloc_counter.hpp>
+#include <mint/core/recorder.hpp>
 #include <mint/core/runtime.hpp>
 #include <mint/sdk/csv.hpp>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <map>
 
 using namespace mint;
@@ -203,4 +207,74 @@ TEST(Runtime, AStopFlagEndsTheRunCleanly) {
   EXPECT_EQ(r.stop_reason, "interrupted");
   EXPECT_EQ(r.cycles, 0u);
   EXPECT_TRUE(std::filesystem::exists(r.summary));
+}
+
+// record.max_bytes: 1MB: run.csv stops at 1 MB (10^6 bytes) on a whole row, said in the result and
+// in summary.json, and the run goes on to its end with every tick run.
+TEST(Runtime, ARunWithRecordMaxBytesStopsRecordingAtTheLimitAndFinishes) {
+  core::RunOptions opt;
+  opt.stop_after.cycles = 6000;  // about 3.5 MB of rows
+  const auto r = run(kConfigs + "prototype_sim.yaml", {{"record.max_bytes", "1MB"}}, "max_bytes", opt);
+  EXPECT_EQ(r.stop_reason, "completed");
+  EXPECT_EQ(r.cycles, 6000u);
+  EXPECT_TRUE(r.recording_stopped);
+  EXPECT_EQ(r.recording_stop_reason, "run.csv reached record.max_bytes (1000000 bytes)");
+  const auto size = std::filesystem::file_size(r.csv);
+  EXPECT_LE(size, 1'000'000u);
+  EXPECT_GT(size, 999'000u);
+  EXPECT_EQ(r.bytes_recorded, size);
+  EXPECT_EQ(r.rows_dropped, 0u);
+  EXPECT_GT(r.rows_written, 1000u);
+  EXPECT_EQ(r.rows_written + r.rows_not_recorded, 6000u);
+  const Table t = read_csv(r.csv);
+  EXPECT_EQ(t.rows.size(), r.rows_written);
+  nlohmann::json s;
+  std::ifstream(r.summary) >> s;
+  EXPECT_TRUE(s["recording"]["stopped"].get<bool>());
+  EXPECT_EQ(s["recording"]["max_bytes"].get<std::uint64_t>(), 1'000'000u);
+  EXPECT_EQ(s["recording"]["rows_not_recorded"].get<std::uint64_t>(), r.rows_not_recorded);
+  EXPECT_EQ(s["cycles"].get<std::uint64_t>(), 6000u);
+}
+
+// Without record.max_bytes the limit is half the free space: a short run does not reach it.
+TEST(Runtime, TheDefaultRecordLimitIsAFractionOfTheFreeSpace) {
+  core::RunOptions opt;
+  opt.stop_after.cycles = 50;
+  const auto r = run(kConfigs + "prototype_sim.yaml", {}, "default_limit", opt);
+  EXPECT_FALSE(r.recording_stopped);
+  EXPECT_EQ(r.rows_written, 50u);
+  EXPECT_GT(r.record_max_bytes, 0u);
+  EXPECT_LE(r.record_max_bytes, core::Recorder::free_space(r.csv.parent_path()).available / 2 + (256ull << 20));
+}
+
+// An offline run needs an end: the pattern's (prototype_sim), or --cycles/--duration, or the
+// file's cycle.stop_after_*; without one (a world that does not end) it is named before it starts.
+TEST(Runtime, AnOfflineRunWithoutAnEndIsNamedBeforeItStarts) {
+  const auto missing = [](const std::string& config, const std::vector<core::Override>& o, core::RunOptions opt) {
+    core::Runtime rt(core::load_config(config, o), loader());
+    return rt.missing_end(opt);
+  };
+  const std::string noop = kConfigs + "bench/noop_sim.yaml";
+  EXPECT_EQ(missing(noop, {}, {})
+                .rfind("this offline run has no end and would fill the disk: give it one with "
+                       "--cycles N or --duration 60s, with cycle.stop_after_cycles or "
+                       "cycle.stop_after_s in the file",
+                       0),
+            0u);
+  core::RunOptions cycles;
+  cycles.stop_after.cycles = 10;
+  EXPECT_EQ(missing(noop, {}, cycles), "");
+  core::RunOptions duration;
+  duration.stop_after.duration_s = 1.0;
+  EXPECT_EQ(missing(noop, {}, duration), "");
+  EXPECT_EQ(missing(noop, {{"cycle.stop_after_cycles", "40"}}, {}), "");
+  EXPECT_EQ(missing(noop, {{"cycle.stop_after_s", "0.5"}}, {}), "");
+  EXPECT_EQ(missing(noop, {{"cycle.clock", "realtime"}}, {}), "") << "someone watches a real-time run";
+  EXPECT_EQ(missing(kConfigs + "prototype_sim.yaml", {}, {}), "") << "the pattern's end ends it";
+  EXPECT_NE(missing(kConfigs + "prototype_sim.yaml", {{"world.params.stop_at_pattern_end", "false"}}, {}), "");
+  EXPECT_EQ(missing(kConfigs + "drilling_sim.yaml", {}, {}), "") << "the finished hole ends it";
+  // The file's length is the run's when the command line gives none.
+  EXPECT_EQ(run(noop, {{"cycle.stop_after_cycles", "40"}}, "stop_after_cycles").cycles, 40u);
+  EXPECT_EQ(run(noop, {{"cycle.stop_after_s", "0.6"}}, "stop_after_s").cycles, 50u);
+  EXPECT_EQ(run(noop, {{"cycle.stop_after_cycles", "40"}}, "cli_wins", cycles).cycles, 10u);
 }

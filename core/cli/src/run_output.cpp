@@ -27,6 +27,8 @@ void print_run_result(const core::RunResult& r) {
   for (const auto& s : r.stages)
     fmt::print("  {:<28} p50 {:>8.2f} us  p99 {:>8.2f} us  max {:>9.2f} us\n", s.name, s.p50_us, s.p99_us, s.max_us);
   fmt::print("rows: {} written, {} dropped\n", r.rows_written, r.rows_dropped);
+  if (r.recording_stopped)
+    fmt::print("RECORDING STOPPED: {}; {} rows not recorded\n", r.recording_stop_reason, r.rows_not_recorded);
   fmt::print("wrote {} and {}\n", r.csv.string(), r.summary.string());
 }
 

@@ -107,6 +107,9 @@ class DrillingFeed final : public sdk::Module {
         p.string("on_square_lost"));
   }
 
+  // With stop_when_done the hole's end (or its abort) ends the run.
+  bool ends_run() const noexcept override { return stop_when_done_; }
+
   void report(sdk::ReportSink& sink) const override {
     sink.text("phase", phase_name(phase_));
     sink.number("feed_start_s", feed_start_s_);

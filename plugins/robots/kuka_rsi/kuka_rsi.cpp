@@ -9,6 +9,7 @@
 #include <mint/rsi/udp_socket.hpp>
 #include <mint/sdk/geometry.hpp>
 #include <mint/sdk/robot.hpp>
+#include <mint/sdk/robot_link.hpp>
 #include <mint/sdk/step_limit.hpp>
 
 #include <spdlog/spdlog.h>
@@ -40,7 +41,8 @@ class KukaRsi final : public sdk::RobotInterface {
   explicit KukaRsi(const sdk::CreateContext& ctx)
       : settings_(read_settings(ctx.params)),
         socket_(settings_.listen),
-        peer_(settings_.controller ? PeerFilter(*settings_.controller) : PeerFilter()),
+        peer_(settings_.controller),
+        link_(ctx.events, ctx.instance_name.data(), {settings_.silent_after_ns, settings_.end_after_silence_ns}),
         events_(ctx.events),
         channels_(ctx.channels),
         source_(ctx.instance_name.data()),
@@ -51,19 +53,27 @@ class KukaRsi final : public sdk::RobotInterface {
     ch_late_ = channels_.add(prefix + ".late_replies");
     ch_rejected_ = channels_.add(prefix + ".rejected_packets");
     ch_latency_ = channels_.add(prefix + ".reply_latency_us");
-    ctx.log.info("{}: listening on {} for the RSI controller ({}), Sen Type \"{}\"", prefix,
+    for (std::size_t i = 1; i < rsi::kRejectReasonCount; ++i)
+      reject_text_[i] = std::string(rsi::to_string(static_cast<rsi::RejectReason>(i)));
+    ctx.log.info("{}: listening on {} for the RSI controller ({}), Sen Type \"{}\"; a silence of {} ms {}", prefix,
                  socket_.local_endpoint().to_string(),
-                 settings_.controller ? settings_.controller->to_string() : std::string("auto"),
-                 std::string(settings_.sen_type.view()));
+                 settings_.controller ? "host " + settings_.controller->to_string() : std::string("any host"),
+                 std::string(settings_.sen_type.view()), static_cast<double>(settings_.silent_after_ns) / 1e6,
+                 settings_.end_after_silence_ns > 0
+                     ? fmt::format("is logged, one of {} ms ends the run",
+                                   static_cast<double>(settings_.end_after_silence_ns) / 1e6)
+                     : std::string("is logged and mint keeps waiting for the controller"));
   }
 
   sdk::RobotLimits limits() const noexcept override {
     return {settings_.max_step_translation_mm, settings_.max_step_rotation_rad, settings_.transport_delay_cycles};
   }
   bool paces_cycle() const noexcept override { return true; }
+  const char* stop_reason() const noexcept override { return link_.end_reason(); }
 
   void report(sdk::ReportSink& sink) const override {
     stats_.write(sink);
+    link_.report(sink);
     sink.text("listen", socket_.local_endpoint().to_string());
     sink.text("controller", peer_.known() ? peer_.peer().to_string() : std::string("none"));
     sink.text("stop_reason", late_limit_reached_    ? "late_limit"
@@ -92,29 +102,31 @@ class KukaRsi final : public sdk::RobotInterface {
     std::int64_t wait = timeout_ns > 0 ? timeout_ns : settings_.receive_timeout_ns;
     if (settings_.receive_timeout_ns > 0 && settings_.receive_timeout_ns < wait) wait = settings_.receive_timeout_ns;
     if (wait <= 0) wait = 10 * period_ns_;
-    std::int64_t deadline = steady_ns() + wait;
-    // Once the controller has spoken, a long silence means it ended RSI (RSI_OFF, a fault).
-    const bool watch_silence = settings_.end_after_silence_ns > 0 && stats_.accepted > 0;
-    const std::int64_t silence_deadline = pending_received_ns_ + settings_.end_after_silence_ns;
-    if (watch_silence && silence_deadline < deadline) deadline = silence_deadline;
+    const std::int64_t deadline = steady_ns() + wait;
 
+    // Wait for a packet until the deadline; on the way the link may go silent or (its policy)
+    // end. The link's times are the plugin's (since its creation), the wait's absolute.
     bool have = false;
-    while (!have) {
-      const std::int64_t left = deadline - steady_ns();
-      if (left <= 0) break;
-      have = take_datagram(left);
+    for (;;) {
+      const std::int64_t t = steady_ns();
+      const std::int64_t link_due = link_.next_deadline_ns();
+      if (link_due >= 0 && t - start_ns_ >= link_due) {
+        if (link_.on_quiet(t - start_ns_) == sdk::LinkState::ended) {
+          ++stats_.timeouts;
+          controller_silent_ = true;
+          stop_latched_.store(true);
+          return sdk::Result::stopped;
+        }
+        continue;
+      }
+      if (t >= deadline) break;
+      const std::int64_t until = link_due >= 0 && link_due + start_ns_ < deadline ? link_due + start_ns_ : deadline;
+      have = take_datagram(until - t);
       if (socket_failed_) return sdk::Result::error;
+      if (have) break;
     }
     if (!have) {
       ++stats_.timeouts;
-      if (watch_silence && steady_ns() >= silence_deadline) {
-        if (!controller_silent_)
-          post(sdk::EventLevel::warn, "no RSI packet for {} ms: the controller ended RSI",
-               static_cast<double>(settings_.end_after_silence_ns) / 1e6);
-        controller_silent_ = true;
-        stop_latched_.store(true);
-        return sdk::Result::stopped;
-      }
       return sdk::Result::timeout;
     }
     // Older packets may be queued behind this one (the cycle fell behind): answer the newest.
@@ -208,8 +220,10 @@ class KukaRsi final : public sdk::RobotInterface {
     return f;
   }
 
-  void post(sdk::EventLevel level, const char* message, double a = sdk::kNaN, double b = sdk::kNaN) noexcept {
+  void post(sdk::EventLevel level, const char* message, double a = sdk::kNaN, double b = sdk::kNaN,
+            const char* text = nullptr) noexcept {
     sdk::Event e;
+    if (text) e.set_text(text);
     e.stamp_ns = steady_ns() - start_ns_;
     e.level = level;
     e.source = source_;
@@ -257,7 +271,8 @@ class KukaRsi final : public sdk::RobotInterface {
       return false;
     }
     const std::int64_t now = steady_ns();
-    if (!peer_.accepts(d.from)) {
+    // Another host than the controller's, or a second sender while a session is live.
+    if (!peer_.host_allowed(d.from) || (link_.live() && !peer_.is_peer(d.from))) {
       ++stats_.foreign;
       return false;
     }
@@ -269,8 +284,10 @@ class KukaRsi final : public sdk::RobotInterface {
       ++stats_.rejected;
       ++stats_.by_reason[static_cast<std::size_t>(r)];
       channels_.set(ch_rejected_, static_cast<double>(stats_.rejected));
-      if (stats_.rejected == 1)
-        post(sdk::EventLevel::warn, "first malformed RSI packet (reason code {})", static_cast<double>(r));
+      const auto reason = static_cast<std::size_t>(r);
+      if (stats_.by_reason[reason] == 1)
+        post(sdk::EventLevel::warn, "first malformed RSI packet of its kind ({text}); {} malformed so far",
+             static_cast<double>(stats_.rejected), sdk::kNaN, reject_text_[reason].c_str());
       return false;
     }
     if (!incoming_.has_rist || !incoming_.has_rsol) {
@@ -279,11 +296,15 @@ class KukaRsi final : public sdk::RobotInterface {
         post(sdk::EventLevel::error, "RSI packet without RIst or RSol: add DEF_RIst and DEF_RSol to the SEND list");
       return false;
     }
+    // A new session: the first packet, a new sender (a restarted RSI program sends from a new
+    // port) after a silence, or the IPOC sequence started again.
+    bool new_session = !peer_.is_peer(d.from);
+    if (new_session) have_ipoc_ = false;  // a new IPOC base
+    const std::uint64_t restarts = stats_.ipoc_restarts;
     if (!sequence_accepts(incoming_.ipoc)) return false;
-    if (!peer_.known()) {
-      peer_.latch(d.from);
-      post(sdk::EventLevel::info, "first RSI packet, IPOC {}", static_cast<double>(incoming_.ipoc));
-    }
+    new_session = new_session || stats_.ipoc_restarts != restarts;
+    if (!peer_.is_peer(d.from)) peer_.latch(d.from);
+    link_.on_packet(now - start_ns_, incoming_.ipoc, peer_.peer_text(), new_session);
     if (pending_) ++stats_.superseded;
     ++stats_.accepted;
     state_ = incoming_;
@@ -349,6 +370,7 @@ class KukaRsi final : public sdk::RobotInterface {
   RsiSettings settings_;
   rsi::UdpSocket socket_;
   PeerFilter peer_;
+  sdk::RobotLink link_;
   sdk::EventSink& events_;
   sdk::Channels& channels_;
   const char* source_;
@@ -376,6 +398,7 @@ class KukaRsi final : public sdk::RobotInterface {
   std::atomic<std::uint64_t> last_ipoc_{0};      // newest IPOC taken
   std::atomic<std::uint64_t> answered_ipoc_{0};  // IPOC of the last reply sent by the cycle
   LinkStatistics stats_;
+  std::array<std::string, rsi::kRejectReasonCount> reject_text_;  // names for the log, made once
 };
 
 }  // namespace mint::kuka_rsi

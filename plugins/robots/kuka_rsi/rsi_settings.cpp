@@ -2,7 +2,23 @@
 
 #include <mint/sdk/geometry.hpp>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+
 namespace mint::kuka_rsi {
+
+bool is_loopback(const rsi::UdpEndpoint& e) noexcept {
+  if (e.family() == AF_INET) {
+    const auto* a = reinterpret_cast<const sockaddr_in*>(&e.storage);
+    return (ntohl(a->sin_addr.s_addr) >> 24) == 127;
+  }
+  if (e.family() == AF_INET6) {
+    const auto* a = reinterpret_cast<const sockaddr_in6*>(&e.storage);
+    if (IN6_IS_ADDR_LOOPBACK(&a->sin6_addr)) return true;
+    return IN6_IS_ADDR_V4MAPPED(&a->sin6_addr) && a->sin6_addr.s6_addr[12] == 127;
+  }
+  return false;
+}
 
 RsiSettings read_settings(const sdk::Params& p) {
   RsiSettings s;
@@ -20,9 +36,16 @@ RsiSettings read_settings(const sdk::Params& p) {
       p.fail("sen_type", "'" + type + "': use letters, digits, '_' or '-' (it must match SENTYPE)");
 
   const std::string controller = p.string("controller");
-  if (controller != "auto") {
+  if (controller == "auto") {
+    // On a cell network the first sender would become the controller and the real one be
+    // dropped as foreign: there the configuration names it.
+    if (!is_loopback(s.listen))
+      p.fail("controller", "auto is for a loopback listen address only; " + s.listen_text +
+                               " is on a network: give the controller's IP address, or \"any\" to let any host on "
+                               "it drive the robot");
+  } else if (controller != "any") {
     const auto ip = rsi::parse_address(controller, error);
-    if (!ip) p.fail("controller", "expected \"auto\" or an IP address: " + error);
+    if (!ip) p.fail("controller", "expected the controller's IP address, \"any\" or \"auto\": " + error);
     s.controller = *ip;
   }
   if (p.has("receive_timeout_ms"))
@@ -36,8 +59,11 @@ RsiSettings read_settings(const sdk::Params& p) {
     p.fail("transport_delay_cycles", "expected 0 to 100");
   s.decimals = static_cast<int>(p.integer("decimals"));
   if (s.decimals < 1 || s.decimals > 9) p.fail("decimals", "expected 1 to 9");
-  if (p.has("end_after_silence_ms"))
-    s.end_after_silence_ns = static_cast<std::int64_t>(p.number_in("end_after_silence_ms", 1.0, 600'000.0) * 1e6);
+  s.silent_after_ns = static_cast<std::int64_t>(p.number("silent_after_ms") * 1e6);
+  if (p.has("end_after_silence_ms")) {
+    s.end_after_silence_ns = static_cast<std::int64_t>(p.number("end_after_silence_ms") * 1e6);
+    if (s.end_after_silence_ns < s.silent_after_ns) s.silent_after_ns = s.end_after_silence_ns;
+  }
   return s;
 }
 

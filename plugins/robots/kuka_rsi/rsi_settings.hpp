@@ -17,7 +17,8 @@ inline constexpr sdk::ParamSpec kRsiParams[] = {
     {"sen_type", sdk::ParamType::string, false, "", "ImFree",
      "Type of the <Sen> reply, must equal SENTYPE in the controller's ethernet XML"},
     {"controller", sdk::ParamType::string, false, "", "auto",
-     "\"auto\" (answer the first sender of a valid packet) or the controller's IP address"},
+     "the controller's IP address (only it may drive the robot), \"any\" (any host may), or \"auto\" (the same, "
+     "accepted on a loopback listen address only)"},
     {"receive_timeout_ms", sdk::ParamType::number, false, "ms", nullptr,
      "longest wait in receive() for the controller's packet; the core's timeout when shorter (default: the core's)",
      0.1, 60'000.0},
@@ -32,16 +33,20 @@ inline constexpr sdk::ParamSpec kRsiParams[] = {
      "cycles between a correction and its effect in FIST, announced to modules (2: 24 ms at 12 ms, the paper's KR210)",
      0.0, 100.0},
     {"decimals", sdk::ParamType::integer, false, "", "6", "decimals written in RKorr (6: 1e-6 mm / deg)", 1.0, 9.0},
+    {"silent_after_ms", sdk::ParamType::number, false, "ms", "100",
+     "no packet this long after the last one: the link is silent (logged; nothing is commanded or recorded)", 1.0,
+     600'000.0},
     {"end_after_silence_ms", sdk::ParamType::number, false, "ms", nullptr,
-     "once packets came, this long without one means the controller ended RSI: the run stops (default: keep waiting)",
-     1.0, 600'000.0},
+     "a silence this long ends the run (\"controller silent for N s\", exit status 1); default: keep waiting for "
+     "the controller (a new RSI session is answered)",
+     1.0, 3'600'000.0},
 };
 
 struct RsiSettings {
   rsi::UdpEndpoint listen;
   std::string listen_text;
   rsi::TypeName sen_type;
-  std::optional<rsi::UdpEndpoint> controller;  // nullopt: auto
+  std::optional<rsi::UdpEndpoint> controller;  // the controller's host; nullopt: any host (any, auto)
   std::int64_t receive_timeout_ns = 0;         // 0: the core's timeout
   double max_step_rotation_rad = 0.0;
   double max_step_translation_mm = 0.0;
@@ -50,8 +55,12 @@ struct RsiSettings {
   std::int64_t late_limit = 0;
   int transport_delay_cycles = 0;
   int decimals = 0;
+  std::int64_t silent_after_ns = 100'000'000;
   std::int64_t end_after_silence_ns = 0;  // 0: keep waiting
 };
+
+// 127.0.0.0/8, ::1 or ::ffff:127.x.y.z.
+bool is_loopback(const rsi::UdpEndpoint& e) noexcept;
 
 // Throws sdk::ConfigError located at the offending key.
 RsiSettings read_settings(const sdk::Params& p);

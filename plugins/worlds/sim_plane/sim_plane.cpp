@@ -70,6 +70,9 @@ class SimPlane final : public sdk::World, public sdk::SimWorld {
     sink.text("time", time_source_ == sim::TimeSource::ipoc ? "ipoc" : "stamp");
   }
 
+  // A pattern that ends, and the run ends with it.
+  bool ends_run() const noexcept override { return stop_at_pattern_end_ && motion_->pattern().has_value(); }
+
   // --- SimWorld
   double cast_beam_mm(const sdk::Beam& beam_in_flange) const noexcept override {
     return sim::cast_beam_mm(fist_, beam_in_flange, plane_);

@@ -47,6 +47,10 @@ struct CycleConfig {
   // this long after it started (receive on clock: robot gets robot_timeout on top).
   std::int64_t watchdog_ns = 0;
   RealtimeConfig realtime;
+  // How long the run is when the command line does not say (`stop_after_cycles`,
+  // `stop_after_s`); --cycles and --duration replace both.
+  std::optional<std::uint64_t> stop_after_cycles;
+  std::optional<double> stop_after_s;
 };
 
 // Safety limits the core enforces on the merged correction, whatever the modules ask.
@@ -72,6 +76,9 @@ struct RunConfig {
   PluginEntry robot;
   std::vector<PluginEntry> modules;
   std::string record_dir;  // empty: not set in the file
+  // `record.max_bytes`: run.csv stops growing there (the loop goes on); nullopt: half the free
+  // space of the output folder's file system at the start (Recorder::default_max_bytes).
+  std::optional<std::uint64_t> record_max_bytes;
   std::vector<std::filesystem::path> plugin_path;
 };
 
@@ -89,5 +96,9 @@ RunConfig parse_config(const std::string& yaml_text, const std::string& file_nam
                        const std::vector<Override>& overrides = {});
 
 const char* to_string(sdk::ClockKind c) noexcept;
+
+// "1000000", "1MB", "500 kB", "2GiB" -> bytes (k/M/G/T: powers of 1000, Ki/Mi/Gi/Ti: of 1024, B
+// optional); nullopt when the text is not such a size.
+std::optional<std::uint64_t> parse_byte_size(std::string_view text);
 
 }  // namespace mint::core

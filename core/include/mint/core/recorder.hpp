@@ -24,6 +24,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -31,14 +32,34 @@
 
 namespace mint::core {
 
+// How far the file may grow. Recording stops (once, with one call of on_stop, from the writer
+// thread) when the next row would take the file past max_bytes, or when a flush finds less than
+// min_free_bytes free on the file system; the rows after it are counted, not written, and the
+// cycle goes on as before (push() still succeeds).
+struct RecorderLimits {
+  std::uint64_t max_bytes = 0;       // 0: no limit of its own
+  std::uint64_t min_free_bytes = 0;  // 0: free space not watched
+  std::function<void(const std::string& why)> on_stop;
+};
+
 class Recorder {
  public:
   static constexpr int kFlushPeriodMs = 100;
 
+  using Limits = RecorderLimits;
+  struct FreeSpace {
+    std::uint64_t available = 0, total = 0;  // bytes; 0 when statvfs fails
+  };
+  static FreeSpace free_space(const std::filesystem::path& dir) noexcept;
+  // The defaults for a file in `dir`: half of its free space, and 5 % of the file system (at most
+  // 1 GiB, at least 16 MiB) kept free.
+  static Limits default_limits(const std::filesystem::path& dir);
+
   // Opens (truncates) the file, throwing std::runtime_error naming it on failure; writes the
   // header row (columns exactly as given; the caller puts "time_s" first); starts the writer.
   // Throws std::invalid_argument if `columns` is empty or queue_rows is 0.
-  Recorder(const std::filesystem::path& csv_file, std::vector<std::string> columns, std::size_t queue_rows = 16384);
+  Recorder(const std::filesystem::path& csv_file, std::vector<std::string> columns, std::size_t queue_rows = 16384,
+           Limits limits = {});
   ~Recorder();  // close(), errors ignored (see error())
   Recorder(const Recorder&) = delete;
   Recorder& operator=(const Recorder&) = delete;
@@ -57,6 +78,12 @@ class Recorder {
 
   std::uint64_t rows_written() const noexcept { return written_.load(std::memory_order_acquire); }
   std::uint64_t rows_dropped() const noexcept { return dropped_.load(std::memory_order_relaxed); }
+  // Recording stopped by the Limits: rows taken from the ring but not written, and why.
+  bool stopped_recording() const noexcept { return stopped_.load(std::memory_order_acquire); }
+  std::uint64_t rows_not_recorded() const noexcept { return not_recorded_.load(std::memory_order_acquire); }
+  std::uint64_t bytes_written() const noexcept { return bytes_.load(std::memory_order_acquire); }
+  const Limits& limits() const noexcept { return limits_; }
+  std::string stop_reason() const;
 
   // Empty, or the first write error (e.g. disk full); after one, rows are no longer written.
   std::string error() const;
@@ -97,6 +124,7 @@ class Recorder {
  private:
   void writer_loop();
   bool write_out(const char* data, std::size_t size, std::uint64_t rows);
+  void stop_recording(std::string why);  // writer thread
 
   std::filesystem::path file_;
   std::vector<std::string> columns_;
@@ -107,6 +135,11 @@ class Recorder {
   std::atomic<bool> accepting_{true};  // push() side: false after close() began
   std::atomic<bool> stopping_{false};  // writer side: drain and exit
   std::atomic<bool> paused_{false};
+  Limits limits_;
+  std::atomic<std::uint64_t> bytes_{0};  // in the file, header included
+  std::atomic<bool> stopped_{false};
+  std::atomic<std::uint64_t> not_recorded_{0};
+  std::string stop_reason_;   // under mutex_
   mutable std::mutex mutex_;  // writer wake-up and error_; never taken by push()
   std::condition_variable wake_;
   std::string error_;

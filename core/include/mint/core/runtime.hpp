@@ -78,15 +78,24 @@ struct RunResult {
   std::uint64_t missed_cycles = 0;
   std::uint64_t rows_written = 0;
   std::uint64_t rows_dropped = 0;
+  // The recorder's limits (record.max_bytes, free space): recording stopped, the run went on.
+  bool recording_stopped = false;
+  std::string recording_stop_reason;
+  std::uint64_t rows_not_recorded = 0;
+  std::uint64_t record_max_bytes = 0;  // 0: none
+  std::uint64_t bytes_recorded = 0;    // size of run.csv
   std::uint64_t events_dropped = 0;
   std::uint64_t limited_steps = 0;  // ticks where the core's limits clipped the correction
   std::uint64_t robot_errors = 0;
-  std::uint64_t robot_timeouts = 0;   // clock: robot: receives that timed out (ticks skipped)
+  std::uint64_t robot_timeouts = 0;   // clock: robot: receives without a packet (no tick; at most 50 ms each)
   std::uint64_t world_errors = 0;     // failed world advance() results (threw included)
   std::uint64_t module_errors = 0;    // failed update() results (threw included)
   std::uint64_t module_overruns = 0;  // update() longer than its budget
   std::uint64_t fault_ticks = 0;      // ticks with core.fault != 0 (a zero correction was sent)
   bool watchdog_tripped = false;
+  // The robot ended the run with a reason of its own (its link's policy: "controller silent for
+  // N s ..."); mint run exits with status 1.
+  bool robot_link_ended = false;
   double watchdog_detect_ms = 0;  // from the stalled stage's start to the trip (when tripped)
   std::vector<ModuleFaults> module_faults;
   std::vector<ModuleArbitration> arbitration;  // per module, in configuration order
@@ -114,6 +123,13 @@ class Runtime {
   const sdk::Channels& channels() const;
 
   RunResult run(const RunOptions& options);
+
+  // Empty when a run with these options ends by itself: --cycles or --duration (options), the
+  // file's cycle.stop_after_cycles / stop_after_s, or a plugin that ends it (sdk::Plugin::ends_run:
+  // a pattern's end, a finished job), or the clock is not offline (someone watches it, and the
+  // recorder's limits keep the disk from filling). Otherwise what to do about it, for the message
+  // that refuses the run.
+  std::string missing_end(const RunOptions& options) const;
 
   // Test hooks: the world (nullptr without a `world:` block), robot and modules as created.
   sdk::World* world();

@@ -16,6 +16,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace mint::sdk {
@@ -150,6 +151,10 @@ class Params {
   // For the core: the underlying node (a YAML::Node*) and a way to wrap one.
   const void* native() const;
   static Params wrap(const void* yaml_node, std::string file, std::string path);
+  // This block, knowing which key paths came from the command line (`--set path=value`, the
+  // path as key.sub[2].x): an error at or below one of them names "--set path=value" instead of
+  // a place in the file. Children inherit it.
+  Params with_overrides(std::vector<std::pair<std::string, std::string>> path_value) const;
 
  private:
   explicit Params(std::shared_ptr<const detail::ParamsNode> n);

@@ -109,6 +109,10 @@ class Plugin {
   }
   // Called once after the run, off the cycle.
   virtual void report(ReportSink& /*sink*/) const {}
+  // True when this plugin, as configured, ends the run by itself (a world at its pattern's end, a
+  // module that asks to stop once its job is done). An offline run needs an end: without
+  // --cycles, --duration or cycle.stop_after_* the core refuses it unless a plugin says true here.
+  virtual bool ends_run() const noexcept { return false; }
 
  protected:
   virtual Result on_activate() { return Result::ok; }

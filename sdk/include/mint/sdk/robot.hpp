@@ -42,6 +42,10 @@ class RobotInterface : public Plugin {
   virtual RobotLimits limits() const noexcept = 0;
   // True when receive() waits for the controller (clock: robot).
   virtual bool paces_cycle() const noexcept { return false; }
+  // After receive() returned stopped: why, in words, for the run's stop reason (e.g.
+  // "controller silent for 5 s (last IPOC 1200, 127.0.0.1:40000)"); nullptr: the core says
+  // "robot stopped". The text stays valid until the next receive().
+  virtual const char* stop_reason() const noexcept { return nullptr; }
 
  protected:
   virtual Result on_receive(TimeNs timeout_ns, RobotState& out) = 0;

@@ -23,3 +23,10 @@ mint_add_test(mint_rsi_runtime_loopback_test
 add_dependencies(mint_rsi_runtime_loopback_test mint_robot_kuka_rsi mint_world_sim_plane mint_module_perpendicularity
                  mint_sensor_leuze_odsl8 mint_sensor_banner_q50 mint_filter_kalman mint_estimator_vectorial
                  mint_estimator_tangent mint_estimator_plane_fit mint_compensator_unity_saturation)
+
+# The link end to end: the runtime with kuka_rsi against a test controller written in the test,
+# which stops for 5 s, restarts with a new IPOC base and port, and stops for good (about 12 s).
+mint_add_test(mint_rsi_link_session_test
+  SOURCES link_session_test.cpp
+  LIBRARIES mint_core mint_rsi_codec mint_rsi_udp mint_test_support Threads::Threads)
+add_dependencies(mint_rsi_link_session_test mint_robot_kuka_rsi)

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <thread>
@@ -67,6 +69,97 @@ TEST_F(KukaRsiTest, TimesOutWithoutAPacket) {
   EXPECT_EQ(robot->receive(20'000'000, s), sdk::Result::timeout);
   EXPECT_FALSE(s.valid);
   EXPECT_EQ(report_of(*robot).at("timeouts"), 1.0);
+}
+
+// receive() returns within its timeout, ±1 ms: the best of five tries (a loaded machine may take
+// the CPU away after the wait ended; it cannot make the wait itself shorter or longer).
+TEST_F(KukaRsiTest, ReceiveReturnsWithinItsTimeout) {
+  auto robot = make();
+  for (const sdk::TimeNs timeout : {5'000'000, 20'000'000, 50'000'000}) {
+    sdk::TimeNs best = std::numeric_limits<sdk::TimeNs>::max();
+    for (int i = 0; i < 5; ++i) {
+      sdk::RobotState s;
+      const auto t0 = std::chrono::steady_clock::now();
+      ASSERT_EQ(robot->receive(timeout, s), sdk::Result::timeout);
+      const sdk::TimeNs took =
+          std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
+      EXPECT_GE(took, timeout - 1'000'000) << "timeout " << timeout;
+      best = std::min(best, took);
+    }
+    EXPECT_LE(best, timeout + 1'000'000) << "timeout " << timeout;
+  }
+}
+
+// Who may be the controller: auto only on loopback; on a network the host is named, or any host
+// is allowed in so many words.
+TEST_F(KukaRsiTest, AutoIsForLoopbackOnly) {
+  const std::string net = "{listen: \"0.0.0.0:0\", max_step_rotation_deg: 0.1, max_step_translation_mm: 0.5";
+  const std::string error = creation_error(*this, net + "}");
+  EXPECT_NE(error.find("controller: auto is for a loopback listen address only; 0.0.0.0:0 is on a network: give "
+                       "the controller's IP address, or \"any\" to let any host on it drive the robot"),
+            std::string::npos)
+      << error;
+  EXPECT_EQ(creation_error(*this, net + ", controller: any}"), "");
+  EXPECT_EQ(creation_error(*this, net + ", controller: \"192.168.10.1\"}"), "");
+  EXPECT_EQ(creation_error(*this, params(", controller: auto")), "");
+  EXPECT_EQ(creation_error(*this, "{listen: \"[::1]:0\", max_step_rotation_deg: 0.1, max_step_translation_mm: 0.5}"),
+            "");
+}
+
+// The link: connected, silent after silent_after_ms, a new session from a new port (a restarted
+// RSI program) answered there; a second sender during a live session dropped and counted.
+TEST_F(KukaRsiTest, ANewSessionFromANewPortIsAnsweredAfterASilence) {
+  auto robot = make(params(", silent_after_ms: 20"));
+  const auto target = rsi::testing::listening_on(*robot);
+  sdk::RobotState s;
+  {
+    RawController first(target);
+    first.send(rob_packet(5000));
+    ASSERT_EQ(robot->receive(kWait, s), sdk::Result::ok);
+    robot->send(sdk::Correction::zero());
+    ASSERT_TRUE(first.reply().has_value());
+    EXPECT_EQ(report_of(*robot).texts.at("link_state"), "connected");
+  }
+  EXPECT_EQ(robot->receive(40'000'000, s), sdk::Result::timeout);  // the first program ended
+  EXPECT_EQ(report_of(*robot).texts.at("link_state"), "silent");
+  RawController restarted(target), intruder(target);
+  restarted.send(rob_packet(12));  // its IPOC from its start value, from a new port
+  ASSERT_EQ(robot->receive(kWait, s), sdk::Result::ok);
+  EXPECT_EQ(s.ipoc, 12u);
+  robot->send(sdk::Correction::zero());
+  const auto reply = restarted.reply();
+  ASSERT_TRUE(reply.has_value());
+  EXPECT_EQ(reply->ipoc, 12u);
+  intruder.send(rob_packet(24));  // while the new session is live
+  restarted.send(rob_packet(24));
+  ASSERT_EQ(robot->receive(kWait, s), sdk::Result::ok);
+  EXPECT_EQ(s.ipoc, 24u);
+  robot->send(sdk::Correction::zero());
+  EXPECT_FALSE(intruder.reply(20'000'000).has_value());
+  const auto r = report_of(*robot);
+  EXPECT_EQ(r.at("link_sessions"), 2.0);
+  EXPECT_EQ(r.at("link_silences"), 1.0);
+  EXPECT_EQ(r.at("foreign_dropped"), 1.0);
+  EXPECT_EQ(r.at("stale"), 0.0);  // the new base is no reordering
+  EXPECT_EQ(r.texts.at("link_state"), "connected");
+}
+
+// The end policy: a silence of end_after_silence_ms ends with the reason in words.
+TEST_F(KukaRsiTest, TheEndPolicyEndsWithTheReason) {
+  auto robot = make(params(", silent_after_ms: 10, end_after_silence_ms: 30"));
+  RawController controller(rsi::testing::listening_on(*robot));
+  controller.send(rob_packet(7777));
+  sdk::RobotState s;
+  ASSERT_EQ(robot->receive(kWait, s), sdk::Result::ok);
+  robot->send(sdk::Correction::zero());
+  EXPECT_EQ(robot->stop_reason(), nullptr);
+  sdk::Result r = sdk::Result::timeout;
+  for (int i = 0; i < 20 && r == sdk::Result::timeout; ++i) r = robot->receive(5'000'000, s);
+  ASSERT_EQ(r, sdk::Result::stopped);
+  ASSERT_NE(robot->stop_reason(), nullptr);
+  EXPECT_EQ(std::string(robot->stop_reason()).rfind("controller silent for 0.03 s (last IPOC 7777, 127.0.0.1:", 0), 0u)
+      << robot->stop_reason();
+  EXPECT_EQ(report_of(*robot).texts.at("link_state"), "ended");
 }
 
 TEST_F(KukaRsiTest, ReadsThePacketAndAnswersZeroWithTheSameIpocBeforeActivation) {

@@ -190,27 +190,44 @@ TEST(RsiRuntimeLoopback, FollowsTheTwoStepPatternAndStopsTheControllerAtItsEnd) 
 }
 
 // On the robot's clock a receive that times out is no cycle: nothing to answer, so the modules are
-// not run, nothing is sent or recorded, and it is counted as a timeout, not as a robot error. The
-// ticks still count toward the run's length: a controller that never comes ends the run.
-TEST(RsiRuntimeLoopback, ATimeoutOnTheRobotClockSkipsTheTick) {
+// not run, nothing is sent or recorded, it is counted as a timeout, not as a robot error, and it
+// is no tick (it does not count toward the run's length: a server at the cell keeps waiting for
+// its controller). The stop flag (Ctrl-C, SIGTERM) ends a waiting run at once.
+struct HookCount {
+  int calls = 0;
+  std::atomic<bool> stop{false};
+};
+void stop_after_25(std::uint64_t tick, void* user) {
+  auto& h = *static_cast<HookCount*>(user);
+  if (tick != core::RunOptions::kAfterLastTick && ++h.calls == 26) h.stop = true;
+}
+
+TEST(RsiRuntimeLoopback, ATimeoutOnTheRobotClockIsNoTickAndTheStopFlagEndsTheWait) {
   const fs::path dir = fresh_dir("silent");
   core::Runtime rt(core::load_config(write_config(dir, "2").string(), {}), loader());
+  HookCount hook;
   core::RunOptions opt;
   opt.out_dir = dir / "run";
   opt.quiet = true;
-  opt.stop_after.cycles = 25;  // nobody sends: 25 timeouts of 2 ms
+  opt.stop_after.cycles = 5;  // nobody sends: the length is not reached by waiting
+  opt.stop_flag = &hook.stop;
+  opt.tick_hook = stop_after_25;
+  opt.tick_hook_user = &hook;
   const core::RunResult r = rt.run(opt);
   nlohmann::json summary;
   std::ifstream(opt.out_dir / "summary.json") >> summary;
   const auto& robot = summary["plugins"]["robot"];
 
-  EXPECT_EQ(r.stop_reason, "completed");
-  EXPECT_EQ(r.cycles, 25u);
+  EXPECT_EQ(r.stop_reason, "interrupted");
+  EXPECT_EQ(r.cycles, 0u);
   EXPECT_EQ(r.robot_timeouts, 25u);
   EXPECT_EQ(r.robot_errors, 0u);
   EXPECT_EQ(r.rows_written, 0u);
+  EXPECT_FALSE(r.watchdog_tripped);
   EXPECT_EQ(summary["robot_timeouts"].get<double>(), 25.0);
   EXPECT_EQ(robot["timeouts"].get<double>(), 25.0);
+  EXPECT_EQ(robot["link_state"].get<std::string>(), "waiting");
+  EXPECT_EQ(robot["link_sessions"].get<double>(), 0.0);
   EXPECT_EQ(robot["send_without_packet"].get<double>(), 1.0) << "only the shutdown's zero correction";
 }
 

@@ -1,0 +1,210 @@
+// The robot link end to end: mint's Runtime with kuka_rsi (clock: robot, no modules) against a
+// controller-side test peer written here with plain POSIX sockets (not mint-rsi-sim). The peer
+// plays a KRL program that runs, is stopped for 5 s, is started again (RSI restarts: IPOC from a
+// new base, a new source port), and is stopped for good; a second sender tries to drive the robot
+// during the second session. The log must name each transition once, summary.json must count 2
+// sessions and 2 silences, and the end policy (end_after_silence_ms) must end the run with its
+// reason. Loopback only; every loop is bounded.
+#include "rsi_test_support.hpp"
+
+#include <mint/core/plugin_host.hpp>
+#include <mint/core/runtime.hpp>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <spdlog/sinks/ostream_sink.h>
+#include <spdlog/spdlog.h>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+
+namespace {
+
+using namespace mint;
+namespace fs = std::filesystem;
+
+// The controller's side: one UDP socket (its own source port), <Rob> packets every period.
+class TestController {
+ public:
+  explicit TestController(std::uint16_t mint_port) {
+    fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+    sockaddr_in local{};
+    local.sin_family = AF_INET;
+    local.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ::bind(fd_, reinterpret_cast<sockaddr*>(&local), sizeof local);
+    socklen_t n = sizeof local;
+    ::getsockname(fd_, reinterpret_cast<sockaddr*>(&local), &n);
+    port_ = ntohs(local.sin_port);
+    to_.sin_family = AF_INET;
+    to_.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    to_.sin_port = htons(mint_port);
+    timeval tv{0, 2000};  // replies are read without waiting for them
+    ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  }
+  ~TestController() { ::close(fd_); }
+  TestController(const TestController&) = delete;
+  TestController& operator=(const TestController&) = delete;
+
+  std::uint16_t port() const { return port_; }
+  void send_text(const std::string& text) {
+    ::sendto(fd_, text.data(), text.size(), 0, reinterpret_cast<const sockaddr*>(&to_), sizeof to_);
+  }
+  void send_rob(std::uint64_t ipoc) {
+    char packet[512];
+    std::snprintf(packet, sizeof packet,
+                  "<Rob Type=\"KUKA\"><RIst X=\"1200.0\" Y=\"0.0\" Z=\"700.0\" A=\"0.0\" B=\"0.0\" C=\"0.0\"/>"
+                  "<RSol X=\"1200.0\" Y=\"0.0\" Z=\"700.0\" A=\"0.0\" B=\"0.0\" C=\"0.0\"/><Delay D=\"0\"/>"
+                  "<IPOC>%llu</IPOC></Rob>",
+                  static_cast<unsigned long long>(ipoc));
+    send_text(packet);
+  }
+  // Replies that arrived so far.
+  int drain_replies() {
+    char buffer[1024];
+    int n = 0;
+    for (int i = 0; i < 1000 && ::recv(fd_, buffer, sizeof buffer, 0) > 0; ++i) ++n;
+    return n;
+  }
+
+ private:
+  int fd_ = -1;
+  std::uint16_t port_ = 0;
+  sockaddr_in to_{};
+};
+
+constexpr int kPeriodMs = 12;
+constexpr int kPackets = 40;  // per session
+constexpr std::uint64_t kFirstBase = 1'000'000, kSecondBase = 12;
+
+// One session: kPackets packets at the period from `c`, IPOC from `base` in steps of the period;
+// returns the last IPOC sent. `intruder`, when given, sends 5 packets of its own mid-session.
+std::uint64_t play_session(TestController& c, std::uint64_t base, TestController* intruder, int& replies) {
+  auto next = std::chrono::steady_clock::now();
+  std::uint64_t ipoc = base;
+  for (int i = 0; i < kPackets; ++i) {
+    ipoc = base + static_cast<std::uint64_t>(i) * kPeriodMs;
+    c.send_rob(ipoc);
+    if (intruder && i >= 10 && i < 15) intruder->send_rob(ipoc + 1);
+    next += std::chrono::milliseconds(kPeriodMs);
+    std::this_thread::sleep_until(next);
+    replies += c.drain_replies();
+  }
+  return ipoc;
+}
+
+int count(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+TEST(RobotLink, AControllerThatStopsRestartsAndEndsIsFollowedAndSaidPlainly) {
+  const fs::path dir = fs::path(MINT_BINARY_DIR) / "test-output" / "rsi" / "link_sessions";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  core::PluginLoader loader({MINT_BUILD_PLUGIN_DIR});
+  // The RSI link alone (configs/rsi/loopback_sim.yaml), on a free port; a silence of 100 ms is
+  // logged, one of 5.5 s ends the run (the 5 s pause of the program does not).
+  const std::vector<core::Override> overrides{{"robot.params.listen", "\"127.0.0.1:0\""},
+                                              {"robot.params.end_after_silence_ms", "5500"},
+                                              {"robot.params.late_limit", "1000000"}};
+  core::Runtime rt(core::load_config(std::string(MINT_SOURCE_DIR) + "/configs/rsi/loopback_sim.yaml", overrides),
+                   loader);
+  const std::uint16_t port = rsi::testing::listening_on(rt.robot()).port();
+  ASSERT_NE(port, 0);
+
+  std::ostringstream log_text;
+  auto log = core::default_logger();
+  auto sink = std::make_shared<spdlog::sinks::ostream_sink_mt>(log_text);
+  log->sinks().push_back(sink);
+  log->set_level(spdlog::level::info);
+
+  core::RunResult result;
+  std::thread mint([&] {
+    core::RunOptions opt;
+    opt.out_dir = dir / "run";
+    result = rt.run(opt);
+  });
+
+  int replies = 0;
+  std::uint16_t first_port = 0, second_port = 0;
+  std::uint64_t last_first = 0, last_second = 0;
+  {
+    TestController program(port);
+    first_port = program.port();
+    program.send_text("<Sen>not a Rob packet</Sen>");  // one malformed packet: its reason by name
+    last_first = play_session(program, kFirstBase, nullptr, replies);
+  }
+  std::this_thread::sleep_for(std::chrono::seconds(5));  // the KRL program stopped, edited
+  {
+    TestController restarted(port);  // RSI_ON again: a new socket, IPOC from its start value
+    TestController second_sender(port);
+    second_port = restarted.port();
+    ASSERT_NE(first_port, second_port);
+    last_second = play_session(restarted, kSecondBase, &second_sender, replies);
+    EXPECT_EQ(second_sender.drain_replies(), 0) << "a second sender is never answered";
+  }
+  mint.join();  // ended by the policy, 5.5 s after the last packet
+  log->flush();
+  log->sinks().pop_back();
+  const std::string text = log_text.str();
+
+  const std::string first_peer = "127.0.0.1:" + std::to_string(first_port);
+  const std::string second_peer = "127.0.0.1:" + std::to_string(second_port);
+  const std::string reason =
+      "controller silent for 5.5 s (last IPOC " + std::to_string(last_second) + ", " + second_peer + ")";
+  EXPECT_EQ(result.stop_reason, reason);
+  EXPECT_TRUE(result.robot_link_ended);
+
+  // Each transition once, with the peer and the IPOC.
+  EXPECT_EQ(count(text, "link connected: session 1 from " + first_peer + ", first IPOC " + std::to_string(kFirstBase)),
+            1)
+      << text;
+  EXPECT_EQ(
+      count(text, "link silent: no packet from " + first_peer + " for 100 ms after IPOC " + std::to_string(last_first)),
+      1)
+      << text;
+  EXPECT_EQ(count(text, "link connected: session 2 from " + second_peer + ", IPOC " + std::to_string(kSecondBase) +
+                            " (the controller restarted: a new session)"),
+            1)
+      << text;
+  EXPECT_EQ(count(text, "link silent: no packet from " + second_peer + " for 100 ms after IPOC " +
+                            std::to_string(last_second)),
+            1)
+      << text;
+  EXPECT_EQ(count(text, "link ended: " + reason), 1) << text;
+  EXPECT_EQ(count(text, "link "), 5) << "no other link lines: " << text;
+  EXPECT_EQ(count(text, "first malformed RSI packet of its kind (wrong_root)"), 1) << text;
+  EXPECT_EQ(count(text, "watchdog"), 0) << "the wait for a packet is no stage the watchdog times: " << text;
+
+  nlohmann::json summary;
+  std::ifstream(dir / "run" / "summary.json") >> summary;
+  const auto& robot = summary["plugins"]["robot"];
+  EXPECT_EQ(robot["link_sessions"].get<double>(), 2.0);
+  EXPECT_EQ(robot["link_silences"].get<double>(), 2.0);
+  EXPECT_EQ(robot["link_state"].get<std::string>(), "ended");
+  EXPECT_EQ(robot["foreign_dropped"].get<double>(), 5.0);
+  EXPECT_EQ(robot["rejected.wrong_root"].get<double>(), 1.0);
+  EXPECT_EQ(summary["stop_reason"].get<std::string>(), reason);
+  EXPECT_FALSE(summary["watchdog_tripped"].get<bool>());
+
+  // Every accepted packet is a tick, answered and recorded; the silences are no ticks.
+  const double accepted = robot["accepted"].get<double>();
+  const double superseded = robot["superseded"].get<double>();
+  EXPECT_EQ(accepted, 2.0 * kPackets);
+  EXPECT_EQ(static_cast<double>(result.cycles), accepted - superseded);
+  EXPECT_EQ(result.rows_written, result.cycles);
+  EXPECT_GE(replies, 2 * kPackets - 10) << "the controller got its answers";
+}
+
+}  // namespace
