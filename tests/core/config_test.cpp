@@ -110,8 +110,8 @@ TEST(Config, OverridesAreAppliedAndValidatedLikeTheFile) {
   EXPECT_EQ(c.cycle.period_ns, 12'000'000);
   EXPECT_EQ(c.modules[0].params.integer("a"), 5);
   EXPECT_EQ(c.robot.params.numbers("extra").size(), 2u);
-  EXPECT_NE(error_of(kGood, {{"cycle.period_ms", "-3"}}).find("cycle.period_ms: value -3 out of range"),
-            std::string::npos);
+  EXPECT_EQ(error_of(kGood, {{"cycle.period_ms", "-3"}}).rfind("--set cycle.period_ms=-3: value -3 out of range", 0),
+            0u);
   EXPECT_EQ(error_of(kGood, {{"modules[3].params.a", "1"}}),
             "--set: modules[3].params.a: 'modules' has 1 entries, no [3]");
   EXPECT_EQ(error_of(kGood, {{"cycle.clock.x", "1"}}), "--set: cycle.clock.x: 'cycle.clock' is not a map");

@@ -146,7 +146,7 @@ class RobotLink {
   std::uint64_t sessions_ = 0, silences_ = 0, last_counter_ = 0;
   TimeNs last_packet_ns_ = 0;
   char peer_[64] = "none";
-  char reason_[kEventTextChars] = {};
+  char reason_[192] = {};  // the log line carries its first kEventTextChars - 1
 };
 
 }  // namespace mint::sdk

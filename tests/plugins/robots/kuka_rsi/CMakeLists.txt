@@ -25,7 +25,7 @@ add_dependencies(mint_rsi_runtime_loopback_test mint_robot_kuka_rsi mint_world_s
                  mint_estimator_tangent mint_estimator_plane_fit mint_compensator_unity_saturation)
 
 # The link end to end: the runtime with kuka_rsi against a test controller written in the test,
-# which stops for 5 s, restarts with a new IPOC base and port, and stops for good (about 12 s).
+# which stops for 5 s, restarts with a new IPOC base and port, and stops for good (about 15 s).
 mint_add_test(mint_rsi_link_session_test
   SOURCES link_session_test.cpp
   LIBRARIES mint_core mint_rsi_codec mint_rsi_udp mint_test_support Threads::Threads)

@@ -93,17 +93,25 @@ TEST_F(KukaRsiTest, ReceiveReturnsWithinItsTimeout) {
 // Who may be the controller: auto only on loopback; on a network the host is named, or any host
 // is allowed in so many words.
 TEST_F(KukaRsiTest, AutoIsForLoopbackOnly) {
+  const auto error_with = [](const std::string& p) {  // a host of its own: each creation adds channels
+    mint::testing::PluginHost h;
+    try {
+      h.make<sdk::RobotInterface>("kuka_rsi", p, "robot");
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
   const std::string net = "{listen: \"0.0.0.0:0\", max_step_rotation_deg: 0.1, max_step_translation_mm: 0.5";
-  const std::string error = creation_error(*this, net + "}");
+  const std::string error = error_with(net + "}");
   EXPECT_NE(error.find("controller: auto is for a loopback listen address only; 0.0.0.0:0 is on a network: give "
                        "the controller's IP address, or \"any\" to let any host on it drive the robot"),
             std::string::npos)
       << error;
-  EXPECT_EQ(creation_error(*this, net + ", controller: any}"), "");
-  EXPECT_EQ(creation_error(*this, net + ", controller: \"192.168.10.1\"}"), "");
-  EXPECT_EQ(creation_error(*this, params(", controller: auto")), "");
-  EXPECT_EQ(creation_error(*this, "{listen: \"[::1]:0\", max_step_rotation_deg: 0.1, max_step_translation_mm: 0.5}"),
-            "");
+  EXPECT_EQ(error_with(net + ", controller: any}"), "");
+  EXPECT_EQ(error_with(net + ", controller: \"192.168.10.1\"}"), "");
+  EXPECT_EQ(error_with(params(", controller: auto")), "");
+  EXPECT_EQ(error_with("{listen: \"[::1]:0\", max_step_rotation_deg: 0.1, max_step_translation_mm: 0.5}"), "");
 }
 
 // The link: connected, silent after silent_after_ms, a new session from a new port (a restarted

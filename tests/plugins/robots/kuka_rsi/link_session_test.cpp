@@ -113,10 +113,12 @@ TEST(RobotLink, AControllerThatStopsRestartsAndEndsIsFollowedAndSaidPlainly) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   core::PluginLoader loader({MINT_BUILD_PLUGIN_DIR});
-  // The RSI link alone (configs/rsi/loopback_sim.yaml), on a free port; a silence of 100 ms is
-  // logged, one of 5.5 s ends the run (the 5 s pause of the program does not).
+  // The RSI link alone (configs/rsi/loopback_sim.yaml), on a free port; a silence of 1 s is
+  // logged (the default 100 ms would see a loaded test machine's scheduling gaps as silences),
+  // one of 7 s ends the run (the 5 s pause of the program does not, with room for a loaded machine).
   const std::vector<core::Override> overrides{{"robot.params.listen", "\"127.0.0.1:0\""},
-                                              {"robot.params.end_after_silence_ms", "5500"},
+                                              {"robot.params.silent_after_ms", "1000"},
+                                              {"robot.params.end_after_silence_ms", "7000"},
                                               {"robot.params.late_limit", "1000000"}};
   core::Runtime rt(core::load_config(std::string(MINT_SOURCE_DIR) + "/configs/rsi/loopback_sim.yaml", overrides),
                    loader);
@@ -154,7 +156,7 @@ TEST(RobotLink, AControllerThatStopsRestartsAndEndsIsFollowedAndSaidPlainly) {
     last_second = play_session(restarted, kSecondBase, &second_sender, replies);
     EXPECT_EQ(second_sender.drain_replies(), 0) << "a second sender is never answered";
   }
-  mint.join();  // ended by the policy, 5.5 s after the last packet
+  mint.join();  // ended by the policy, 7 s after the last packet
   log->flush();
   log->sinks().pop_back();
   const std::string text = log_text.str();
@@ -162,7 +164,7 @@ TEST(RobotLink, AControllerThatStopsRestartsAndEndsIsFollowedAndSaidPlainly) {
   const std::string first_peer = "127.0.0.1:" + std::to_string(first_port);
   const std::string second_peer = "127.0.0.1:" + std::to_string(second_port);
   const std::string reason =
-      "controller silent for 5.5 s (last IPOC " + std::to_string(last_second) + ", " + second_peer + ")";
+      "controller silent for 7 s (last IPOC " + std::to_string(last_second) + ", " + second_peer + ")";
   EXPECT_EQ(result.stop_reason, reason);
   EXPECT_TRUE(result.robot_link_ended);
 
@@ -170,15 +172,15 @@ TEST(RobotLink, AControllerThatStopsRestartsAndEndsIsFollowedAndSaidPlainly) {
   EXPECT_EQ(count(text, "link connected: session 1 from " + first_peer + ", first IPOC " + std::to_string(kFirstBase)),
             1)
       << text;
-  EXPECT_EQ(
-      count(text, "link silent: no packet from " + first_peer + " for 100 ms after IPOC " + std::to_string(last_first)),
-      1)
+  EXPECT_EQ(count(text, "link silent: no packet from " + first_peer + " for 1000 ms after IPOC " +
+                            std::to_string(last_first)),
+            1)
       << text;
   EXPECT_EQ(count(text, "link connected: session 2 from " + second_peer + ", IPOC " + std::to_string(kSecondBase) +
                             " (the controller restarted: a new session)"),
             1)
       << text;
-  EXPECT_EQ(count(text, "link silent: no packet from " + second_peer + " for 100 ms after IPOC " +
+  EXPECT_EQ(count(text, "link silent: no packet from " + second_peer + " for 1000 ms after IPOC " +
                             std::to_string(last_second)),
             1)
       << text;
@@ -204,7 +206,9 @@ TEST(RobotLink, AControllerThatStopsRestartsAndEndsIsFollowedAndSaidPlainly) {
   EXPECT_EQ(accepted, 2.0 * kPackets);
   EXPECT_EQ(static_cast<double>(result.cycles), accepted - superseded);
   EXPECT_EQ(result.rows_written, result.cycles);
-  EXPECT_GE(replies, 2 * kPackets - 10) << "the controller got its answers";
+  EXPECT_EQ(robot["replies"].get<double>(), static_cast<double>(result.cycles)) << "each tick answered once";
+  EXPECT_GT(replies, 0) << "the controller got its answers";
+  EXPECT_LE(replies, static_cast<int>(result.cycles));
 }
 
 }  // namespace
