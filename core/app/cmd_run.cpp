@@ -45,10 +45,13 @@ void add_run_command(CLI::App& app, Action& action) {
       install_stop_signals();
       opt.stop_flag = stop_flag();
       return with_runtime(a->cfg, tw, [&](core::Runtime& rt) {
+        if (const std::string end = rt.missing_end(opt); !end.empty())
+          rt.config().root.child_or_empty("cycle").fail("", end);  // refused at once, exit 2
         const auto& c = rt.config();
         opt.out_dir = choose_run_dir(a->dir, {c.record_dir, c.record_root, c.record_keep}, std::time(nullptr));
         const auto r = rt.run(opt);
         print_run_result(r);
+        if (r.robot_link_ended) return kExitFailure;  // the controller went away: say so to a script
         if (r.stop_reason != "interrupted" && r.rows_dropped != 0) return kExitFailure;
         return faulty_run_status(r, a->allow_faulty);
       });
