@@ -9,7 +9,8 @@ function(mint_add_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main mint_warnings ${ARG_LIBRARIES})
   target_compile_definitions(${name} PRIVATE MINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                             MINT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+                                             MINT_BINARY_DIR="${PROJECT_BINARY_DIR}"
+                                             MINT_BUILD_PLUGIN_DIR="${MINT_PLUGIN_OUTPUT_DIR}")
   gtest_discover_tests(${name} WORKING_DIRECTORY "${PROJECT_BINARY_DIR}" DISCOVERY_TIMEOUT 60)
 endfunction()
 

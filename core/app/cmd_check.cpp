@@ -1,7 +1,12 @@
-// mint check: load and validate a configuration and every plugin it names, without running.
+// mint check: load and validate a configuration and every plugin it names, without running
+// the robot; an offline configuration also gets a short dry run (check_dry_run.hpp).
+#include "check_dry_run.hpp"
 #include "commands.hpp"
 
 #include <fmt/core.h>
+#include <fmt/ostream.h>
+
+#include <iostream>
 
 namespace mint::app {
 
@@ -9,11 +14,20 @@ void add_check_command(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("check", "validate a configuration and its plugins without running");
   auto o = std::make_shared<ConfigOptions>();
   add_config_options(*cmd, *o);
-  cmd->callback([&action, o] {
-    action = [o] {
-      return with_runtime(*o, {}, [](core::Runtime& rt) {
+  auto dry_cycles = std::make_shared<std::uint64_t>(50);
+  cmd->add_option("--dry-run-cycles", *dry_cycles,
+                  "offline configurations: run this many cycles into a scratch folder and warn when a module "
+                  "is in fault on most of them (0: no dry run)")
+      ->capture_default_str();
+  cmd->callback([&action, o, dry_cycles] {
+    action = [o, dry_cycles] {
+      return with_runtime(*o, {}, [&](core::Runtime& rt) {
         for (const auto& line : rt.describe()) fmt::print("{}\n", line);
-        fmt::print("ok: {} is valid\n", rt.config().file);
+        const std::string file = rt.config().file;
+        const auto warnings = dry_run_warnings(rt, *dry_cycles);
+        for (const auto& w : warnings) fmt::print(std::cerr, "mint: warning: {}: {}\n", file, w);
+        if (warnings.empty()) fmt::print("ok: {} is valid\n", file);
+        else fmt::print("ok: {} is valid, with {} warning(s) above\n", file, warnings.size());
         return kExitOk;
       });
     };

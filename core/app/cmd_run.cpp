@@ -13,7 +13,7 @@ namespace mint::app {
 void add_run_command(CLI::App& app, Action& action) {
   struct RunArgs {
     ConfigOptions cfg;
-    std::string clock, duration;
+    std::string clock, duration, status_file;
     RunDirChoice dir;
     std::uint64_t cycles = 0;
     bool quiet = false;
@@ -31,6 +31,9 @@ void add_run_command(CLI::App& app, Action& action) {
   cmd->add_option("--keep", a->dir.keep,
                   "with a run root: keep only the newest N runs (default: record.keep, else all)")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--status-file", a->status_file,
+                  "write the run's status here about once a second, for `mint status` (default: DIR/status.json)")
+      ->type_name("FILE");
   cmd->add_flag("--quiet", a->quiet, "no log lines");
   cmd->add_flag("--allow-faulty-run", a->allow_faulty,
                 "exit 0 even when a module was in fault on more than half of its ticks (else exit 3)");
@@ -42,6 +45,7 @@ void add_run_command(CLI::App& app, Action& action) {
       if (!a->duration.empty()) opt.stop_after.duration_s = parse_duration_s(a->duration);
       if (a->cycles > 0) opt.stop_after.cycles = a->cycles;
       opt.quiet = a->quiet;
+      opt.status_file = a->status_file;
       install_stop_signals();
       opt.stop_flag = stop_flag();
       return with_runtime(a->cfg, tw, [&](core::Runtime& rt) {

@@ -123,81 +123,115 @@ void read_supervision(const Params& e, PluginEntry& m) {
   if (e.has("budget_us")) m.budget_ns = static_cast<std::int64_t>(e.number_in("budget_us", 1.0, 1e6) * 1e3);
 }
 
-RunConfig build(const Params& root, const std::string& file) {
+void read_cycle(const Params& cycle, CycleConfig& out);
+void read_limits(const Params& limits, LimitsConfig& out);
+void read_plugins(const Params& root, RunConfig& cfg, sdk::ConfigErrorCollector& errors);
+void read_record(const Params& record, RunConfig& cfg);
+void read_plugin_path(const Params& root, const std::string& file, RunConfig& cfg);
+
+RunConfig build(const Params& root, const std::string& file, sdk::ConfigErrorCollector& errors) {
   RunConfig cfg;
   cfg.file = file;
   cfg.root = root;
   if (!root.is_map()) root.fail("", "expected a map at the top level");
-  root.reject_unknown_keys(
-      {"mint", "description", "cycle", "limits", "world", "robot", "modules", "record", "plugin_path"});
-  const auto version = root.integer("mint");
-  if (version != kConfigSchemaVersion)
-    root.fail("mint", "schema version " + std::to_string(version) + " is not supported (this mint reads " +
-                          std::to_string(kConfigSchemaVersion) + ")");
+  // Each part is checked even when an earlier one failed: one pass reports every error.
+  errors.collect([&] {
+    root.reject_unknown_keys(
+        {"mint", "description", "cycle", "limits", "world", "robot", "modules", "record", "plugin_path"});
+  });
+  errors.collect([&] {
+    const auto version = root.integer("mint");
+    if (version != kConfigSchemaVersion)
+      root.fail("mint", "schema version " + std::to_string(version) + " is not supported (this mint reads " +
+                            std::to_string(kConfigSchemaVersion) + ")");
+  });
+  errors.collect([&] { read_cycle(root.child_or_empty("cycle"), cfg.cycle); });
+  errors.collect([&] { read_limits(root.child("limits"), cfg.limits); });
+  errors.collect([&] { cfg.robot = read_entry(root.child("robot"), "robot"); });
+  read_plugins(root, cfg, errors);
+  errors.collect([&] { read_record(root.child_or_empty("record"), cfg); });
+  errors.collect([&] { read_plugin_path(root, file, cfg); });
+  return cfg;
+}
 
-  // cycle
-  const Params cycle = root.child_or_empty("cycle");
+void read_cycle(const Params& cycle, CycleConfig& out) {
   cycle.reject_unknown_keys({"period_ms", "clock", "seed", "robot_timeout_ms", "watchdog_ms", "realtime",
                              "stop_after_cycles", "stop_after_s"});
   const double period_ms = cycle.has("period_ms") ? cycle.number_in("period_ms", 0.5, 1000.0) : 12.0;
-  cfg.cycle.period_ns = static_cast<std::int64_t>(std::llround(period_ms * 1e6));
+  out.period_ns = static_cast<std::int64_t>(std::llround(period_ms * 1e6));
   const std::string clock = cycle.string_or("clock", "offline");
-  if (clock == "offline") cfg.cycle.clock = sdk::ClockKind::offline;
-  else if (clock == "realtime") cfg.cycle.clock = sdk::ClockKind::realtime;
-  else if (clock == "robot") cfg.cycle.clock = sdk::ClockKind::robot;
+  if (clock == "offline") out.clock = sdk::ClockKind::offline;
+  else if (clock == "realtime") out.clock = sdk::ClockKind::realtime;
+  else if (clock == "robot") out.clock = sdk::ClockKind::robot;
   else cycle.fail("clock", "expected realtime, robot or offline, got '" + clock + "'");
   const auto seed = cycle.integer_or("seed", 1);
   if (seed < 0) cycle.fail("seed", "the seed must not be negative");
-  cfg.cycle.seed = static_cast<std::uint64_t>(seed);
+  out.seed = static_cast<std::uint64_t>(seed);
   const double robot_timeout_ms =
       cycle.has("robot_timeout_ms") ? cycle.number_in("robot_timeout_ms", 1.0, 60'000.0) : 100.0 * period_ms;
-  cfg.cycle.robot_timeout_ns = static_cast<std::int64_t>(robot_timeout_ms * 1e6);
+  out.robot_timeout_ns = static_cast<std::int64_t>(robot_timeout_ms * 1e6);
   // Default: 1.5 periods on a real clock (the watchdog polls every sixth of that, so a stall is
   // seen within two cycles); 1 s of wall time offline, where ticks are not paced.
-  const double watchdog_ms = cycle.has("watchdog_ms") ? cycle.number_in("watchdog_ms", 1.0, 60'000.0)
-                             : cfg.cycle.clock == sdk::ClockKind::offline ? 1000.0
-                                                                          : 1.5 * period_ms;
-  cfg.cycle.watchdog_ns = static_cast<std::int64_t>(watchdog_ms * 1e6);
+  const double watchdog_ms = cycle.has("watchdog_ms")               ? cycle.number_in("watchdog_ms", 1.0, 60'000.0)
+                             : out.clock == sdk::ClockKind::offline ? 1000.0
+                                                                    : 1.5 * period_ms;
+  out.watchdog_ns = static_cast<std::int64_t>(watchdog_ms * 1e6);
   const Params rt = cycle.child_or_empty("realtime");
   rt.reject_unknown_keys({"priority", "cpu", "lock_memory"});
-  cfg.cycle.realtime.priority = static_cast<int>(rt.integer_or("priority", 0));
-  if (cfg.cycle.realtime.priority < 0 || cfg.cycle.realtime.priority > 99)
+  out.realtime.priority = static_cast<int>(rt.integer_or("priority", 0));
+  if (out.realtime.priority < 0 || out.realtime.priority > 99)
     rt.fail("priority", "SCHED_FIFO priority must be in [0, 99] (0 = leave the scheduler alone)");
-  cfg.cycle.realtime.cpu = static_cast<int>(rt.integer_or("cpu", -1));
-  cfg.cycle.realtime.lock_memory = rt.boolean_or("lock_memory", false);
+  out.realtime.cpu = static_cast<int>(rt.integer_or("cpu", -1));
+  out.realtime.lock_memory = rt.boolean_or("lock_memory", false);
   if (cycle.has("stop_after_cycles")) {
     const auto n = cycle.integer("stop_after_cycles");
     if (n < 1) cycle.fail("stop_after_cycles", "expected at least 1 cycle");
-    cfg.cycle.stop_after_cycles = static_cast<std::uint64_t>(n);
+    out.stop_after_cycles = static_cast<std::uint64_t>(n);
   }
-  if (cycle.has("stop_after_s")) cfg.cycle.stop_after_s = cycle.number_in("stop_after_s", 1e-3, 1e9);
+  if (cycle.has("stop_after_s")) out.stop_after_s = cycle.number_in("stop_after_s", 1e-3, 1e9);
+}
 
-  // limits: all six required
-  const Params limits = root.child("limits");
-  limits.reject_unknown_keys({"max_step_rotation_deg", "max_step_translation_mm", "max_total_rotation_deg",
-                              "max_total_translation_mm", "max_step_change_rotation_deg",
-                              "max_step_change_translation_mm"});
-  cfg.limits.max_step_rotation_rad = sdk::deg2rad(limits.number_in("max_step_rotation_deg", 0.0, 10.0));
-  cfg.limits.max_step_translation_mm = limits.number_in("max_step_translation_mm", 0.0, 100.0);
-  cfg.limits.max_total_rotation_rad = sdk::deg2rad(limits.number_in("max_total_rotation_deg", 0.0, 180.0));
-  cfg.limits.max_total_translation_mm = limits.number_in("max_total_translation_mm", 0.0, 10'000.0);
-  cfg.limits.max_step_change_rotation_rad = sdk::deg2rad(limits.number_in("max_step_change_rotation_deg", 0.0, 20.0));
-  cfg.limits.max_step_change_translation_mm = limits.number_in("max_step_change_translation_mm", 0.0, 200.0);
+// limits: all six required
+void read_limits(const Params& limits, LimitsConfig& out) {
+  sdk::ConfigErrorCollector errors;
+  errors.collect([&] {
+    limits.reject_unknown_keys({"max_step_rotation_deg", "max_step_translation_mm", "max_total_rotation_deg",
+                                "max_total_translation_mm", "max_step_change_rotation_deg",
+                                "max_step_change_translation_mm"});
+  });
+  const auto read = [&](const char* key, double max, bool degrees, double& value) {
+    errors.collect([&] {
+      const double v = limits.number_in(key, 0.0, max);
+      value = degrees ? sdk::deg2rad(v) : v;
+    });
+  };
+  read("max_step_rotation_deg", 10.0, true, out.max_step_rotation_rad);
+  read("max_step_translation_mm", 100.0, false, out.max_step_translation_mm);
+  read("max_total_rotation_deg", 180.0, true, out.max_total_rotation_rad);
+  read("max_total_translation_mm", 10'000.0, false, out.max_total_translation_mm);
+  read("max_step_change_rotation_deg", 20.0, true, out.max_step_change_rotation_rad);
+  read("max_step_change_translation_mm", 200.0, false, out.max_step_change_translation_mm);
+  errors.throw_if_any();
+}
 
-  cfg.robot = read_entry(root.child("robot"), "robot");
-
-  std::set<std::string> instances{cfg.robot.instance, "core"};
-  // world: optional; created before the robot, the sensors and the modules (docs/simulation.md).
+// world: optional; created before the robot, the sensors and the modules (docs/simulation.md).
+// modules: each entry checked on its own.
+void read_plugins(const Params& root, RunConfig& cfg, sdk::ConfigErrorCollector& errors) {
+  std::set<std::string> instances{cfg.robot.instance.empty() ? std::string("robot") : cfg.robot.instance, "core"};
   if (root.has("world")) {
-    const Params w = root.child("world");
-    cfg.world = read_entry(w, "world");
-    if (!instances.insert(cfg.world->instance).second)
-      w.fail(w.has("name") ? "name" : "plugin", "instance name '" + cfg.world->instance +
-                                                    "' is the robot's or the core's; give the world another `name:`");
+    errors.collect([&] {
+      const Params w = root.child("world");
+      cfg.world = read_entry(w, "world");
+      if (!instances.insert(cfg.world->instance).second)
+        w.fail(w.has("name") ? "name" : "plugin", "instance name '" + cfg.world->instance +
+                                                      "' is the robot's or the core's; give the world another `name:`");
+    });
   }
-  if (root.has("modules")) {
-    const auto mods = root.list("modules");
-    for (std::size_t i = 0; i < mods.size(); ++i) {
+  if (!root.has("modules")) return;
+  std::vector<Params> mods;
+  errors.collect([&] { mods = root.list("modules"); });
+  for (std::size_t i = 0; i < mods.size(); ++i) {
+    errors.collect([&] {
       PluginEntry m = read_entry(mods[i], mods[i].is_map() ? mods[i].string_or("plugin", "module") : "module",
                                  {"on_fault", "budget_us", "claims"});
       read_supervision(mods[i], m);
@@ -206,10 +240,11 @@ RunConfig build(const Params& root, const std::string& file) {
         mods[i].fail(mods[i].has("name") ? "name" : "plugin",
                      "instance name '" + m.instance + "' is used twice; give each module a distinct `name:`");
       cfg.modules.push_back(std::move(m));
-    }
+    });
   }
+}
 
-  const Params record = root.child_or_empty("record");
+void read_record(const Params& record, RunConfig& cfg) {
   record.reject_unknown_keys({"dir", "root", "keep", "max_bytes"});
   if (record.has("dir")) cfg.record_dir = record.file_path("dir");
   if (record.has("root")) {
@@ -230,18 +265,17 @@ RunConfig build(const Params& root, const std::string& file) {
       record.fail("max_bytes", "expected a size in bytes such as 500000000, 500MB or 2GiB, got '" + text + "'");
     cfg.record_max_bytes = *bytes;
   }
+}
 
-  if (root.has("plugin_path")) {
-    const Params pp = root.child("plugin_path");
-    if (!pp.is_list()) pp.fail("", "expected a list of directories");
-    for (std::size_t i = 0; i < pp.size(); ++i) {
-      const Params e = pp.at(i);
-      const std::filesystem::path p(e.as_string());
-      cfg.plugin_path.push_back(p.is_absolute() ? p
-                                                : (std::filesystem::path(file).parent_path() / p).lexically_normal());
-    }
+void read_plugin_path(const Params& root, const std::string& file, RunConfig& cfg) {
+  if (!root.has("plugin_path")) return;
+  const Params pp = root.child("plugin_path");
+  if (!pp.is_list()) pp.fail("", "expected a list of directories");
+  for (std::size_t i = 0; i < pp.size(); ++i) {
+    const Params e = pp.at(i);
+    const std::filesystem::path p(e.as_string());
+    cfg.plugin_path.push_back(p.is_absolute() ? p : (std::filesystem::path(file).parent_path() / p).lexically_normal());
   }
-  return cfg;
 }
 
 }  // namespace
@@ -305,8 +339,9 @@ Override parse_override(const std::string& text) {
   return {text.substr(0, eq), text.substr(eq + 1)};
 }
 
-RunConfig parse_config(const std::string& yaml_text, const std::string& file_name,
-                       const std::vector<Override>& overrides) {
+namespace {
+RunConfig parse_collecting(const std::string& yaml_text, const std::string& file_name,
+                           const std::vector<Override>& overrides, sdk::ConfigErrorCollector& errors) {
   Params root = Params::parse(yaml_text, file_name);
   if (!overrides.empty()) {
     YAML::Node node = *static_cast<const YAML::Node*>(root.native());
@@ -322,15 +357,33 @@ RunConfig parse_config(const std::string& yaml_text, const std::string& file_nam
     std::reverse(given.begin(), given.end());
     root = Params::wrap(&node, file_name, "").with_overrides(std::move(given));
   }
-  return build(root, file_name);
+  return build(root, file_name, errors);
 }
 
-RunConfig load_config(const std::string& file, const std::vector<Override>& overrides) {
+std::string read_config_file(const std::string& file) {
   std::ifstream in(file);
   if (!in) throw ConfigError(file, 0, 0, "", "cannot open the configuration file");
   std::stringstream ss;
   ss << in.rdbuf();
-  return parse_config(ss.str(), file, overrides);
+  return ss.str();
+}
+}  // namespace
+
+RunConfig parse_config(const std::string& yaml_text, const std::string& file_name,
+                       const std::vector<Override>& overrides) {
+  sdk::ConfigErrorCollector errors;
+  RunConfig cfg = parse_collecting(yaml_text, file_name, overrides, errors);
+  errors.throw_if_any();
+  return cfg;
+}
+
+RunConfig load_config(const std::string& file, const std::vector<Override>& overrides) {
+  return parse_config(read_config_file(file), file, overrides);
+}
+
+RunConfig load_config(const std::string& file, const std::vector<Override>& overrides,
+                      sdk::ConfigErrorCollector& errors) {
+  return parse_collecting(read_config_file(file), file, overrides, errors);
 }
 
 }  // namespace mint::core

@@ -346,6 +346,17 @@ void Cycle::record() noexcept {
   // record is the point of the run. On a real clock a full queue drops (and counts) instead.
   if (cfg_.cycle.clock == sdk::ClockKind::offline) recorder_.push_wait(row_.data());
   else recorder_.push(row_.data());
+  if (live_) publish();
+}
+
+void Cycle::publish() noexcept {
+  live_->cycles.store(tick_ + 1, std::memory_order_relaxed);
+  live_->overruns.store(res_.overruns, std::memory_order_relaxed);
+  live_->fault_ticks.store(res_.fault_ticks, std::memory_order_relaxed);
+  if (tick_fault_ != CoreFault::none) {
+    live_->last_core_fault.store(static_cast<int>(tick_fault_), std::memory_order_relaxed);
+    live_->last_fault_tick.store(tick_, std::memory_order_relaxed);
+  }
 }
 
 Cycle::Flow Cycle::supervise() {

@@ -10,6 +10,7 @@
 #include <mint/core/event_queue.hpp>
 #include <mint/core/limits.hpp>
 #include <mint/core/recorder.hpp>
+#include <mint/core/run_status.hpp>
 #include <mint/core/runtime.hpp>
 #include <mint/core/scheduler.hpp>
 #include <mint/core/stats.hpp>
@@ -84,6 +85,8 @@ class Cycle {
   const PeriodicScheduler& scheduler() const noexcept { return scheduler_; }
   const std::vector<ModuleFaults>& faults() const noexcept { return faults_; }
   const std::vector<ModuleArbitration>& arbitration() const noexcept { return arbitration_; }
+  // Where the cycle publishes its counters for status.json (relaxed atomic stores, every tick).
+  void publish_to(LiveCounters* live) noexcept { live_ = live; }
 
  private:
   // After a stage: on to the next stage, on to the next tick (nothing answered), or end the run.
@@ -99,6 +102,7 @@ class Cycle {
   void limit() noexcept;        // the core's limits (limits.hpp)
   Flow send() noexcept;         // the command to the robot
   void record() noexcept;       // the core's channels and the row of run.csv
+  void publish() noexcept;      // the counters for status.json
   Flow supervise();             // stop requests, on_fault: stop, progress
 
   // Helpers of the modules stage.
@@ -110,6 +114,7 @@ class Cycle {
   const CoreChannels& ch_;
   const RunOptions& opt_;
   RunResult& res_;
+  LiveCounters* live_ = nullptr;
   Recorder& recorder_;
   Watchdog& watchdog_;
   const RunLength length_;

@@ -82,11 +82,12 @@ std::string EventQueue::format_message(const sdk::Event& e) {
   return *source ? fmt::format("{}: {}", source, text) : text;
 }
 
-std::size_t EventQueue::drain(spdlog::logger& log) {
+std::size_t EventQueue::drain(spdlog::logger& log, const std::function<void(const sdk::Event&)>& seen) {
   std::size_t n = 0;
   sdk::Event e;
   while (try_pop(e)) {
     log.log(to_spdlog(e.level), "[{:.3f} s] {}", static_cast<double>(e.stamp_ns) * 1e-9, format_message(e));
+    if (seen) seen(e);
     ++n;
   }
   const std::uint64_t dropped_now = dropped();

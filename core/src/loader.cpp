@@ -369,30 +369,99 @@ const sdk::PluginInfo& PluginLoader::find(sdk::PluginKind kind, std::string_view
 }
 
 namespace {
-// "FILE:LINE:COL: ..." (a ConfigError's text) or "--set key=value: ...".
-bool starts_with_location(const std::string& text) {
-  if (text.rfind("--set ", 0) == 0) return true;
+// Length of the leading "FILE:LINE:COL: " or "--set key=value: ", or 0 when there is none.
+std::size_t location_end(const std::string& text) {
+  if (text.rfind("--set ", 0) == 0) {
+    const std::size_t colon = text.find(": ");
+    return colon == std::string::npos ? 0 : colon + 2;
+  }
   std::size_t i = text.find(':');
-  if (i == std::string::npos || i == 0) return false;
+  if (i == std::string::npos || i == 0) return 0;
   for (int field = 0; field < 2; ++field) {
     const std::size_t start = ++i;
     while (i < text.size() && text[i] >= '0' && text[i] <= '9') ++i;
-    if (i == start || i >= text.size() || text[i] != ':') return false;
+    if (i == start || i >= text.size() || text[i] != ':') return 0;
   }
-  return true;
+  return i + 1 < text.size() && text[i + 1] == ' ' ? i + 2 : i + 1;
+}
+}  // namespace
+
+std::string with_instance(const std::string& located, std::string_view instance) {
+  const std::size_t cut = location_end(located);
+  const std::string rest = located.substr(cut);
+  const std::string name(instance);
+  const bool named = rest.rfind(name + ":", 0) == 0 || rest.rfind(name + ".", 0) == 0;
+  return located.substr(0, cut) + (named || name.empty() ? "" : name + ": ") + rest;
+}
+
+namespace {
+// Where a failure without a place of its own belongs: the entry's `plugin:` key (the entry that
+// named the plugin), else the `params:` block.
+std::string plugin_key_location(const sdk::Params& params) {
+  const sdk::Params entry = params.enclosing();
+  if (entry.is_map() && entry.has("plugin")) return entry.child("plugin").where();
+  return params.where();
+}
+
+// Each line of a plugin's failure, as editors and CI annotators expect: the user's place first,
+// then which instance, the message, and who said it ("(sensor 'laser_x', /path/….so)"). A
+// line already naming an instance inside this one (a sensor's, passed up by its module) keeps it.
+class Attribution {
+ public:
+  Attribution(const sdk::PluginInfo& info, const std::filesystem::path& file, const sdk::CreateContext& ctx)
+      : instance_(ctx.instance_name),
+        who_(std::string(" (") + sdk::to_string(info.kind) + " '" + text_or_empty(info.name) + "', " + file.string() +
+             ")"),
+        place_(plugin_key_location(ctx.params)) {}
+
+  std::string located(const std::string& text) const { return with_instance(text, instance_) + who_; }
+  std::string unlocated(const std::string& text) const {
+    return place_ + ": " + instance_ + ": failed to create: " + text + who_;
+  }
+  std::string lines(const std::string& text) const {
+    std::string out;
+    std::size_t start = 0;
+    while (start <= text.size()) {
+      std::size_t end = text.find('\n', start);
+      if (end == std::string::npos) end = text.size();
+      const std::string line = text.substr(start, end - start);
+      if (!line.empty()) out += (out.empty() ? "" : "\n") + (location_end(line) ? located(line) : unlocated(line));
+      start = end + 1;
+    }
+    return out.empty() ? unlocated("no message") : out;
+  }
+
+ private:
+  std::string instance_, who_, place_;
+};
+
+// A schema error of the plugin's block, attributed the same way and still a ConfigError.
+[[noreturn]] void rethrow_attributed(const sdk::ConfigError& e, const Attribution& who) {
+  if (const auto* list = dynamic_cast<const sdk::ConfigErrorList*>(&e)) {
+    std::vector<sdk::ConfigError> each;
+    for (const auto& one : list->errors()) each.emplace_back(one, who.located(one.what()));
+    throw sdk::ConfigErrorList(std::move(each));
+  }
+  throw sdk::ConfigError(e, who.located(e.what()));
 }
 }  // namespace
 
 sdk::Owned<sdk::Plugin> PluginLoader::create(const sdk::PluginInfo& info, const sdk::CreateContext& ctx) {
   const Entry* e = entry_of(info);
   if (!e) throw LoadError(std::string("plugin '") + text_or_empty(info.name) + "' was not opened by this loader");
-  // ConfigError propagates, located. The plugin reads its params with the schema attached.
-  // When ctx.params lacks it, the attached copy lives as long as the object (in its deleter).
+  const Attribution who(info, e->file, ctx);
+  // The plugin reads its params with the schema attached. When ctx.params lacks it, the attached
+  // copy lives as long as the object (in its deleter).
   struct Keep {
     std::shared_ptr<boost::dll::shared_library> library;
     sdk::Params params;
   };
-  auto keep = std::make_shared<Keep>(Keep{e->library, sdk::validate(ctx.params, info.params, info.param_count)});
+  std::shared_ptr<Keep> keep;
+  try {
+    keep = std::make_shared<Keep>(Keep{e->library, sdk::validate(ctx.params, info.params, info.param_count)});
+  } catch (const sdk::ConfigError& error) {
+    rethrow_attributed(error, who);
+  }
   const bool attached = info.param_count == 0 || ctx.params.spec(info.params[0].key) == &info.params[0];
   const sdk::CreateContext with_schema{ctx.instance_name, attached ? ctx.params : keep->params,
                                        ctx.log,           ctx.events,
@@ -400,23 +469,17 @@ sdk::Owned<sdk::Plugin> PluginLoader::create(const sdk::PluginInfo& info, const 
                                        ctx.factory,       ctx.cycle,
                                        ctx.seed};
 
-  const std::string prefix = e->file.string() + ": plugin '" + info.name + "' failed to create: ";
-  char error[2048] = {0};
+  char error[16384] = {0};  // room for every error of a module and of the plugins it creates
   sdk::Plugin* object = nullptr;
   try {
     object = info.create(with_schema, error, sizeof error);
   } catch (const std::exception& ex) {  // a hand-written factory that lets an exception out
-    throw LoadError(prefix + ex.what());
+    throw LoadError(who.lines(ex.what()));
   } catch (...) {
-    throw LoadError(prefix + "unknown exception");
+    throw LoadError(who.unlocated("unknown exception"));
   }
-  if (!object) {
-    // A configuration error the plugin found: the user's place first (file:line:col: key:
-    // message, or --set key=value: message), as editors and CI annotators expect; who said it after.
-    const std::string text = error[0] ? std::string(error) : std::string("no message");
-    if (starts_with_location(text)) throw LoadError(text + " (plugin '" + info.name + "', " + e->file.string() + ")");
-    throw LoadError(prefix + text);
-  }
+  // A failure the plugin reported (its own ConfigError or any exception, as text).
+  if (!object) throw LoadError(who.lines(error));
   std::shared_ptr<void> hold = attached ? std::shared_ptr<void>(e->library) : std::shared_ptr<void>(keep);
   return sdk::Owned<sdk::Plugin>(object, sdk::PluginDeleter{std::move(hold), info.destroy});
 }

@@ -28,7 +28,14 @@ sdk::Owned<sdk::Plugin> PluginHost::create(sdk::PluginKind kind, std::string_vie
   try {
     info = &loader_.find(kind, plugin_name);
   } catch (const LoadError& e) {
-    throw sdk::ConfigError(params.file(), params.line(), params.column(), params.path(), e.what());
+    // Located at the entry's `plugin:` value (the name that was not found), with the instance.
+    const sdk::Params entry = params.enclosing();
+    const sdk::Params at = entry.is_map() && entry.has("plugin") ? entry.child("plugin") : params;
+    try {
+      at.fail("", e.what());
+    } catch (const sdk::ConfigError& located) {
+      throw sdk::ConfigError(located, with_instance(located.what(), instance_name));
+    }
   }
   kept_params_.push_back(params.with_schema(info->params, info->param_count));  // its defaults apply
   kept_names_.emplace_back(instance_name);
@@ -41,7 +48,13 @@ sdk::Owned<sdk::Plugin> PluginHost::create(sdk::PluginKind kind, std::string_vie
                                *this,
                                cycle_,
                                instance_seed(cycle_.seed, seed_stream)};
-  auto obj = loader_.create(*info, ctx);
+  sdk::Owned<sdk::Plugin> obj{nullptr, sdk::PluginDeleter{}};
+  try {
+    obj = loader_.create(*info, ctx);
+  } catch (const LoadError& e) {  // already located and attributed: a ConfigError, as the SDK promises
+    throw sdk::ConfigError(sdk::ConfigError(params.file(), params.line(), params.column(), params.path(), e.what()),
+                           e.what());
+  }
   created_.push_back(std::string(instance_name) + ": " + sdk::to_string(kind) + " '" + info->name + "' v" +
                      info->version);
   return obj;

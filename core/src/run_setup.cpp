@@ -16,6 +16,13 @@ CoreChannels add_core_channels(sdk::Channels& channels, const std::vector<std::s
   c.robot_valid = channels.add("core.robot_valid");
   c.fault = channels.add("core.fault");
   c.fault_module = channels.add("core.fault_module");
+  std::vector<sdk::Channels::CodeName> faults;
+  for (int f = 0; f <= static_cast<int>(CoreFault::module_invalid); ++f)
+    faults.push_back({f, to_string(static_cast<CoreFault>(f))});
+  channels.name_codes(c.fault, std::move(faults));
+  std::vector<sdk::Channels::CodeName> modules{{0, "none"}};
+  for (std::size_t i = 0; i < module_names.size(); ++i) modules.push_back({static_cast<int>(i + 1), module_names[i]});
+  channels.name_codes(c.fault_module, std::move(modules));
   c.cmd = {channels.add("core.cmd_x_mm"),   channels.add("core.cmd_y_mm"),   channels.add("core.cmd_z_mm"),
            channels.add("core.cmd_rx_deg"), channels.add("core.cmd_ry_deg"), channels.add("core.cmd_rz_deg")};
   for (const auto& n : module_names) c.masked.push_back(channels.add("core.masked." + n));
@@ -45,13 +52,18 @@ Recorder::Limits recorder_limits(const RunConfig& cfg, const std::filesystem::pa
   return l;
 }
 
-Housekeeping::Housekeeping(EventQueue& events, spdlog::logger& log) : events_(events), log_(log) {
+Housekeeping::Housekeeping(EventQueue& events, spdlog::logger& log, StatusWriter* status)
+    : events_(events), log_(log), status_(status) {
   thread_ = std::thread([this] {
+    const auto seen = [this](const sdk::Event& e) {
+      if (status_) status_->observe(e);
+    };
     while (run_.load(std::memory_order_acquire)) {
-      events_.drain(log_);
+      events_.drain(log_, seen);
+      if (status_) status_->write_if_due();
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
-    events_.drain(log_);
+    events_.drain(log_, seen);
   });
 }
 

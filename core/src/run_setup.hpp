@@ -2,6 +2,7 @@
 // Setting a run up and taking it down, around the cycle (cycle.hpp): the core's channels, the
 // output files, the housekeeping thread, the watchdog's actions, activation and shutdown.
 #include "cycle.hpp"
+#include "status_writer.hpp"
 
 #include <atomic>
 #include <filesystem>
@@ -26,9 +27,10 @@ Recorder::Limits recorder_limits(const RunConfig& cfg, const std::filesystem::pa
 
 // Turns cycle events into log lines every 20 ms, off the real-time path; drains once more and
 // joins on stop() (or destruction).
+// With a status writer it also keeps status.json current (about once a second).
 class Housekeeping {
  public:
-  Housekeeping(EventQueue& events, spdlog::logger& log);
+  Housekeeping(EventQueue& events, spdlog::logger& log, StatusWriter* status = nullptr);
   ~Housekeeping() { stop(); }
   Housekeeping(const Housekeeping&) = delete;
   Housekeeping& operator=(const Housekeeping&) = delete;
@@ -37,6 +39,7 @@ class Housekeeping {
  private:
   EventQueue& events_;
   spdlog::logger& log_;
+  StatusWriter* status_;
   std::atomic<bool> run_{true};
   std::thread thread_;
 };

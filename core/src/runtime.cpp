@@ -12,6 +12,9 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <exception>
+
+#include <unistd.h>
 
 namespace mint::core {
 
@@ -24,12 +27,56 @@ std::uint64_t instance_seed(std::uint64_t run_seed, std::string_view instance) n
   return z ^ (z >> 31);
 }
 
+const char* to_string(CoreFault f) noexcept {
+  switch (f) {
+    case CoreFault::none: return "none";
+    case CoreFault::module_error: return "module_error";
+    case CoreFault::module_threw: return "module_threw";
+    case CoreFault::module_overrun: return "module_overrun";
+    case CoreFault::robot_invalid: return "robot_invalid";
+    case CoreFault::module_fault: return "module_fault";
+    case CoreFault::module_invalid: return "module_invalid";
+  }
+  return "unknown";
+}
+
 sdk::Owned<sdk::World> create_world(PluginHost& host, const RunConfig& cfg) {
   if (!cfg.world) return sdk::Owned<sdk::World>(nullptr, sdk::PluginDeleter{});
   const PluginEntry& w = *cfg.world;
   return sdk::owned_cast<sdk::World>(
       host.create(sdk::World::kKind, w.plugin, w.instance, w.params, cfg.robot.instance));
 }
+
+namespace {
+// Failures of independent plugin creations, kept to be thrown together: the one error as it was,
+// or a LoadError with one line per error.
+class CreationErrors {
+ public:
+  template <class F>
+  void collect(F&& create) {
+    try {
+      create();
+    } catch (const sdk::ConfigError& e) {
+      keep(e.what());
+    } catch (const LoadError& e) {
+      keep(e.what());
+    }
+  }
+  void throw_if_any() const {
+    if (count_ == 1) std::rethrow_exception(first_);
+    if (count_ > 1) throw LoadError(text_);
+  }
+
+ private:
+  void keep(const char* what) {
+    if (count_++ == 0) first_ = std::current_exception();
+    text_ += (text_.empty() ? "" : "\n") + std::string(what);
+  }
+  std::exception_ptr first_;
+  std::size_t count_ = 0;
+  std::string text_;
+};
+}  // namespace
 
 struct Runtime::Impl {
   RunConfig cfg;
@@ -60,12 +107,16 @@ struct Runtime::Impl {
         log(default_logger()),
         events(host.events()),
         channels(host.channels()) {
-    world = create_world(host, cfg);
-    robot = create<sdk::RobotInterface>(cfg.robot);
+    world = create_world(host, cfg);  // first: the others may use its services
+    // The robot and each module are created even when one before them failed, so that one pass
+    // (`mint check`) reports every plugin's errors.
+    CreationErrors errors;
+    errors.collect([&] { robot = create<sdk::RobotInterface>(cfg.robot); });
     for (const auto& m : cfg.modules) {
-      modules.push_back(create<sdk::Module>(m));
+      errors.collect([&] { modules.push_back(create<sdk::Module>(m)); });
       module_names.push_back(m.instance);
     }
+    errors.throw_if_any();
     for (std::size_t i = 0; i < modules.size(); ++i)
       claims.push_back(cfg.modules[i].claims.value_or(modules[i]->claims()));
     check_claims(cfg.modules, claims);
@@ -123,6 +174,18 @@ std::string Runtime::missing_end(const RunOptions& opt) const {
          "pattern ends the run, a module that stops when its job is done)";
 }
 
+namespace {
+// What status.json says of the run that does not change while it runs.
+RunStatus status_base(const RunConfig& cfg, const std::filesystem::path& out_dir) {
+  RunStatus s;
+  s.config = cfg.file;
+  s.run_dir = std::filesystem::absolute(out_dir).lexically_normal().string();
+  s.pid = static_cast<long>(::getpid());
+  s.period_ms = static_cast<double>(cfg.cycle.period_ns) * 1e-6;
+  return s;
+}
+}  // namespace
+
 // Set-up, the cycle's loop, shutdown, summary. The stages themselves are in cycle.cpp.
 RunResult Runtime::run(const RunOptions& options) {
   Impl& m = *impl_;
@@ -137,14 +200,20 @@ RunResult Runtime::run(const RunOptions& options) {
   const CoreChannels core_channels = add_core_channels(m.channels, m.module_names);
   std::vector<std::string> columns = prepare_output(opt.out_dir, m.channels, res);
   Recorder recorder(res.csv, std::move(columns), 16384, recorder_limits(m.cfg, opt.out_dir, *m.log));
-  Housekeeping housekeeping(m.events, *m.log);
+  LiveCounters live;
+  StatusWriter status(opt.status_file.empty() ? opt.out_dir / "status.json" : opt.status_file,
+                      status_base(m.cfg, opt.out_dir), live);
+  Housekeeping housekeeping(m.events, *m.log, &status);
   Watchdog watchdog(watchdog_poll_ns(m.cfg), 1'000'000'000, watchdog_trip(parts, res), watchdog_no_return(*m.log));
   activate_plugins(parts);
   apply_cycle_realtime(parts);
 
   Cycle cycle(parts, core_channels, opt, res, recorder, watchdog);
+  cycle.publish_to(&live);
   const auto wall_start = std::chrono::steady_clock::now();
+  live.phase.store(static_cast<int>(RunPhase::running), std::memory_order_relaxed);
   res.cycles = cycle.run();
+  live.phase.store(static_cast<int>(RunPhase::stopping), std::memory_order_relaxed);
   if (watchdog.tripped()) {
     res.watchdog_tripped = true;
     res.stop_reason = fmt::format("watchdog: {} did not return within {} ms; the robot was sent Stop",
@@ -163,6 +232,8 @@ RunResult Runtime::run(const RunOptions& options) {
   recorder.close();
   housekeeping.stop();
   write_summary(parts, cycle, recorder, res);
+  live.phase.store(static_cast<int>(RunPhase::ended), std::memory_order_relaxed);
+  status.write_final(res.stop_reason);
   return res;
 }
 

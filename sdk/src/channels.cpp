@@ -13,6 +13,16 @@ ChannelId Channels::add(std::string_view name) {
   return static_cast<ChannelId>(names_.size() - 1);
 }
 
+void Channels::name_codes(ChannelId id, std::vector<CodeName> codes) {
+  if (id >= names_.size()) throw std::logic_error("name_codes: no channel " + std::to_string(id));
+  for (auto& n : code_names_)
+    if (n.channel == id) {
+      n.codes = std::move(codes);
+      return;
+    }
+  code_names_.push_back({id, std::move(codes)});
+}
+
 ChannelId Channels::find(std::string_view name) const noexcept {
   for (std::size_t i = 0; i < names_.size(); ++i)
     if (names_[i] == name) return static_cast<ChannelId>(i);

@@ -23,6 +23,7 @@ struct ParamsNode {
   std::size_t spec_count = 0;
   // Key paths set on the command line, with their text (with_overrides()); shared by children.
   std::shared_ptr<const std::vector<std::pair<std::string, std::string>>> overrides = nullptr;
+  std::shared_ptr<const ParamsNode> parent = nullptr;  // the map this node is a value of
 };
 }  // namespace detail
 
@@ -105,6 +106,33 @@ ConfigError::ConfigError(std::string file, int line, int column, std::string key
       problem_(std::move(what)),
       line_(line),
       column_(column) {}
+
+ConfigError::ConfigError(const ConfigError& first, const std::string& text)
+    : std::runtime_error(text),
+      file_(first.file_),
+      key_path_(first.key_path_),
+      problem_(first.problem_),
+      line_(first.line_),
+      column_(first.column_) {}
+
+namespace {
+std::string joined_lines(const std::vector<ConfigError>& errors) {
+  if (errors.empty()) throw std::logic_error("ConfigErrorList needs at least one error");
+  std::string text;
+  for (const auto& e : errors) text += (text.empty() ? "" : "\n") + std::string(e.what());
+  return text;
+}
+}  // namespace
+
+ConfigErrorList::ConfigErrorList(std::vector<ConfigError> errors)
+    : ConfigError(errors.empty() ? ConfigError("", 0, 0, "", "") : errors.front(), joined_lines(errors)),
+      errors_(std::move(errors)) {}
+
+void ConfigErrorCollector::throw_if_any() const {
+  if (errors_.empty()) return;
+  if (errors_.size() == 1) throw errors_.front();
+  throw ConfigErrorList(errors_);
+}
 
 namespace {
 // A ConfigError at `path`; a path at or below a `--set` override names the override instead of
@@ -219,6 +247,7 @@ Params Params::child(std::string_view key) const {
       if (kv.first.Scalar() == key) {
         Params c = wrap(&kv.second, node_->file, join_path(node_->path, key));
         const_cast<detail::ParamsNode&>(*c.node_).overrides = node_->overrides;
+        const_cast<detail::ParamsNode&>(*c.node_).parent = node_;
         return c;
       }
     }
@@ -232,6 +261,7 @@ Params Params::child(std::string_view key) const {
     n->line = node_->line;
     n->column = node_->column;
     n->overrides = node_->overrides;
+    n->parent = node_;
     return Params(std::move(n));
   }
   if (!node_->node.IsMap()) fail("", std::string("expected a map, got ") + kind_name(node_->node));
@@ -265,8 +295,11 @@ Params Params::child_or_empty(std::string_view key) const {
   n->line = node_->line;
   n->column = node_->column;
   n->overrides = node_->overrides;
+  n->parent = node_;
   return Params(std::move(n));
 }
+
+Params Params::enclosing() const { return node_->parent ? Params(node_->parent) : *this; }
 
 Params Params::at(std::size_t index) const {
   if (!node_->node.IsSequence()) fail("", std::string("expected a list, got ") + kind_name(node_->node));
@@ -387,6 +420,7 @@ std::string Params::string_or(std::string_view key, std::string fallback) const 
 
 void Params::reject_unknown_keys(const std::vector<std::string_view>& allowed) const {
   if (!node_->node.IsMap()) return;
+  ConfigErrorCollector errors;
   for (const auto& kv : node_->node) {
     const std::string& k = kv.first.Scalar();
     bool ok = false;
@@ -396,10 +430,13 @@ void Params::reject_unknown_keys(const std::vector<std::string_view>& allowed) c
       for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
       int line = 0, col = 0;
       mark_of(kv.first, line, col);
-      throw_at(*node_, line, col, join_path(node_->path, k),
-               "unknown key (allowed here: " + (list.empty() ? std::string("none") : list) + ")");
+      errors.collect([&] {
+        throw_at(*node_, line, col, join_path(node_->path, k),
+                 "unknown key (allowed here: " + (list.empty() ? std::string("none") : list) + ")");
+      });
     }
   }
+  errors.throw_if_any();
 }
 
 std::string Params::file_path(std::string_view key) const {
@@ -493,27 +530,31 @@ std::string default_problem(const ParamSpec& s) {
 
 Params validate(const Params& block, const ParamSpec* specs, std::size_t count) {
   if (!block.is_null() && !block.is_map()) block.fail("", "expected a map of parameters");
+  ConfigErrorCollector errors;  // every problem of the block in one pass
   for (std::size_t i = 0; i < count; ++i) {
     const std::string problem = default_problem(specs[i]);
-    if (!problem.empty()) block.fail(specs[i].key, "the plugin's schema is wrong (not this configuration): " + problem);
+    if (!problem.empty())
+      errors.collect(
+          [&] { block.fail(specs[i].key, "the plugin's schema is wrong (not this configuration): " + problem); });
   }
   std::vector<std::string_view> allowed;
   allowed.reserve(count);
   for (std::size_t i = 0; i < count; ++i) allowed.emplace_back(specs[i].key);
-  block.reject_unknown_keys(allowed);
+  errors.collect([&] { block.reject_unknown_keys(allowed); });
   for (std::size_t i = 0; i < count; ++i) {
     const ParamSpec& s = specs[i];
-    if (!block.has(s.key)) {
-      if (s.required) {
+    errors.collect([&] {
+      if (block.has(s.key)) {
+        check_value(block, s);
+      } else if (s.required) {
         std::string msg = std::string("missing required key (") + to_string(s.type);
         if (s.unit && *s.unit) msg += std::string(", ") + s.unit;
         msg += std::string("): ") + (s.help ? s.help : "");
         block.fail(s.key, msg);
       }
-      continue;
-    }
-    check_value(block, s);
+    });
   }
+  errors.throw_if_any();
   return block.with_schema(specs, count);
 }
 

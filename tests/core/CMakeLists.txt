@@ -81,6 +81,7 @@ add_dependencies(mint_limits_property_tests mint_fault_test_chaos mint_robot_sim
 # The soak program (docs/safety.md): not a ctest.
 add_executable(mint_fault_soak soak_main.cpp)
 target_link_libraries(mint_fault_soak PRIVATE mint_core mint_warnings)
+target_compile_definitions(mint_fault_soak PRIVATE MINT_BUILD_PLUGIN_DIR="${MINT_PLUGIN_OUTPUT_DIR}")
 
 # --- Fuzzing the configuration loader: a short replay of the seed corpus in ctest, and the
 # libFuzzer target (mint_config_fuzz, clang and MINT_BUILD_FUZZERS=ON; docs/safety.md).
@@ -130,6 +131,11 @@ add_test(NAME core.names_no_module
 add_test(NAME core.faulty_run_exit
          COMMAND ${CMAKE_COMMAND} -DMINT=$<TARGET_FILE:mint> -DROOT=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/faulty-run -P ${CMAKE_CURRENT_SOURCE_DIR}/faulty_run_exit.cmake)
+
+# mint check: a dry run's warning, every error in one pass; mint status of a finished run.
+add_test(NAME core.check_and_status
+         COMMAND ${CMAKE_COMMAND} -DMINT=$<TARGET_FILE:mint> -DROOT=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/check-and-status -P ${CMAKE_CURRENT_SOURCE_DIR}/check_and_status.cmake)
 
 # SIGTERM (what `systemctl stop` sends) ends `mint run` as Ctrl-C does: exit 0, "interrupted",
 # every row in run.csv, summary.json, Stop to the controller over RSI; no colour codes in logs

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 using mint::core::Override;
 using mint::core::parse_config;
 using mint::sdk::ConfigError;
@@ -215,4 +217,42 @@ TEST(Config, RecordMaxBytesAndTheRunLengthAreRead) {
                 .find("record.max_bytes: expected a size in bytes such as 500000000, 500MB or 2GiB, got 'lots'"),
             std::string::npos);
   EXPECT_NE(error_of(kGood, {{"cycle.stop_after_cycles", "0"}}).find("expected at least 1 cycle"), std::string::npos);
+}
+
+// One pass finds every error: each part of the file is checked even when one before it failed,
+// in file order, each located, and thrown as one ConfigErrorList.
+TEST(Config, EveryErrorIsReportedInOnePass) {
+  std::string text = replace(kGood, "clock: realtime", "clock: ofline");
+  text = replace(text, "max_step_translation_mm: 0.5", "max_step_translation_mm: 500");
+  text = replace(text, "  max_total_rotation_deg: 10\n", "");
+  text = replace(text, "  - { name: perp,", "  - { bogus: 1, name: perp,");
+  try {
+    parse_config(text, "cfg.yaml");
+    FAIL() << "expected a ConfigErrorList";
+  } catch (const mint::sdk::ConfigErrorList& e) {
+    ASSERT_EQ(e.errors().size(), 4u) << e.what();
+    EXPECT_EQ(std::string(e.errors()[0].what()),
+              "cfg.yaml:2:31: cycle.clock: expected realtime, robot or offline, got 'ofline'");
+    EXPECT_EQ(std::string(e.errors()[1].what()),
+              "cfg.yaml:5:28: limits.max_step_translation_mm: value 500 out of range [0, 100]");
+    EXPECT_EQ(std::string(e.errors()[2].what()), "cfg.yaml:4:3: limits.max_total_rotation_deg: missing required key");
+    EXPECT_EQ(e.errors()[3].key_path(), "modules[0].bogus");
+    EXPECT_EQ(e.errors()[3].line(), 11);
+    // what() is the four lines; the first error's place is the list's.
+    const std::string all = e.what();
+    EXPECT_EQ(std::count(all.begin(), all.end(), '\n'), 3);
+    EXPECT_EQ(e.line(), 2);
+  }
+}
+
+// A single error stays a plain ConfigError (not a list of one).
+TEST(Config, OneErrorIsAPlainConfigError) {
+  try {
+    parse_config(replace(kGood, "clock: realtime", "clock: ofline"), "cfg.yaml");
+    FAIL() << "expected a ConfigError";
+  } catch (const mint::sdk::ConfigErrorList&) {
+    FAIL() << "one error came as a list";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key_path(), "cycle.clock");
+  }
 }

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include <dlfcn.h>
 #include <unistd.h>
 
@@ -65,10 +67,10 @@ struct ContextHolder {
   mint::testing::PluginHost host;
   mint::sdk::Params params;
   mint::sdk::CreateContext ctx;
-  explicit ContextHolder(const std::string& yaml)
-      : params(mint::sdk::Params::parse(yaml, "<test>")), ctx{"S1",        params,        *host.logger,
-                                                              host.events, host.services, host.channels,
-                                                              host,        host.cycle,    7} {}
+  explicit ContextHolder(const std::string& yaml) : ContextHolder(mint::sdk::Params::parse(yaml, "<test>")) {}
+  explicit ContextHolder(mint::sdk::Params p)
+      : params(std::move(p)), ctx{"S1",       params, *host.logger, host.events, host.services, host.channels, host,
+                                  host.cycle, 7} {}
 };
 
 }  // namespace
@@ -100,7 +102,7 @@ TEST(PluginLoader, NotFoundListsEveryDirectoryAndSuggestsNamesOfThatKind) {
   PluginLoader loader({missing, kDir});
   EXPECT_EQ(load_error([&] { loader.find(PluginKind::sensor, "god"); }),
             "sensor plugin 'god' not found: no mint_sensor_god.so in " + missing.string() + " (no such directory), " +
-                kDir.string() + "; did you mean 'good' or 'throwing'?" + kExtendAsked);
+                kDir.string() + "; did you mean 'good', 'throwing' or 'throws_plainly'?" + kExtendAsked);
   EXPECT_EQ(load_error([&] { loader.find(PluginKind::robot, "sim_kuka"); }),
             "robot plugin 'sim_kuka' not found: no mint_robot_sim_kuka.so in " + missing.string() +
                 " (no such directory), " + kDir.string() + "; no robot plugins were found there" + kExtend);
@@ -245,9 +247,47 @@ TEST(PluginLoader, AFailingConstructorsMessageReachesTheLoadError) {
   const auto& info = loader.find(PluginKind::sensor, "throwing");
   ContextHolder c("{distance_mm: 1}");
   EXPECT_EQ(load_error([&] { loader.create(info, c.ctx); }),
-            "cell.yaml:12:7: modules[0].params.sensors[2].params.port: cannot open /dev/ttyMINT9: no such device "
-            "(plugin 'throwing', " +
+            "cell.yaml:12:7: S1: modules[0].params.sensors[2].params.port: cannot open /dev/ttyMINT9: no such device "
+            "(sensor 'throwing', " +
                 file("mint_sensor_throwing") + ")");
+}
+
+// A constructor that throws without a place of its own: the message is put at the `plugin:` key
+// of the entry that named the plugin, with the instance, then who said it.
+TEST(PluginLoader, AFailureWithoutAPlaceIsPutAtTheEntrysPluginKey) {
+  PluginLoader loader({kDir});
+  const auto& info = loader.find(PluginKind::sensor, "throws_plainly");
+  const auto entry = mint::sdk::Params::parse(
+                         "sensors:\n"
+                         "  - name: S3\n"
+                         "    plugin: throws_plainly\n"
+                         "    params: { distance_mm: 1 }\n",
+                         "cell.yaml")
+                         .list("sensors")[0];
+  ContextHolder c(entry.child("params"));
+  EXPECT_EQ(
+      load_error([&] { loader.create(info, c.ctx); }),
+      "cell.yaml:3:13: S1: failed to create: cannot open /dev/ttyMINT9: no such device (sensor 'throws_plainly', " +
+          file("mint_sensor_throws_plainly") + ")");
+}
+
+// Every schema problem of a block in one pass, each named with the instance.
+TEST(PluginLoader, EverySchemaProblemOfABlockIsReported) {
+  PluginLoader loader({kDir});
+  const auto& info = loader.find(PluginKind::sensor, "good");
+  ContextHolder c("{colour: red, size: 3}");  // two unknown keys, the required distance_mm missing
+  try {
+    loader.create(info, c.ctx);
+    FAIL() << "expected a ConfigErrorList";
+  } catch (const mint::sdk::ConfigErrorList& e) {
+    ASSERT_EQ(e.errors().size(), 3u) << e.what();
+    EXPECT_EQ(e.errors()[0].key_path(), "colour");
+    EXPECT_EQ(e.errors()[1].key_path(), "size");
+    EXPECT_EQ(e.errors()[2].key_path(), "distance_mm");
+    const std::string first = e.errors()[0].what();
+    EXPECT_EQ(first.rfind("<test>:1:2: S1: colour: unknown key (allowed here: distance_mm)", 0), 0u) << first;
+    EXPECT_NE(first.find("(sensor 'good', " + file("mint_sensor_good") + ")"), std::string::npos) << first;
+  }
 }
 
 TEST(PluginLoader, ACreatedObjectKeepsItsLibraryLoadedAfterTheLoaderIsGone) {
@@ -287,8 +327,8 @@ TEST(PluginLoader, ListShowsEveryFileWithItsProblemAndShadowedDuplicates) {
   const std::vector<std::string> expected_files = {
       "mint_filter_pass.so", "mint_sensor_good.so", "mint_sensor_misnamed.so", "mint_sensor_no_symbol.so",
       "mint_sensor_not_elf.so", "mint_sensor_old_string_abi.so", "mint_sensor_other_build.so",
-      "mint_sensor_throwing.so", "mint_sensor_unresolved.so", "mint_sensor_wrong_abi.so", "mint_sensor_wrong_kind.so",
-      "mint_sensor_wrong_size.so",
+      "mint_sensor_throwing.so", "mint_sensor_throws_plainly.so", "mint_sensor_unresolved.so",
+      "mint_sensor_wrong_abi.so", "mint_sensor_wrong_kind.so", "mint_sensor_wrong_size.so",
       // then the second directory
       "mint_filter_other.so", "mint_sensor_good.so"};
   EXPECT_EQ(files, expected_files);
@@ -331,7 +371,7 @@ TEST(PluginLoader, ListShowsEveryFileWithItsProblemAndShadowedDuplicates) {
 
   std::size_t loadable = 0;
   for (const auto& r : records) loadable += r.problem.empty() ? 1 : 0;
-  EXPECT_EQ(loadable, 3u);  // pass, good, throwing (its failure shows only when created)
+  EXPECT_EQ(loadable, 4u);  // pass, good, throwing, throws_plainly (their failures show only when created)
 }
 
 TEST(PluginLoader, FirstDirectoryWinsInFind) {

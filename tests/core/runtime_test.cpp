@@ -2,16 +2,20 @@
 // allocation in the cycle, other periods and clocks.
 #include <mint/alloc_counter.hpp>
 #include <mint/core/recorder.hpp>
+#include <mint/core/run_status.hpp>
 #include <mint/core/runtime.hpp>
 #include <mint/sdk/csv.hpp>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
+
+#include <unistd.h>
 
 using namespace mint;
 
@@ -277,4 +281,57 @@ TEST(Runtime, AnOfflineRunWithoutAnEndIsNamedBeforeItStarts) {
   EXPECT_EQ(run(noop, {{"cycle.stop_after_cycles", "40"}}, "stop_after_cycles").cycles, 40u);
   EXPECT_EQ(run(noop, {{"cycle.stop_after_s", "0.6"}}, "stop_after_s").cycles, 50u);
   EXPECT_EQ(run(noop, {{"cycle.stop_after_cycles", "40"}}, "cli_wins", cycles).cycles, 10u);
+}
+
+// The robot's and each module's errors in one pass (a module's: each of its sensors'), located
+// first, then the instance, then who said it.
+TEST(Runtime, EveryPluginErrorIsReportedInOnePass) {
+  std::string what;
+  try {
+    core::Runtime rt(
+        core::load_config(kConfigs + "prototype_sim.yaml", {{"robot.params.bogus", "1"},
+                                                            {"modules[0].params.sensors[0].params.colour", "red"},
+                                                            {"modules[0].params.sensors[2].plugin", "leuze_nope"}}),
+        loader());
+    FAIL() << "expected the errors";
+  } catch (const std::exception& e) {
+    what = e.what();
+  }
+  std::vector<std::string> lines;
+  for (std::size_t start = 0; start < what.size();) {
+    const std::size_t end = std::min(what.find('\n', start), what.size());
+    lines.push_back(what.substr(start, end - start));
+    start = end + 1;
+  }
+  ASSERT_EQ(lines.size(), 3u) << what;
+  EXPECT_EQ(lines[0].rfind("--set robot.params.bogus=1: robot: unknown key", 0), 0u) << lines[0];
+  EXPECT_NE(lines[0].find("(robot 'sim_kuka', "), std::string::npos) << lines[0];
+  EXPECT_EQ(lines[1].rfind("--set modules[0].params.sensors[0].params.colour=red: perp.S1: ", 0), 0u) << lines[1];
+  EXPECT_NE(lines[1].find("(sensor 'leuze_odsl8', "), std::string::npos) << lines[1];
+  EXPECT_NE(lines[1].find("(module 'perpendicularity', "), std::string::npos) << lines[1];
+  EXPECT_EQ(lines[2].rfind("--set modules[0].params.sensors[2].plugin=leuze_nope: perp.S3: ", 0), 0u) << lines[2];
+  EXPECT_NE(lines[2].find("sensor plugin 'leuze_nope' not found"), std::string::npos) << lines[2];
+  EXPECT_NE(lines[2].find("MINT_PLUGIN_PATH"), std::string::npos) << lines[2];
+}
+
+// status.json (mint status): written while the run goes and once more at its end, with the
+// cycle's counters and the stop reason; it reads back as written.
+TEST(Runtime, TheStatusFileSaysHowTheRunEnded) {
+  core::RunOptions opt;
+  opt.stop_after.cycles = 120;
+  const auto r = run(kConfigs + "prototype_sim.yaml", {}, "status", opt);
+  std::ifstream in(r.csv.parent_path() / "status.json");
+  ASSERT_TRUE(in);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const core::RunStatus s = core::parse_run_status(text, "status.json");
+  EXPECT_EQ(s.phase, "ended");
+  EXPECT_EQ(s.cycles, 120u);
+  EXPECT_EQ(s.overruns, r.overruns);
+  EXPECT_EQ(s.fault_ticks, r.fault_ticks);
+  EXPECT_EQ(s.stop_reason, "completed");
+  EXPECT_EQ(s.pid, static_cast<long>(::getpid()));
+  EXPECT_DOUBLE_EQ(s.period_ms, 12.0);
+  EXPECT_EQ(s.run_dir, std::filesystem::absolute(r.csv.parent_path()).lexically_normal().string());
+  EXPECT_GE(s.updated_unix_s, s.started_unix_s);
+  EXPECT_EQ(core::to_json(core::parse_run_status(core::to_json(s), "x")), core::to_json(s));
 }

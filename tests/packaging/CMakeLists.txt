@@ -9,3 +9,12 @@ if(MINT_CHECK_PACKAGES_DIR)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_packages.sh ${MINT_CHECK_PACKAGES_DIR})
   set_tests_properties(packaging.check_packages PROPERTIES TIMEOUT 300 LABELS package)
 endif()
+
+# -DMINT_PACKAGE_TEST=ON: a test that builds the packages too (scripts/package.sh: a second build
+# of the tree with prefix /usr, fast with ccache) and checks them. Too long for CI.
+option(MINT_PACKAGE_TEST "ctest builds the Debian packages (scripts/package.sh) and checks them" OFF)
+if(MINT_PACKAGE_TEST)
+  add_test(NAME packaging.build_and_check
+           COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/package.sh --out ${CMAKE_CURRENT_BINARY_DIR}/packages)
+  set_tests_properties(packaging.build_and_check PROPERTIES TIMEOUT 3600 LABELS package)
+endif()

@@ -4,7 +4,8 @@
 #  2. the declared dependencies (shlibdeps) name the libraries mint links;
 #  3. both unpacked (dpkg-deb -x) into a scratch root, the unpacked mint runs from there with an
 #     empty environment: `mint plugins` finds every plugin, `mint help` the packages' commands,
-#     `mint check` and a short offline `mint run` of an installed configuration, `mint rt-check`;
+#     `mint check` and a short offline `mint run` of an installed configuration, `mint status` of
+#     it, `mint rt-check`; apt resolves both packages' dependencies (a simulated install);
 #  4. systemd-analyze verify on the installed unit mint@.service.
 #   check_packages.sh DIR
 set -uo pipefail
@@ -40,6 +41,16 @@ for lib in libyaml-cpp libspdlog libfmt libmodbus libc6 libstdc++6; do
   [[ "$depends" == *"$lib"* ]] || fail "mint does not depend on $lib"
 done
 echo "mint-dev Depends: $(dpkg-deb -f "${dev[0]}" Depends)"
+# apt resolves both packages' dependencies from the archive (a simulation: nothing installed).
+if command -v apt-get > /dev/null; then
+  if apt-get install --simulate --no-install-recommends "$(realpath "${runtime[0]}")" "$(realpath "${dev[0]}")" \
+      > "$scratch/apt.txt" 2>&1; then
+    ok "apt-get install --simulate: every dependency resolves ($(grep -c '^Inst ' "$scratch/apt.txt") packages to install here)"
+  else
+    fail "apt-get cannot install the packages"
+    cat "$scratch/apt.txt"
+  fi
+fi
 
 # 3. unpacked, run from there with no environment
 r="$scratch/root"
@@ -61,6 +72,9 @@ run check "$cfg" > "$scratch/check.txt" 2>&1 && ok "mint check $cfg" || { fail "
 run run "$cfg" --cycles 500 --quiet --out "$scratch/run" > "$scratch/run.txt" 2>&1 \
   && [[ $(wc -l < "$scratch/run/run.csv") -eq 501 ]] && ok "mint run (offline, 500 cycles) from the unpacked package" \
   || { fail "mint run"; cat "$scratch/run.txt"; }
+run status "$scratch/run" > "$scratch/status.txt" 2>&1
+[[ $? -eq 3 ]] && grep -q "ended" "$scratch/status.txt" && ok "mint status of the finished run" \
+  || { fail "mint status"; cat "$scratch/status.txt"; }
 run rt-check --duration 1s --period-ms 4 --json > "$scratch/rt.json" 2> "$scratch/rt.err"
 python3 -c "import json,sys; j=json.load(open(sys.argv[1])); assert j['cycles']>100; print('rt-check:', j['verdicts'][0]['verdict'], '-', j['verdicts'][0]['reason'])" "$scratch/rt.json" \
   && ok "mint rt-check --json" || fail "mint rt-check: $(cat "$scratch/rt.err")"

@@ -14,30 +14,72 @@ std::optional<sdk::ClockKind> parse_clock(const std::string& name) {
   return std::nullopt;
 }
 
+namespace {
+// "mint: error: " before each line: one located error a line (several after a check that found
+// them all), as editors and CI annotators read them; a count after several.
+void print_errors(const char* what) {
+  const std::string text(what);
+  std::size_t start = 0, lines = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    fmt::print(std::cerr, "mint: error: {}\n", text.substr(start, end - start));
+    ++lines;
+    start = end + 1;
+  }
+  if (lines == 0) fmt::print(std::cerr, "mint: error: (no message)\n");
+  if (lines > 1) fmt::print(std::cerr, "mint: {} errors\n", lines);
+}
+}  // namespace
+
 int reporting_errors(const std::function<int()>& body) {
   try {
     return body();
   } catch (const sdk::ConfigError& e) {
-    fmt::print(std::cerr, "mint: error: {}\n", e.what());
+    print_errors(e.what());
     return kExitConfigError;
   } catch (const core::LoadError& e) {
-    fmt::print(std::cerr, "mint: error: {}\n", e.what());
+    print_errors(e.what());
     return kExitConfigError;
   } catch (const std::exception& e) {
-    fmt::print(std::cerr, "mint: error: {}\n", e.what());
+    print_errors(e.what());
     return kExitFailure;
   }
 }
+
+namespace {
+// The configuration has errors: its plugins are still created (those whose entries could be
+// read), so that one pass reports their errors too; then all are thrown together.
+[[noreturn]] void throw_with_the_plugins_errors(core::RunConfig cfg, core::PluginLoader& loader,
+                                                const sdk::ConfigErrorCollector& config_errors) {
+  std::string text;
+  for (const auto& e : config_errors.errors()) text += (text.empty() ? "" : "\n") + std::string(e.what());
+  const bool entries_read = !cfg.robot.plugin.empty() && (!cfg.root.has("world") || cfg.world);
+  if (entries_read) {
+    try {
+      const core::Runtime plugins_only(std::move(cfg), loader);
+    } catch (const sdk::ConfigError& e) {
+      text += "\n" + std::string(e.what());
+    } catch (const core::LoadError& e) {
+      text += "\n" + std::string(e.what());
+    }
+  }
+  if (text.find('\n') == std::string::npos) config_errors.throw_if_any();  // the one error, as it was
+  throw core::LoadError(text);
+}
+}  // namespace
 
 int with_runtime(const ConfigOptions& o, const SessionTweaks& tweaks, const std::function<int(core::Runtime&)>& body) {
   std::vector<core::Override> overrides;
   return reporting_errors([&]() -> int {
     for (const auto& s : o.sets) overrides.push_back(core::parse_override(s));
     if (tweaks.clock) overrides.push_back({"cycle.clock", core::to_string(*tweaks.clock)});
-    core::RunConfig cfg = core::load_config(o.config, overrides);
+    sdk::ConfigErrorCollector config_errors;
+    core::RunConfig cfg = core::load_config(o.config, overrides, config_errors);
     std::vector<std::filesystem::path> extra = cfg.plugin_path;
     extra.insert(extra.end(), o.plugin_dirs.begin(), o.plugin_dirs.end());
     core::PluginLoader loader(core::PluginLoader::default_search_path(extra));
+    if (!config_errors.empty()) throw_with_the_plugins_errors(std::move(cfg), loader, config_errors);
     core::Runtime runtime(std::move(cfg), loader);
     return body(runtime);
   });

@@ -90,17 +90,22 @@ class Perpendicularity final : public sdk::Module {
     layout_ = read_layout(p);
     const std::string prefix(ctx.instance_name);
 
-    // Sensors, mounted where the config says.
+    // Sensors, mounted where the config says; every sensor is tried, so that one pass reports
+    // each one's errors.
+    sdk::ConfigErrorCollector sensor_errors;
     for (const auto& s : layout_.sensors) {
       const std::string inst = prefix + "." + s.name;
-      auto sensor = ctx.factory.create<sdk::DistanceSensor>(s.plugin, inst, s.params);
-      if (!sensor) s.entry.fail("plugin", "'" + s.plugin + "' is not a sensor plugin");
-      const sdk::SensorMount mount{s.name, layout_.flange_T_module * s.module_T_sensor, s.module_T_sensor};
-      if (const auto r = sensor->mount(mount); sdk::failed(r))
-        s.entry.fail("", "sensor " + s.name + " refused its mount (" + std::string(sdk::to_string(r)) + ")");
-      sensors_.push_back(std::move(sensor));
-      sensor_instances_.push_back(inst);  // stable: the source of the sensor's fault events
+      sensor_errors.collect([&] {
+        auto sensor = ctx.factory.create<sdk::DistanceSensor>(s.plugin, inst, s.params);
+        if (!sensor) s.entry.fail("plugin", inst + ": '" + s.plugin + "' is not a sensor plugin");
+        const sdk::SensorMount mount{s.name, layout_.flange_T_module * s.module_T_sensor, s.module_T_sensor};
+        if (const auto r = sensor->mount(mount); sdk::failed(r))
+          s.entry.fail("plugin", inst + ": refused its mount (" + std::string(sdk::to_string(r)) + ")");
+        sensors_.push_back(std::move(sensor));
+        sensor_instances_.push_back(inst);  // stable: the source of the sensor's fault events
+      });
     }
+    sensor_errors.throw_if_any();
     sample_threw_.assign(sensors_.size(), 0);
     const auto beams = layout_.beams();
 
@@ -165,6 +170,20 @@ class Perpendicularity final : public sdk::Module {
     ch_state_ = ch.add(prefix + ".state");
     ch_fault_ = ch.add(prefix + ".fault");
     ch_fault_sensor_ = ch.add(prefix + ".fault_sensor");
+    {  // summary.json channel_codes: the names behind <module>.fault, .fault_sensor and .state
+      std::vector<sdk::Channels::CodeName> causes;
+      for (int c = 0; c <= static_cast<int>(FaultCode::compensator); ++c)
+        causes.push_back({c, to_string(static_cast<FaultCode>(c))});
+      ch.name_codes(ch_fault_, std::move(causes));
+      std::vector<sdk::Channels::CodeName> sensors{{0, "none"}};
+      for (std::size_t k = 0; k < layout_.sensors.size(); ++k)
+        sensors.push_back({static_cast<int>(k + 1), layout_.sensors[k].name});
+      ch.name_codes(ch_fault_sensor_, std::move(sensors));
+      std::vector<sdk::Channels::CodeName> states;
+      for (int st = 0; st <= static_cast<int>(sdk::ModuleState::fault); ++st)
+        states.push_back({st, sdk::to_string(static_cast<sdk::ModuleState>(st))});
+      ch.name_codes(ch_state_, std::move(states));
+    }
     ch_err_rx_ = ch.add(prefix + ".err_rx_deg");
     ch_err_ry_ = ch.add(prefix + ".err_ry_deg");
     ch_inc_rx_ = ch.add(prefix + ".inc_rx_deg");

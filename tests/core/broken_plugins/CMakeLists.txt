@@ -15,6 +15,7 @@ endfunction()
 
 mint_test_plugin(mint_sensor_good good.cpp)
 mint_test_plugin(mint_sensor_throwing throwing.cpp)
+mint_test_plugin(mint_sensor_throws_plainly throws_plainly.cpp)
 mint_test_plugin(mint_sensor_wrong_abi wrong_abi.cpp)
 mint_test_plugin(mint_sensor_wrong_size wrong_size.cpp)
 mint_test_plugin(mint_sensor_wrong_kind wrong_kind.cpp)

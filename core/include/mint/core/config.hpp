@@ -93,9 +93,15 @@ Override parse_override(const std::string& text);  // throws sdk::ConfigError on
 
 // Loads, applies the overrides, validates the top level. Plugin blocks are validated when the
 // plugins are created (against their schemas), which `mint check` does too.
+// Every error of the file in one pass: one sdk::ConfigError, or a ConfigErrorList.
 RunConfig load_config(const std::string& file, const std::vector<Override>& overrides = {});
 RunConfig parse_config(const std::string& yaml_text, const std::string& file_name,
                        const std::vector<Override>& overrides = {});
+// The same, keeping the errors in `errors` and returning what could be read (the parts in error
+// are left out or at their defaults), so that the plugins' errors can be reported with them.
+// A file that cannot be read or is not YAML still throws.
+RunConfig load_config(const std::string& file, const std::vector<Override>& overrides,
+                      sdk::ConfigErrorCollector& errors);
 
 const char* to_string(sdk::ClockKind c) noexcept;
 

@@ -11,6 +11,7 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -33,7 +34,9 @@ class EventQueue final : public sdk::EventSink {
   // message's first "{}" replaced by a and the second by b (fmt). A message fmt cannot format
   // is logged as written, followed by "(a=.., b=..)". Drops since the last drain are reported
   // as one warning. Returns the number of events drained.
-  std::size_t drain(spdlog::logger& log);
+  // `seen`, when given, is called with each event after it is logged (the status file's last
+  // fault and link state).
+  std::size_t drain(spdlog::logger& log, const std::function<void(const sdk::Event&)>& seen = {});
 
   std::uint64_t dropped() const noexcept { return dropped_.load(std::memory_order_relaxed); }
   std::size_t capacity() const noexcept { return mask_ + 1; }

@@ -40,6 +40,11 @@ class LoadError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A located message ("FILE:LINE:COL: ..." or "--set key=value: ...") with the instance named
+// right after the place ("FILE:LINE:COL: perp.S1: ..."), unless it already names it or one of
+// its children ("perp.S1" inside "perp").
+std::string with_instance(const std::string& located, std::string_view instance);
+
 class PluginLoader {
  public:
   explicit PluginLoader(std::vector<std::filesystem::path> search_path);
@@ -72,11 +77,14 @@ class PluginLoader {
   // The file an info record was read from (one this loader returned).
   const std::filesystem::path& file_of(const sdk::PluginInfo& info) const;
 
-  // Validates ctx.params against the plugin's schema (sdk::ConfigError propagates), then calls
-  // the factory with the params carrying the schema (absent keys read as its defaults; when
-  // ctx.params has no schema attached, the object's deleter keeps the attached copy). A factory failure throws
-  // LoadError
-  //   "<file>: plugin '<name>' failed to create: <its message>".
+  // Validates ctx.params against the plugin's schema (every problem of the block: sdk::ConfigError
+  // or ConfigErrorList), then calls the factory with the params carrying the schema (absent keys
+  // read as its defaults; when ctx.params has no schema attached, the object's deleter keeps the
+  // attached copy). Every failure names the place first, then the instance, the message and who:
+  //   "<file>:<line>:<col>: <instance>: <key>: <problem> (<kind> '<name>', <library>)"
+  // a message without a place of its own (a constructor that threw) is put at the entry's
+  // `plugin:` key: "<where>: <instance>: failed to create: <message> (<kind> '<name>', <library>)".
+  // A factory failure throws LoadError, one such line per error.
   // The returned object's deleter holds the library: it stays loaded while the object lives,
   // even after this loader is gone.
   sdk::Owned<sdk::Plugin> create(const sdk::PluginInfo& info, const sdk::CreateContext& ctx);

@@ -31,6 +31,9 @@ struct RunOptions {
   std::function<void(double progress, std::uint64_t tick)> on_progress;
   const std::atomic<bool>* stop_flag = nullptr;  // set by a signal handler: stop cleanly
   bool quiet = false;                            // no console log lines
+  // status.json (run_status.hpp, for `mint status`): rewritten about once a second by the
+  // housekeeping thread. Empty: <out_dir>/status.json.
+  std::filesystem::path status_file;
   // Test hook, called on the cycle thread at the start of every tick and once more with
   // kAfterLastTick when the loop has ended (before shutdown). Must not allocate.
   void (*tick_hook)(std::uint64_t tick, void* user) = nullptr;
@@ -77,6 +80,7 @@ enum class CoreFault : int {
   module_fault = 5,    // a module reported ModuleState::fault (its own detectors)
   module_invalid = 6,  // a module's correction was not finite or not a rigid motion
 };
+const char* to_string(CoreFault f) noexcept;  // "module_error", ... ("none")
 
 struct RunResult {
   std::uint64_t cycles = 0;

@@ -34,10 +34,27 @@ class Channels {
   const double* data() const noexcept { return values_.data(); }
   void clear_values() noexcept;  // sets every value to NaN (start of a tick)
 
+  // A channel that carries codes (a fault cause, a state, a 1-based index) gives each code's
+  // name, so that summary.json's "channel_codes" says what run.csv's numbers mean:
+  //   channels.name_codes(ch_fault, {{0, "none"}, {3, "out_of_range"}});
+  // Called while plugins are created; again for the same channel replaces the names.
+  struct CodeName {
+    int code;
+    std::string name;
+  };
+  void name_codes(ChannelId id, std::vector<CodeName> codes);
+  // The named channels with their codes, in the order they were named.
+  struct NamedCodes {
+    ChannelId channel;
+    std::vector<CodeName> codes;
+  };
+  const std::vector<NamedCodes>& code_names() const noexcept { return code_names_; }
+
  private:
   std::vector<std::string> names_;
   std::vector<double> values_;
   bool frozen_ = false;
+  std::vector<NamedCodes> code_names_;  // last: the members before it keep their place
 };
 
 }  // namespace mint::sdk

@@ -29,10 +29,46 @@ class ConfigError : public std::runtime_error {
   int column() const noexcept { return column_; }  // 1-based; 0 when unknown
   const std::string& key_path() const noexcept { return key_path_; }
   const std::string& problem() const noexcept { return problem_; }
+  // The same place and problem with another text (a host adding who reported it).
+  ConfigError(const ConfigError& located, const std::string& text);
 
  private:
   std::string file_, key_path_, problem_;
   int line_, column_;
+};
+
+// Several configuration errors found in one pass (`mint check` reports them all): what() is one
+// located line per error, in the order found; file(), line() ... are the first one's.
+class ConfigErrorList : public ConfigError {
+ public:
+  explicit ConfigErrorList(std::vector<ConfigError> errors);  // at least one
+  const std::vector<ConfigError>& errors() const noexcept { return errors_; }
+
+ private:
+  std::vector<ConfigError> errors_;
+};
+
+// Runs independent checks and keeps going after a ConfigError, so that one pass finds every
+// problem: collect([&] { ... }) for each, then throw_if_any().
+class ConfigErrorCollector {
+ public:
+  template <class F>
+  void collect(F&& check) {
+    try {
+      check();
+    } catch (const ConfigErrorList& e) {
+      errors_.insert(errors_.end(), e.errors().begin(), e.errors().end());
+    } catch (const ConfigError& e) {
+      errors_.push_back(e);
+    }
+  }
+  bool empty() const noexcept { return errors_.empty(); }
+  const std::vector<ConfigError>& errors() const noexcept { return errors_; }
+  // Nothing when no check failed; the ConfigError itself when one did; a ConfigErrorList otherwise.
+  void throw_if_any() const;
+
+ private:
+  std::vector<ConfigError> errors_;
 };
 
 namespace detail {
@@ -119,6 +155,10 @@ class Params {
   double as_number() const;
   std::string as_string() const;
 
+  // The map this node is a value of (for a plugin's `params:`, its entry `{name, plugin,
+  // params}`), or this node at the top of the file.
+  Params enclosing() const;
+
   // Where this node is: "file:line:column", and its key path ("modules[0].params").
   std::string where() const;
   const std::string& path() const;
@@ -143,7 +183,8 @@ class Params {
   // The key is absent and the schema gives it a default.
   bool is_default(std::string_view key) const;
 
-  // Keys that exist here but are not in `allowed`: throws ConfigError for the first one.
+  // Keys that exist here but are not in `allowed`: throws ConfigError for one, ConfigErrorList
+  // naming each when there are several.
   void reject_unknown_keys(const std::vector<std::string_view>& allowed) const;
 
   std::string to_yaml() const;  // the block as YAML text (for summaries and echo)
@@ -169,8 +210,8 @@ std::string default_problem(const ParamSpec& spec);
 
 // Checks a block against a schema: unknown key, missing required key, wrong type, value out of
 // range, and every default of the schema (an invalid default is the plugin's mistake; the error
-// says so). Throws ConfigError naming the first problem. Returns the block with the schema
-// attached (with_schema), as hosts hand it to the plugin.
+// says so). Throws ConfigError naming the problem, or ConfigErrorList naming each one. Returns the block with the
+// schema attached (with_schema), as hosts hand it to the plugin.
 Params validate(const Params& block, const ParamSpec* specs, std::size_t count);
 
 }  // namespace mint::sdk

@@ -1,0 +1,59 @@
+#include "status_writer.hpp"
+
+#include <mint/core/event_queue.hpp>
+#include <mint/core/runtime.hpp>
+
+#include <spdlog/spdlog.h>
+
+#include <string_view>
+
+namespace mint::core {
+
+namespace {
+double unix_now_s() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+StatusWriter::StatusWriter(std::filesystem::path file, RunStatus base, const LiveCounters& live)
+    : file_(std::move(file)), status_(std::move(base)), live_(live) {
+  status_.started_unix_s = unix_now_s();
+  std::error_code ec;
+  if (file_.has_parent_path()) std::filesystem::create_directories(file_.parent_path(), ec);  // write() says so
+  write();
+}
+
+void StatusWriter::observe(const sdk::Event& e) {
+  const std::string line = "[" + std::to_string(static_cast<double>(e.stamp_ns) * 1e-9) + " s] " + e.source + ": " +
+                           EventQueue::format_message(e);
+  if (std::string_view(e.message).starts_with("link ")) status_.link = line;
+  if (e.level == sdk::EventLevel::warn || e.level == sdk::EventLevel::error) status_.last_problem = line;
+}
+
+void StatusWriter::write_if_due() {
+  if (std::chrono::steady_clock::now() - last_write_ >= std::chrono::seconds(1)) write();
+}
+
+void StatusWriter::write_final(const std::string& stop_reason) {
+  status_.stop_reason = stop_reason;
+  write();
+}
+
+void StatusWriter::write() {
+  last_write_ = std::chrono::steady_clock::now();
+  status_.phase = to_string(static_cast<RunPhase>(live_.phase.load(std::memory_order_relaxed)));
+  status_.cycles = live_.cycles.load(std::memory_order_relaxed);
+  status_.overruns = live_.overruns.load(std::memory_order_relaxed);
+  status_.fault_ticks = live_.fault_ticks.load(std::memory_order_relaxed);
+  const int fault = live_.last_core_fault.load(std::memory_order_relaxed);
+  status_.last_core_fault = fault == 0 ? "" : to_string(static_cast<CoreFault>(fault));
+  status_.last_fault_tick = live_.last_fault_tick.load(std::memory_order_relaxed);
+  status_.updated_unix_s = unix_now_s();
+  if (!replace_file(file_, to_json(status_)) && !warned_) {
+    warned_ = true;
+    if (auto log = spdlog::get("mint"))
+      log->warn("cannot write the status file {}; mint status will not see this run", file_.string());
+  }
+}
+
+}  // namespace mint::core

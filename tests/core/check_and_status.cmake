@@ -1,0 +1,66 @@
+# cmake -P script behind the test core.check_and_status: `mint check` warns after its dry run when
+# a module would be in fault on most ticks, reports every configuration error in one pass, and
+# `mint status` reads a run's status.json.   -DMINT=<mint> -DROOT=<src> -DWORK_DIR=<dir>
+function(expect_in text what where)
+  string(FIND "${text}" "${what}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "${where}: expected '${what}' in:\n${text}")
+  endif()
+endfunction()
+function(mint expected_rc)
+  execute_process(COMMAND "${MINT}" ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
+                  WORKING_DIRECTORY "${ROOT}")
+  if(NOT rc EQUAL expected_rc)
+    message(FATAL_ERROR "mint ${ARGN}: exit code ${rc}, expected ${expected_rc}\n${out}${err}")
+  endif()
+  set(out "${out}" PARENT_SCOPE)
+  set(err "${err}" PARENT_SCOPE)
+endfunction()
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}")
+
+# As configured: valid, no warning.
+mint(0 check configs/prototype_sim.yaml)
+expect_in("${out}" "ok: configs/prototype_sim.yaml is valid\n" "check as configured")
+string(FIND "${err}" "warning" at)
+if(NOT at EQUAL -1)
+  message(FATAL_ERROR "check as configured warns:\n${err}")
+endif()
+
+# The sensors mounted 100 mm from the flange: the plane is beyond their range on every tick.
+mint(0 check configs/prototype_sim.yaml --set "modules[0].params.mount.xyz_mm=[0, 0, 100]")
+expect_in("${err}" "mint: warning: configs/prototype_sim.yaml: a dry run of 50 offline cycles: module 'perp' was in fault on 50 of its 50 ticks" "check far")
+expect_in("${err}" "S1.samples_above_range 50" "check far")
+expect_in("${out}" "is valid, with 1 warning(s) above" "check far")
+mint(0 check configs/prototype_sim.yaml --dry-run-cycles 0 --set "modules[0].params.mount.xyz_mm=[0, 0, 100]")
+string(FIND "${err}" "warning" at)
+if(NOT at EQUAL -1)
+  message(FATAL_ERROR "--dry-run-cycles 0 still ran:\n${err}")
+endif()
+
+# Three errors in three places: all three, then the count.
+mint(2 check configs/prototype_sim.yaml --set cycle.clock=ofline --set robot.params.bogus=1
+     --set "modules[0].params.sensors[1].params.preset=nope")
+expect_in("${err}" "mint: error: --set cycle.clock=ofline: " "three errors")
+expect_in("${err}" "mint: error: --set robot.params.bogus=1: robot: " "three errors")
+expect_in("${err}" "mint: error: --set modules[0].params.sensors[1].params.preset=nope: perp.S2: " "three errors")
+expect_in("${err}" "mint: 3 errors" "three errors")
+
+# mint status of a finished run: "ended", its stop reason, exit 3 (not running).
+mint(0 run configs/prototype_sim.yaml --cycles 30 --quiet --out "${WORK_DIR}/run")
+mint(3 status "${WORK_DIR}/run")
+expect_in("${out}" "${WORK_DIR}/run: ended" "status")
+expect_in("${out}" "cycles:   30 at 12 ms" "status")
+expect_in("${out}" "stopped:  completed" "status")
+mint(3 status "${WORK_DIR}/run/status.json" --json)
+string(JSON phase GET "${out}" phase)
+string(JSON cycles GET "${out}" cycles)
+if(NOT phase STREQUAL "ended" OR NOT cycles EQUAL 30)
+  message(FATAL_ERROR "status --json: phase ${phase}, cycles ${cycles}\n${out}")
+endif()
+mint(0 run configs/prototype_sim.yaml --cycles 30 --quiet --out "${WORK_DIR}/run2" --status-file "${WORK_DIR}/cell1/status.json")
+mint(3 status cell1 --status-dir "${WORK_DIR}")
+expect_in("${out}" "cell1: ended" "status of an instance")
+mint(1 status cell2 --status-dir "${WORK_DIR}")
+expect_in("${err}" "cell2: no status" "status of a missing instance")
+message(STATUS "core.check_and_status: all steps passed")
