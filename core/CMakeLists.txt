@@ -7,7 +7,8 @@ target_link_libraries(mint_core PUBLIC mint::sdk yaml-cpp nlohmann_json::nlohman
 set(MINT_SITE_PLUGIN_DIR "/usr/local/lib/mint/plugins" CACHE PATH
     "Folder of out-of-tree plugins every mint searches last (a packaged mint in /usr finds plugins installed with the default prefix)")
 target_compile_definitions(mint_core PRIVATE MINT_SITE_PLUGIN_DIR="${MINT_SITE_PLUGIN_DIR}")
-# No definition naming this build's folder here: it would make every file that includes the core
-# differ between worktrees (no compiler cache hit); the tests get the folder from mint_add_test.
-target_compile_definitions(mint_core PUBLIC MINT_PLUGIN_RELATIVE_DIR="../${MINT_PLUGIN_INSTALL_DIR}")
+# PRIVATE (only loader.cpp uses it): a public definition naming this build's folder or install
+# layout would make every file that includes the core differ between worktrees and the package
+# build (no compiler cache hit); the tests get the build's plugin folder from mint_add_test.
+target_compile_definitions(mint_core PRIVATE MINT_PLUGIN_RELATIVE_DIR="../${MINT_PLUGIN_INSTALL_DIR}")
 

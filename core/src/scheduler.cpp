@@ -24,7 +24,8 @@ TickTiming PeriodicScheduler::wait_next() noexcept {
   t.tick = next_tick_;
   t.deadline_ns = start_ns_ + static_cast<sdk::TimeNs>(t.tick) * period_ns_;
   const sdk::TimeNs now = clock_.now_ns();
-  if (now > t.deadline_ns) {
+  // Tick 0 is due at start(): reaching it a few microseconds later is the start, not an overrun.
+  if (now > t.deadline_ns && t.tick > 0) {
     // Late: every deadline up to and including `now` has passed; go to the first one after it.
     const auto skipped = static_cast<std::uint64_t>((now - t.deadline_ns + period_ns_ - 1) / period_ns_);
     t.missed_cycles = skipped;

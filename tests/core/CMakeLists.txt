@@ -9,7 +9,8 @@ mint_add_test(mint_core_tests
   SOURCES loader_test.cpp scheduler_test.cpp stats_test.cpp spsc_ring_test.cpp recorder_test.cpp
           event_queue_test.cpp realtime_test.cpp no_allocation_test.cpp
   LIBRARIES mint_core mint_test_support mint_alloc_counter)
-target_compile_definitions(mint_core_tests PRIVATE MINT_TEST_PLUGIN_DIR="${MINT_TEST_PLUGIN_DIR}")
+target_compile_definitions(mint_core_tests PRIVATE MINT_TEST_PLUGIN_DIR="${MINT_TEST_PLUGIN_DIR}"
+                                                   MINT_PLUGIN_RELATIVE_DIR="../${MINT_PLUGIN_INSTALL_DIR}")
 add_dependencies(mint_core_tests ${MINT_TEST_PLUGIN_TARGETS})
 
 # `mint rt-check`'s measurement, verdict and system checks (core/src/rt_check.cpp, rt_system*.cpp).

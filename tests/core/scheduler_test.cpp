@@ -123,6 +123,24 @@ TEST(PeriodicScheduler, WaitWithoutStartStartsNow) {
   EXPECT_EQ(s.start_ns(), 777);
 }
 
+// start() and the first wait are never at the same nanosecond on a real clock: tick 0 is the
+// start, not a missed deadline (a realtime run used to report one overrun and one missed cycle).
+TEST(PeriodicScheduler, TheFirstTickAFewMicrosecondsAfterStartIsNotLate) {
+  FakeClock clock(1000);
+  PeriodicScheduler s(clock, kPeriod);
+  s.start();
+  clock.advance(3'000);  // 3 us of set-up between start() and the loop
+  const TickTiming t = s.wait_next();
+  EXPECT_EQ(t.tick, 0u);
+  EXPECT_EQ(t.missed_cycles, 0u);
+  EXPECT_EQ(t.lateness_ns, 3'000);
+  EXPECT_EQ(s.overruns(), 0u);
+  const TickTiming u = s.wait_next();  // tick 1 on the grid of start()
+  EXPECT_EQ(u.tick, 1u);
+  EXPECT_EQ(u.deadline_ns, 1000 + kPeriod);
+  EXPECT_EQ(u.missed_cycles, 0u);
+}
+
 TEST(PeriodicScheduler, RefusesANonPositivePeriod) {
   FakeClock clock;
   EXPECT_THROW(PeriodicScheduler(clock, 0), std::invalid_argument);
