@@ -3,6 +3,9 @@
 #include "commands.hpp"
 
 #include <mint/cli/run_dir.hpp>
+#include <mint/core/plugin_host.hpp>
+
+#include <spdlog/spdlog.h>
 
 #include <fmt/core.h>
 
@@ -45,6 +48,7 @@ void add_run_command(CLI::App& app, Action& action) {
       if (!a->duration.empty()) opt.stop_after.duration_s = parse_duration_s(a->duration);
       if (a->cycles > 0) opt.stop_after.cycles = a->cycles;
       opt.quiet = a->quiet;
+      if (a->quiet) core::default_logger()->set_level(spdlog::level::warn);  // the plugins' creation too
       opt.status_file = a->status_file;
       install_stop_signals();
       opt.stop_flag = stop_flag();

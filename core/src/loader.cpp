@@ -371,6 +371,10 @@ const sdk::PluginInfo& PluginLoader::find(sdk::PluginKind kind, std::string_view
 namespace {
 // Length of the leading "FILE:LINE:COL: " or "--set key=value: ", or 0 when there is none.
 std::size_t location_end(const std::string& text) {
+  if (text.rfind("--set '", 0) == 0) {  // a quoted override (its value holds ": ")
+    const std::size_t end = text.find("': ", 7);
+    return end == std::string::npos ? 0 : end + 3;
+  }
   if (text.rfind("--set ", 0) == 0) {
     const std::size_t colon = text.find(": ");
     return colon == std::string::npos ? 0 : colon + 2;

@@ -137,13 +137,23 @@ void ConfigErrorCollector::throw_if_any() const {
 namespace {
 // A ConfigError at `path`; a path at or below a `--set` override names the override instead of
 // the file (its value has no place in the file: yaml-cpp marks it 1:1).
+// "--set key=value" as the place of an error; quoted as a shell would ('--set key={a: 1}') when
+// the value holds ": ", so that the place ends at the first ": " after it.
+std::string override_place(const std::string& path, const std::string& value) {
+  const std::string arg = path + "=" + value;
+  if (value.find(": ") == std::string::npos && value.find('\'') == std::string::npos) return "--set " + arg;
+  std::string quoted = "'";
+  for (char c : arg) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return "--set " + quoted + "'";
+}
+
 [[noreturn]] void throw_at(const detail::ParamsNode& n, int line, int col, const std::string& path,
                            const std::string& problem) {
   if (n.overrides) {
     for (const auto& [o, value] : *n.overrides) {
       const bool below = path.size() > o.size() && path.compare(0, o.size(), o) == 0 &&
                          (path[o.size()] == '.' || path[o.size()] == '[');
-      if (path == o || below) throw ConfigError("--set " + o + "=" + value, 0, 0, below ? path : "", problem);
+      if (path == o || below) throw ConfigError(override_place(o, value), 0, 0, below ? path : "", problem);
     }
   }
   throw ConfigError(n.file, line, col, path, problem);

@@ -335,3 +335,19 @@ TEST(Runtime, TheStatusFileSaysHowTheRunEnded) {
   EXPECT_GE(s.updated_unix_s, s.started_unix_s);
   EXPECT_EQ(core::to_json(core::parse_run_status(core::to_json(s), "x")), core::to_json(s));
 }
+
+// An override whose value holds ": " (a YAML map) is quoted in the place, as a shell would, so
+// that the place still ends at the first ": " after it and the instance follows.
+TEST(Runtime, AnOverrideWithAMapValueIsQuotedInTheErrorsPlace) {
+  std::string what;
+  try {
+    core::Runtime rt(core::load_config(kConfigs + "prototype_sim.yaml", {{"modules[0].params.sensors[1].params.source",
+                                                                          "{kind: replay, file: nope.csv}"}}),
+                     loader());
+  } catch (const std::exception& e) {
+    what = e.what();
+  }
+  EXPECT_EQ(
+      what.rfind("--set 'modules[0].params.sensors[1].params.source={kind: replay, file: nope.csv}': perp.S2: ", 0), 0u)
+      << what;
+}
