@@ -35,12 +35,13 @@ void CorrectionIntegrator::commit_cycle(const sdk::Pose& increment) noexcept {
 }
 
 sdk::Pose CorrectionIntegrator::after_delay(int delay_cycles) const noexcept {
-  // After commit k (committed_ = k + 1) the next packet shows the total after commit k+1-delay.
+  // Packet n is sent right after commit n, the reply to packet n-1 (committed_ = n). The reply
+  // to packet j is to show in packet j + delay, so packet n shows the replies to packets
+  // 0 .. n - delay: the total after n - delay + 1 commits, which is delay - 1 pushes before the
+  // newest (the total after committed_ commits). As sim_kuka counts its transport delay.
   const auto d = static_cast<std::uint64_t>(delay_cycles);
-  if (committed_ < d) return sdk::Pose::Identity();
-  const std::uint64_t index = committed_ - d;  // total after `index` commits, i.e. commit index-1
-  if (index == 0) return sdk::Pose::Identity();
-  return history_.ago(d);  // the newest is the total after committed_ commits
+  if (committed_ < d) return sdk::Pose::Identity();  // no reply old enough yet
+  return history_.ago(d - 1);
 }
 
 }  // namespace mint::rsi_sim

@@ -1,8 +1,9 @@
 #pragma once
 // The controller's correction state in relative mode: every accepted RKorr is a flange-frame
-// increment, C <- C * delta. The setpoint (RSol) shows it `setpoint_delay_cycles` packets later
-// (1: the next packet); the actual pose (RIst) `delay_cycles` packets later, which is the
-// transport delay the paper measured (2 x 12 ms), optionally followed by a first-order servo lag.
+// increment, C <- C * delta. The setpoint (RSol) shows the correction of the reply to packet j in
+// packet j + `setpoint_delay_cycles` (1: the next packet); the actual pose (RIst) in packet
+// j + `delay_cycles`, the transport delay the paper measured (2 x 12 ms) and the one sim_kuka's
+// transport_delay_cycles counts; optionally followed by a first-order servo lag.
 #include <mint/sdk/history.hpp>
 #include <mint/sdk/types.hpp>
 

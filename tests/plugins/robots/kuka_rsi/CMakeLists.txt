@@ -10,6 +10,8 @@ mint_add_test(mint_rsi_world_test
   LIBRARIES mint_test_support mint_rsi_codec mint_rsi_udp Threads::Threads)
 add_dependencies(mint_rsi_world_test mint_robot_kuka_rsi mint_world_sim_plane)
 
+mint_add_test(mint_rsi_sim_tests SOURCES rsi_sim/correction_integrator_test.cpp LIBRARIES mint_rsi_sim)
+
 mint_add_test(mint_rsi_loopback_test
   SOURCES loopback_test.cpp
   LIBRARIES mint_test_support mint_rsi_sim Threads::Threads)
