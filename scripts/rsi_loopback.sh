@@ -9,6 +9,8 @@
 #   scripts/rsi_loopback.sh --out runs/x --port 49200 -- --drop 1 --drop-replies 1   # faults
 #   scripts/rsi_loopback.sh --late-limit 1000000  # a loaded machine: count late replies, do not stop
 #   scripts/rsi_loopback.sh --priority 80         # mint's cycle thread SCHED_FIFO 80 (needs CAP_SYS_NICE)
+#   scripts/rsi_loopback.sh --lockstep            # the exchange is the clock on both sides (mint offline,
+#                                                 # mint-rsi-sim --lockstep): the numbers of the offline run
 #
 # Environment: MINT_BUILD (default: build) is where bin/mint and lib/mint/tools/ are.
 # Exit status 0 when both sides ended cleanly and agree; 1 otherwise.
@@ -22,6 +24,7 @@ port=49152
 duration=""
 late_limit=100      # the ETHERNET object's Timeout: RSI stops after this many late replies
 priority=0          # 0: leave the scheduler alone
+lockstep=0
 sim_extra=()
 while [[ $# -gt 0 ]]; do
   case "$1" in
@@ -32,6 +35,7 @@ while [[ $# -gt 0 ]]; do
     --port) port="$2"; shift 2 ;;
     --late-limit) late_limit="$2"; shift 2 ;;
     --priority) priority="$2"; shift 2 ;;
+    --lockstep) lockstep=1; shift ;;
     --) shift; sim_extra=("$@"); break ;;
     *) echo "rsi_loopback.sh: unknown option $1" >&2; exit 2 ;;
   esac
@@ -51,6 +55,7 @@ mint_args=(run "$root/configs/rsi_loopback.yaml" --out "$out"
            --set "robot.params.late_limit=$late_limit")
 [[ -n "$duration" ]] && mint_args+=(--duration "$duration")
 [[ "$priority" != 0 ]] && mint_args+=(--set "cycle.realtime.priority=$priority")
+[[ "$lockstep" == 1 ]] && mint_args+=(--clock offline)
 
 echo "mint: ${mint_args[*]}" >&2
 "$mint" "${mint_args[@]}" > "$out/mint.log" 2>&1 &
@@ -76,6 +81,7 @@ sim_args=(--target "127.0.0.1:$port" --period-ms "$period" --start-pose 1200 0 0
           --max-step-rotation-deg 0.5 --max-step-translation-mm 8
           --max-total-rotation-deg 25 --max-total-translation-mm 120 --late-limit "$late_limit"
           --json "$out/controller.json")
+[[ "$lockstep" == 1 ]] && sim_args+=(--lockstep)
 sim_args+=("${sim_extra[@]}")
 echo "mint-rsi-sim: ${sim_args[*]}" >&2
 sim_rc=0

@@ -55,8 +55,13 @@ SimSummary ControllerSim::run(const std::atomic<bool>* stop_flag) {
   const std::int64_t t0 = steady_ns() + 1'000'000;
   std::uint64_t k = 0;
   while (true) {
-    const std::int64_t deadline = t0 + static_cast<std::int64_t>(k) * period_ns_;
-    wait_until(deadline);
+    std::int64_t deadline = t0 + static_cast<std::int64_t>(k) * period_ns_;
+    if (o_.lockstep) {
+      wait_for_reply();
+      deadline = steady_ns();  // the exchange is the clock
+    } else {
+      wait_until(deadline);
+    }
     drain_second_sender();
     // Close the previous cycle: late when no reply carried its IPOC in time.
     if (have_current_) {
@@ -127,6 +132,24 @@ void ControllerSim::wait_until(std::int64_t deadline_ns) {
   }
 }
 
+void ControllerSim::wait_for_reply() {
+  constexpr std::int64_t kMaxWaitNs = 2'000'000'000;
+  const std::int64_t until = steady_ns() + kMaxWaitNs;
+  while (have_current_ && !current_answered_ && !stop_requested_) {
+    const std::int64_t now = steady_ns();
+    if (now >= until) return;  // counted late when the cycle closes
+    rsi::UdpSocket::Datagram d;
+    if (socket_.receive(rx_, until - now, d) != rsi::UdpSocket::Status::datagram) continue;
+    if (d.full_size > rsi::kMaxPacketBytes) {
+      ++s_.replies;
+      ++s_.malformed_replies;
+      ++s_.malformed_by_reason[static_cast<std::size_t>(rsi::RejectReason::too_large)];
+      continue;
+    }
+    process_reply({rx_.data(), d.size}, steady_ns());
+  }
+}
+
 void ControllerSim::process_reply(std::string_view bytes, std::int64_t now_ns) {
   ++s_.replies;
   if (faults_.drop_reply()) {
@@ -152,7 +175,7 @@ void ControllerSim::process_reply(std::string_view bytes, std::int64_t now_ns) {
     ++s_.duplicate_replies;
     return;
   }
-  if (now_ns - current_due_ns_ > window_ns_) {
+  if (!o_.lockstep && now_ns - current_due_ns_ > window_ns_) {
     ++s_.after_window;
     return;
   }

@@ -38,6 +38,7 @@ class ControllerSim {
   };
 
   void wait_until(std::int64_t deadline_ns);
+  void wait_for_reply();  // lockstep: until the current packet is answered (at most 2 s)
   void process_reply(std::string_view bytes, std::int64_t now_ns);
   void drain_second_sender();
   std::size_t build_packet(std::uint64_t cycle, std::array<char, rsi::kMaxPacketBytes>& out);

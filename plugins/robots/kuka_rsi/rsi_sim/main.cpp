@@ -51,6 +51,8 @@ int run_rsi_sim(int argc, char** argv) {
   app.add_option("--servo-lag-ms", o.servo_lag_ms, "first-order lag of RIst behind the delayed setpoint (0: none)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  app.add_flag("--lockstep", o.lockstep,
+               "send the next packet when the reply is in, not on the wall clock (equal to the offline run)");
   app.add_option("--late-limit", o.late_limit, "late replies at which RSI stops (the Ethernet object's Timeout)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

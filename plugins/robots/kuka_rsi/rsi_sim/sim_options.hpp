@@ -33,6 +33,10 @@ struct SimOptions {
   int setpoint_delay_cycles = 1;         // cycles until it shows in RSol (1: the next packet)
   double servo_lag_ms = 0;               // first-order lag of RIst behind the delayed setpoint (0: none)
   std::int64_t late_limit = 100;         // the Ethernet object's Timeout
+  // Lockstep: the next packet goes out as soon as the reply to this one is in (or after 2 s),
+  // not on the wall clock; the IPOC still advances one period a packet. For runs that must give
+  // the offline run's numbers (the UDP path proven against sim_kuka), not for timing.
+  bool lockstep = false;
   double reply_window_ms = 0;            // reply must arrive this soon after the packet (0: the period)
   std::string sen_type = "ImFree";       // SENTYPE the replies must carry
   double max_step_translation_mm = 1.0;  // per-cycle correction limits

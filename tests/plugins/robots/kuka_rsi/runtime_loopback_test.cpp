@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -269,3 +270,101 @@ TEST(RsiRuntimeLoopback, OnePercentLossBothWaysIsCountedOnBothSidesAndNothingIsC
 }
 
 }  // namespace
+
+// The UDP path proven against the offline one: mint-rsi-sim in lockstep (its clock advanced by
+// the exchange, not the wall) and sim_kuka offline, both the same robot model (transport delay
+// 2, servo lag 4 ms, step limit 0.5 deg / 8 mm), the same world and seed. Every column both runs
+// have, but the clock's and the robot interface's own, is equal tick for tick: the only
+// difference left is the XML's decimals (9 here), far below anything the loop resolves. mint
+// runs on the offline clock here (a tick's time is tick x period, as offline): the exchange,
+// not the wall, is the clock on both sides.
+TEST(RsiRuntimeLoopback, InLockstepTheUdpRunEqualsTheOfflineRunWithTheSameRobotModel) {
+  const fs::path dir = fresh_dir("lockstep");
+  const fs::path config = write_config(dir);
+  core::Runtime rt(core::load_config(config.string(), {{"robot.params.decimals", "9"}, {"cycle.clock", "offline"}}),
+                   loader());
+  rsi_sim::SimOptions o;
+  o.target = rsi::testing::listening_on(rt.robot());
+  o.period_ms = kPeriodMs;
+  o.start_pose = {1200, 0, 0, 0, 0, 0};
+  o.delay_cycles = 2;
+  o.setpoint_delay_cycles = 2;
+  o.servo_lag_ms = 4;
+  o.max_step_rotation_deg = 0.5;
+  o.max_step_translation_mm = 8;
+  o.max_total_rotation_deg = 20;
+  o.max_total_translation_mm = 100;
+  o.late_limit = 1'000'000;
+  o.cycles = kPatternCycles + 1000;
+  o.decimals = 9;
+  o.lockstep = true;
+  rsi_sim::ControllerSim sim(o);
+  rsi_sim::SimSummary sim_summary;
+  std::thread controller([&] { sim_summary = sim.run(); });
+  core::RunOptions opt;
+  opt.out_dir = dir / "udp";
+  opt.quiet = true;
+  opt.stop_after.cycles = kPatternCycles + 1000;
+  const core::RunResult udp = rt.run(opt);
+  controller.join();
+
+  // The same file offline: the world's clock is the state's stamp (sim_kuka has no IPOC in ms).
+  std::ifstream udp_file(config);
+  std::string offline_yaml((std::istreambuf_iterator<char>(udp_file)), std::istreambuf_iterator<char>());
+  for (const std::string line : {"    time: ipoc", "    ipoc_unit_ms: 1"}) {
+    const auto at = offline_yaml.find(line);
+    ASSERT_NE(at, std::string::npos) << line;
+    offline_yaml.erase(at, offline_yaml.find('\n', at) - at);
+  }
+  const fs::path offline_config = dir / "offline.yaml";
+  std::ofstream(offline_config) << offline_yaml;
+  core::Runtime offline_rt(
+      core::load_config(offline_config.string(),
+                        {{"cycle.clock", "offline"},
+                         {"robot",
+                          "{name: robot, plugin: sim_kuka, params: {transport_delay_cycles: 2, servo_lag_ms: 4, "
+                          "max_step_rotation_deg: 0.5, max_step_translation_mm: 8, "
+                          "start_flange: {xyz_mm: [1200, 0, 0], abc_deg: [0, 0, 0]}}}"}}),
+      loader());
+  core::RunOptions off_opt;
+  off_opt.out_dir = dir / "offline";
+  off_opt.quiet = true;
+  const core::RunResult offline = offline_rt.run(off_opt);
+
+  EXPECT_EQ(udp.stop_reason, "world ended (world)");
+  EXPECT_EQ(offline.stop_reason, "world ended (world)");
+  EXPECT_EQ(sim_summary.late, 0u);  // lockstep: every reply is awaited
+  const Csv a = read_csv(opt.out_dir / "run.csv"), b = read_csv(off_opt.out_dir / "run.csv");
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  ASSERT_GT(a.rows.size(), kPatternCycles - 5);
+  std::size_t compared = 0;
+  for (std::size_t j = 0; j < a.header.size(); ++j) {
+    const std::string& name = a.header[j];
+    if (name == "time_s" || name.rfind("robot.", 0) == 0 || name == "core.cycle_us") continue;  // clock, interface
+    if (std::find(b.header.begin(), b.header.end(), name) == b.header.end()) continue;
+    const std::size_t k = b.col(name);
+    double worst = 0;
+    std::size_t worst_row = 0;
+    for (std::size_t i = 0; i < a.rows.size(); ++i) {
+      const double x = a.rows[i][j], y = b.rows[i][k];
+      if (std::isnan(x) && std::isnan(y)) continue;
+      const double d = std::isnan(x) || std::isnan(y) ? INFINITY : std::abs(x - y);
+      if (d > worst) {
+        worst = d;
+        worst_row = i;
+      }
+    }
+    if (name == "core.limited") {
+      // A flag: a step that lands exactly on the 0.5 deg limit is clipped by 1e-9 in one run and
+      // not in the other (the XML's decimals); the commands above agree to 1e-5 on those ticks.
+      std::size_t flips = 0;
+      for (std::size_t i = 0; i < a.rows.size(); ++i) flips += a.rows[i][j] != b.rows[i][k] ? 1 : 0;
+      EXPECT_LE(flips, 3u) << "core.limited differs on " << flips << " ticks";
+    } else {
+      EXPECT_LE(worst, 1e-5) << name << " differs by " << worst << " at tick " << worst_row;
+    }
+    ++compared;
+  }
+  EXPECT_GT(compared, 40u);
+  std::printf("[ lockstep ] %zu ticks, %zu columns compared\n", a.rows.size(), compared);
+}
