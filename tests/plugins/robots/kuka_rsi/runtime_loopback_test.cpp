@@ -82,14 +82,13 @@ struct LoopbackRun {
   Csv csv;
 };
 
-LoopbackRun run_loopback(const std::string& name, const rsi_sim::FaultOptions& faults) {
-  const fs::path dir = fresh_dir(name);
-  core::Runtime rt(core::load_config(write_config(dir).string(), {}), loader());
-
+// The controller: the robot model of the test configurations (transport delay 2, servo lag
+// 4 ms, step limit 0.5 deg / 8 mm), the flange where the config's world expects it.
+rsi_sim::SimOptions controller_options(core::Runtime& rt) {
   rsi_sim::SimOptions o;
   o.target = rsi::testing::listening_on(rt.robot());
   o.period_ms = kPeriodMs;
-  o.start_pose = {1200, 0, 0, 0, 0, 0};  // the config's world expects the flange here
+  o.start_pose = {1200, 0, 0, 0, 0, 0};
   o.delay_cycles = 2;
   o.setpoint_delay_cycles = 2;
   o.servo_lag_ms = 4;
@@ -99,6 +98,14 @@ LoopbackRun run_loopback(const std::string& name, const rsi_sim::FaultOptions& f
   o.max_total_translation_mm = 100;
   o.late_limit = 1'000'000;
   o.cycles = kPatternCycles + 1000;  // a bound in case mint never said Stop
+  return o;
+}
+
+LoopbackRun run_loopback(const std::string& name, const rsi_sim::FaultOptions& faults) {
+  const fs::path dir = fresh_dir(name);
+  core::Runtime rt(core::load_config(write_config(dir).string(), {}), loader());
+
+  rsi_sim::SimOptions o = controller_options(rt);
   o.faults = faults;
   o.seed = 7;
   rsi_sim::ControllerSim sim(o);
@@ -283,19 +290,7 @@ TEST(RsiRuntimeLoopback, InLockstepTheUdpRunEqualsTheOfflineRunWithTheSameRobotM
   const fs::path config = write_config(dir);
   core::Runtime rt(core::load_config(config.string(), {{"robot.params.decimals", "9"}, {"cycle.clock", "offline"}}),
                    loader());
-  rsi_sim::SimOptions o;
-  o.target = rsi::testing::listening_on(rt.robot());
-  o.period_ms = kPeriodMs;
-  o.start_pose = {1200, 0, 0, 0, 0, 0};
-  o.delay_cycles = 2;
-  o.setpoint_delay_cycles = 2;
-  o.servo_lag_ms = 4;
-  o.max_step_rotation_deg = 0.5;
-  o.max_step_translation_mm = 8;
-  o.max_total_rotation_deg = 20;
-  o.max_total_translation_mm = 100;
-  o.late_limit = 1'000'000;
-  o.cycles = kPatternCycles + 1000;
+  rsi_sim::SimOptions o = controller_options(rt);
   o.decimals = 9;
   o.lockstep = true;
   rsi_sim::ControllerSim sim(o);
