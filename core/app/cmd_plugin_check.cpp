@@ -265,22 +265,9 @@ void check_claims_in_context(CheckReport& report, const core::RunConfig& cfg, co
                              const std::string& instance) {
   Check c(report, "its claims do not collide with the other modules of the configuration");
   try {
-    auto log = core::default_logger();
-    core::PluginHost host(loader, sdk::CycleInfo{}, log);
-    std::vector<sdk::Owned<sdk::Plugin>> plugins;  // the world and the robot first: destroyed last
-    if (auto w = core::create_world(host, cfg)) plugins.push_back(std::move(w));
-    plugins.push_back(host.create(sdk::PluginKind::robot, cfg.robot.plugin, cfg.robot.instance, cfg.robot.params));
-    std::vector<sdk::DofSet> claims;
-    std::string mine;
-    for (const auto& m : cfg.modules) {
-      plugins.push_back(host.create(sdk::PluginKind::module, m.plugin, m.instance, m.params));
-      const auto* module = dynamic_cast<const sdk::Module*>(plugins.back().get());
-      claims.push_back(m.claims.value_or(module ? module->claims() : sdk::DofSet::all()));
-      if (m.instance == instance) mine = core::to_string(claims.back());
-    }
-    core::check_claims(cfg.modules, claims);
-    c.note(str("claims ", mine, "; ", cfg.modules.size() - 1, " other module(s) in ", cfg.file));
-    while (!plugins.empty()) plugins.pop_back();
+    // Created as `mint check` creates them (world, robot, modules), which checks the claims.
+    const core::Runtime runtime(cfg, loader);
+    c.note(str("claims ", runtime.claims_of(instance), "; ", cfg.modules.size() - 1, " other module(s) in ", cfg.file));
   } catch (const std::exception& e) {
     c.expect(false, e.what());
   }

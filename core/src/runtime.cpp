@@ -140,6 +140,12 @@ sdk::World* Runtime::world() { return impl_->world.get(); }
 sdk::RobotInterface& Runtime::robot() { return *impl_->robot; }
 std::size_t Runtime::module_count() const { return impl_->modules.size(); }
 
+std::string Runtime::claims_of(std::string_view module_instance) const {
+  for (std::size_t i = 0; i < impl_->module_names.size(); ++i)
+    if (impl_->module_names[i] == module_instance) return to_string(impl_->claims[i]);
+  return "";
+}
+
 std::vector<std::string> Runtime::describe() const {
   const auto& c = impl_->cfg;
   std::vector<std::string> out;

@@ -145,6 +145,9 @@ class Runtime {
   sdk::World* world();
   sdk::RobotInterface& robot();
   std::size_t module_count() const;
+  // A module's degrees of freedom as `mint check` prints them ("rx, ry"), its `claims:` or its
+  // own declaration; empty when no module has that instance name.
+  std::string claims_of(std::string_view module_instance) const;
 
  private:
   struct Impl;
