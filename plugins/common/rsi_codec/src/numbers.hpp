@@ -13,16 +13,24 @@
 
 namespace mint::rsi::detail {
 
-// The values RSI writes ("-179.9620"): sign, at most 15 digits, one optional point. Then the
-// digits form an exact integer m < 2^53 and 10^k is exact, so m / 10^k is one correctly rounded
-// division: the same double std::from_chars gives (Clinger's fast path). Anything else
-// (exponents, long mantissas, nan, inf) returns false and goes to std::from_chars.
+// The values RSI writes ("-179.9620"): sign, at most kMaxShortDigits digits, one optional point.
+// Then the digits form an exact integer m < 2^53 and 10^k is exact, so m / 10^k is one correctly
+// rounded division: the same double std::from_chars gives (Clinger's fast path).
+inline constexpr int kMaxShortDigits = 15;
+
+// The value of such a number from its digits as an integer and the count of them after the point.
+inline double short_decimal_value(std::uint64_t mantissa, int fraction_digits, bool negative) noexcept {
+  static constexpr double kPow10[kMaxShortDigits + 1] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                                         1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+  const double v = static_cast<double>(mantissa) / kPow10[fraction_digits];
+  return negative ? -v : v;
+}
+
+// Anything else (exponents, long mantissas, nan, inf) returns false and goes to std::from_chars.
 inline bool parse_short_decimal(std::string_view s, double& value) noexcept {
-  static constexpr double kPow10[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
-                                      1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
   const char* p = s.data();
   const char* const end = p + s.size();
-  const bool negative = *p == '-';
+  const bool negative = p != end && *p == '-';
   if (negative) ++p;
   std::uint64_t mantissa = 0;
   int digits = 0;
@@ -31,7 +39,7 @@ inline bool parse_short_decimal(std::string_view s, double& value) noexcept {
   for (; p != end; ++p) {
     const char c = *p;
     if (c >= '0' && c <= '9') {
-      if (++digits > 15) return false;
+      if (++digits > kMaxShortDigits) return false;
       mantissa = mantissa * 10 + static_cast<std::uint64_t>(c - '0');
       if (point) ++fraction_digits;
     } else if (c == '.' && !point) {
@@ -41,8 +49,7 @@ inline bool parse_short_decimal(std::string_view s, double& value) noexcept {
     }
   }
   if (digits == 0) return false;
-  const double v = static_cast<double>(mantissa) / kPow10[fraction_digits];
-  value = negative ? -v : v;
+  value = short_decimal_value(mantissa, fraction_digits, negative);
   return true;
 }
 

@@ -1,74 +1,468 @@
-// <Rob Type="KUKA"> ... </Rob>: the controller's packet.
+// <Rob Type="KUKA"> ... </Rob>: the controller's packet, read in one pass over the bytes.
+//
+// What a controller sends (known elements, self-closing, short decimals) is read here byte by
+// byte: element names by length and first character, attribute names by a switch, and each
+// number folded into its value while its closing quote is looked for. What is rare (comments or
+// content inside an element, unknown subtrees, unusual numbers, bytes after the root) goes to the
+// tokenizer and the readers parse_sen uses, from where the single pass stands. The order of the
+// checks is the tokenizer's, so every input gets the reason the token-based parser gave: a tag's
+// syntax before anything about its values, values in attribute order, then missing ones.
+// tests/plugins/common/rsi_codec/rob_reference.cpp keeps that parser; the tests hold the two equal.
 #include <mint/rsi/codec.hpp>
 
 #include "element_reader.hpp"
+#include "numbers.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <string_view>
 
 namespace mint::rsi {
 namespace {
 
 using detail::XmlScanner;
 using detail::XmlToken;
+constexpr RejectReason kOk = RejectReason::accepted;
 
-template <class IndexOf>
-RejectReason read_once(bool& seen, XmlScanner& s, const XmlToken& t, IndexOf index_of, std::array<double, 6>& values,
-                       XmlToken& scratch) noexcept {
-  if (seen) return RejectReason::duplicate_element;
-  seen = true;
-  return detail::read_value_attributes(s, t, index_of, values, scratch);
-}
+// Character classes (the tokenizer's), one table look-up per byte.
+enum : std::uint8_t { kSpace = 1, kNameStart = 2, kNameChar = 4, kDigit = 8 };
 
-RejectReason read_delay(RobFrame& out, XmlScanner& s, const XmlToken& t, XmlToken& scratch) noexcept {
-  if (out.has_delay) return RejectReason::duplicate_element;
-  out.has_delay = true;
-  for (std::size_t a = 0; a < t.attribute_count; ++a) {
-    if (t.attributes[a].name() != "D") continue;
-    std::uint64_t d = 0;
-    if (const auto r = detail::parse_unsigned(t.attributes[a].value(), d, RejectReason::bad_number);
-        r != RejectReason::accepted)
-      return r;
-    if (d > static_cast<std::uint64_t>(kMaxAbsValue)) return RejectReason::number_too_large;
-    out.delay = static_cast<std::int64_t>(d);
-    return detail::finish_empty_element(s, t, scratch);
+constexpr std::array<std::uint8_t, 256> make_classes() noexcept {
+  std::array<std::uint8_t, 256> t{};
+  for (int c = 0; c < 256; ++c) {
+    std::uint8_t k = 0;
+    if (c == ' ' || c == '\t' || c == '\n' || c == '\r') k |= kSpace;
+    if ((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_' || c == ':') k |= kNameStart | kNameChar;
+    if (c >= '0' && c <= '9') k |= kNameChar | kDigit;
+    if (c == '-' || c == '.') k |= kNameChar;
+    t[static_cast<std::size_t>(c)] = k;
   }
-  return RejectReason::missing_attribute;
+  return t;
+}
+constexpr std::array<std::uint8_t, 256> kClass = make_classes();
+
+constexpr bool is(char c, std::uint8_t k) noexcept { return (kClass[static_cast<unsigned char>(c)] & k) != 0; }
+constexpr std::uint64_t digit(char c) noexcept { return static_cast<std::uint64_t>(c - '0'); }
+
+// An unsigned value of at most this many digits cannot overflow 64 bits.
+constexpr std::ptrdiff_t kSafeUnsignedDigits = 19;
+
+class RobReader {
+ public:
+  RobReader(std::string_view bytes, RobFrame& out) noexcept
+      : p_(bytes.data()), end_(bytes.data() + bytes.size()), out_(out) {}
+
+  RejectReason read() noexcept;
+
+ private:
+  void skip_space() noexcept {
+    while (p_ != end_ && is(*p_, kSpace)) ++p_;
+  }
+
+  // A name at p_ (after '<', '</' or the space before an attribute); false when there is none.
+  bool read_name(std::string_view& name) noexcept {
+    const char* const begin = p_;
+    if (p_ == end_ || !is(*p_, kNameStart)) return false;
+    ++p_;
+    while (p_ != end_ && is(*p_, kNameChar)) ++p_;
+    name = std::string_view(begin, static_cast<std::size_t>(p_ - begin));
+    return true;
+  }
+
+  // p_ just after a value's opening quote: through the closing one; `value` is what is between.
+  RejectReason skip_value(char quote, std::string_view& value) noexcept {
+    const char* const begin = p_;
+    while (p_ != end_ && *p_ != quote) {
+      if (*p_ == '<') return RejectReason::malformed_xml;
+      ++p_;
+    }
+    if (p_ == end_) return RejectReason::truncated;
+    value = std::string_view(begin, static_cast<std::size_t>(p_ - begin));
+    ++p_;
+    return kOk;
+  }
+  RejectReason skip_value(char quote) noexcept {
+    std::string_view unused;
+    return skip_value(quote, unused);
+  }
+
+  // A quoted real, p_ after the opening quote: returns the syntax result, the value's in `result`.
+  RejectReason read_real(char quote, double& value, RejectReason& result) noexcept {
+    const char* p = p_;
+    const bool negative = p != end_ && *p == '-';
+    if (negative) ++p;
+    std::uint64_t mantissa = 0;
+    const char* const digits_begin = p;
+    while (p != end_ && is(*p, kDigit)) mantissa = mantissa * 10 + digit(*p++);
+    std::ptrdiff_t fraction = 0;
+    const bool point = p != end_ && *p == '.';
+    if (point) {
+      const char* const fraction_begin = ++p;
+      while (p != end_ && is(*p, kDigit)) mantissa = mantissa * 10 + digit(*p++);
+      fraction = p - fraction_begin;
+    }
+    const std::ptrdiff_t digits = p - digits_begin - (point ? 1 : 0);
+    if (p != end_ && *p == quote && digits >= 1 && digits <= detail::kMaxShortDigits) {
+      p_ = p + 1;
+      const double v = detail::short_decimal_value(mantissa, static_cast<int>(fraction), negative);
+      if (std::abs(v) > kMaxAbsValue) {
+        result = RejectReason::number_too_large;
+      } else {
+        value = v;
+        result = kOk;
+      }
+      return kOk;
+    }
+    std::string_view text;  // anything else: the general reader (space, '+', exponents, ...)
+    if (const auto r = skip_value(quote, text); r != kOk) return r;
+    result = detail::parse_real(text, value);
+    return kOk;
+  }
+
+  // A quoted unsigned integer (Delay's D), like read_real (a bad one is bad_number).
+  RejectReason read_unsigned(char quote, std::uint64_t& value, RejectReason& result) noexcept {
+    const char* p = p_;
+    std::uint64_t v = 0;
+    while (p != end_ && is(*p, kDigit)) v = v * 10 + digit(*p++);
+    const std::ptrdiff_t digits = p - p_;
+    if (p != end_ && *p == quote && digits >= 1 && digits <= kSafeUnsignedDigits) {
+      p_ = p + 1;
+      value = v;
+      result = kOk;
+      return kOk;
+    }
+    std::string_view text;
+    if (const auto r = skip_value(quote, text); r != kOk) return r;
+    result = detail::parse_unsigned(text, value, RejectReason::bad_number);
+    return kOk;
+  }
+
+  // A start tag's attributes through its '>' or '/>', p_ just after its name, checked as the
+  // tokenizer does. `on_value(name, quote)` reads each of the first detail::kMaxAttributes values
+  // through its closing quote and returns the syntax result; later ones are only checked.
+  template <class OnValue>
+  RejectReason read_attributes(bool& self_closing, OnValue&& on_value) noexcept {
+    self_closing = false;
+    std::size_t count = 0;
+    while (true) {
+      const char* const before_space = p_;
+      skip_space();
+      if (p_ == end_) return RejectReason::truncated;
+      if (*p_ == '>') {
+        ++p_;
+        return kOk;
+      }
+      if (*p_ == '/') {
+        ++p_;
+        if (p_ == end_) return RejectReason::truncated;
+        if (*p_ != '>') return RejectReason::malformed_xml;
+        ++p_;
+        self_closing = true;
+        return kOk;
+      }
+      if (p_ == before_space) return RejectReason::malformed_xml;  // glued to the name or value before
+      std::string_view name;
+      if (!read_name(name)) return RejectReason::malformed_xml;
+      skip_space();
+      if (p_ == end_) return RejectReason::truncated;
+      if (*p_ != '=') return RejectReason::malformed_xml;
+      ++p_;
+      skip_space();
+      if (p_ == end_) return RejectReason::truncated;
+      const char quote = *p_;
+      if (quote != '"' && quote != '\'') return RejectReason::malformed_xml;
+      ++p_;
+      const RejectReason r = count++ < detail::kMaxAttributes ? on_value(name, quote) : skip_value(quote);
+      if (r != kOk) return r;
+    }
+  }
+
+  RejectReason skip_attributes(bool& self_closing) noexcept {
+    return read_attributes(self_closing, [this](std::string_view, char quote) noexcept { return skip_value(quote); });
+  }
+
+  // p_ at "</": the end tag's name, checked as the tokenizer does.
+  RejectReason read_end_tag(std::string_view& name) noexcept {
+    p_ += 2;
+    if (p_ == end_) return RejectReason::truncated;
+    if (!read_name(name)) return RejectReason::malformed_xml;
+    skip_space();
+    if (p_ == end_) return RejectReason::truncated;
+    if (*p_ != '>') return RejectReason::malformed_xml;
+    ++p_;
+    return kOk;
+  }
+
+  // p_ at "<?" or "<!": a processing instruction or comment skipped, anything else refused.
+  RejectReason skip_markup() noexcept {
+    std::string_view terminator = "?>";
+    if (p_[1] == '?') {
+      p_ += 2;
+    } else {
+      if (end_ - p_ < 4) return RejectReason::truncated;
+      if (p_[2] != '-' || p_[3] != '-') return RejectReason::malformed_xml;  // DOCTYPE, CDATA
+      p_ += 4;
+      terminator = "-->";
+    }
+    const std::string_view rest(p_, static_cast<std::size_t>(end_ - p_));
+    const std::size_t at = rest.find(terminator);
+    if (at == std::string_view::npos) return RejectReason::truncated;
+    p_ += at + terminator.size();
+    return kOk;
+  }
+
+  // Exactly "</name>" at p_: consumed.
+  bool at_end_tag(std::string_view name) noexcept {
+    const std::size_t n = name.size();
+    if (static_cast<std::size_t>(end_ - p_) < n + 3 || p_[0] != '<' || p_[1] != '/' ||
+        std::memcmp(p_ + 2, name.data(), n) != 0 || p_[n + 2] != '>')
+      return false;
+    p_ += n + 3;
+    return true;
+  }
+
+  // The rest of an element, from p_ after its start tag, by one of the token-based readers.
+  template <class Read>
+  [[gnu::noinline]] RejectReason by_tokens(std::string_view name, Read&& read) noexcept {
+    XmlScanner scanner(p_, end_);
+    XmlToken start;
+    start.kind = detail::TokenKind::start_tag;
+    start.name = name;
+    XmlToken scratch;
+    const RejectReason r = read(scanner, static_cast<const XmlToken&>(start), scratch);
+    p_ = scanner.position();
+    return r;
+  }
+
+  // The end of an element that holds nothing.
+  RejectReason finish_empty(std::string_view name, bool self_closing) noexcept {
+    if (self_closing || at_end_tag(name)) return kOk;
+    return by_tokens(name, [](XmlScanner& s, const XmlToken& t, XmlToken& scratch) noexcept {
+      return detail::finish_empty_element(s, t, scratch);
+    });
+  }
+
+  // <RIst X=".." ... C=".."/> and the like; `index_of` maps an attribute name to 0..5 or -1.
+  template <class IndexOf>
+  RejectReason read_values(std::string_view name, bool& seen, std::array<double, 6>& values,
+                           IndexOf index_of) noexcept {
+    RejectReason pending = seen ? RejectReason::duplicate_element : kOk;  // said once the tag is read
+    seen = true;
+    std::uint32_t found = 0;
+    bool self_closing = false;
+    const RejectReason syntax = read_attributes(self_closing, [&](std::string_view a, char quote) noexcept {
+      if (pending == kOk) {
+        const int i = index_of(a);
+        if (i >= 0) {
+          const std::uint32_t bit = 1u << i;
+          if ((found & bit) == 0) {
+            found |= bit;
+            return read_real(quote, values[static_cast<std::size_t>(i)], pending);
+          }
+          pending = RejectReason::duplicate_attribute;
+        }
+      }
+      return skip_value(quote);
+    });
+    if (syntax != kOk) return syntax;
+    if (pending != kOk) return pending;
+    if (found != (1u << values.size()) - 1u) return RejectReason::missing_attribute;
+    return finish_empty(name, self_closing);
+  }
+
+  // <Delay D=".."/>: the first D counts, the others are ignored.
+  RejectReason read_delay(std::string_view name) noexcept {
+    RejectReason pending = out_.has_delay ? RejectReason::duplicate_element : kOk;
+    out_.has_delay = true;
+    bool found = false;
+    bool self_closing = false;
+    const RejectReason syntax = read_attributes(self_closing, [&](std::string_view a, char quote) noexcept {
+      if (pending != kOk || found || a.size() != 1 || a[0] != 'D') return skip_value(quote);
+      found = true;
+      std::uint64_t d = 0;
+      const RejectReason r = read_unsigned(quote, d, pending);
+      if (r == kOk && pending == kOk) {
+        if (d > static_cast<std::uint64_t>(kMaxAbsValue)) pending = RejectReason::number_too_large;
+        out_.delay = static_cast<std::int64_t>(d);
+      }
+      return r;
+    });
+    if (syntax != kOk) return syntax;
+    if (pending != kOk) return pending;
+    if (!found) return RejectReason::missing_attribute;
+    return finish_empty(name, self_closing);
+  }
+
+  // <IPOC>4208563</IPOC>
+  RejectReason read_ipoc(std::string_view name) noexcept {
+    const RejectReason pending = has_ipoc_ ? RejectReason::duplicate_element : kOk;
+    has_ipoc_ = true;
+    bool self_closing = false;
+    if (const auto r = skip_attributes(self_closing); r != kOk) return r;
+    if (pending != kOk) return pending;
+    if (self_closing) return RejectReason::bad_ipoc;  // no text
+    const char* p = p_;
+    std::uint64_t v = 0;
+    while (p != end_ && is(*p, kDigit)) v = v * 10 + digit(*p++);
+    const std::ptrdiff_t digits = p - p_;
+    if (digits >= 1 && digits <= kSafeUnsignedDigits) {
+      p_ = p;
+      if (at_end_tag(name)) {
+        out_.ipoc = v;
+        return kOk;
+      }
+      p_ -= digits;
+    }
+    std::string_view text;
+    if (const auto r = by_tokens(name,
+                                 [&text](XmlScanner& s, const XmlToken& t, XmlToken& scratch) noexcept {
+                                   return detail::read_text_element(s, t, text, scratch);
+                                 });
+        r != kOk)
+      return r;
+    return detail::parse_unsigned(text, out_.ipoc, RejectReason::bad_ipoc);
+  }
+
+  // An element we do not know, with its subtree (depth 2: a child of the root).
+  RejectReason skip_unknown(std::string_view name) noexcept {
+    bool self_closing = false;
+    if (const auto r = skip_attributes(self_closing); r != kOk) return r;
+    if (self_closing) return kOk;
+    return by_tokens(name, [](XmlScanner& s, const XmlToken& t, XmlToken& scratch) noexcept {
+      return detail::skip_element(s, t, 2, scratch);
+    });
+  }
+
+  // A child of the root, p_ after its name.
+  RejectReason read_child(std::string_view n) noexcept {
+    if (n.size() == 4) {
+      switch (n[0]) {
+        case 'R':
+          if (n == "RIst") return read_values(n, out_.has_rist, out_.rist, detail::cartesian_index);
+          if (n == "RSol") return read_values(n, out_.has_rsol, out_.rsol, detail::cartesian_index);
+          break;
+        case 'I':
+          if (n == "IPOC") return read_ipoc(n);
+          break;
+        default: break;
+      }
+    } else if (n.size() == 5) {
+      switch (n[0]) {
+        case 'A':
+          if (n == "AIPos") return read_values(n, out_.has_aipos, out_.aipos, detail::axis_index);
+          if (n == "ASPos") return read_values(n, out_.has_aspos, out_.aspos, detail::axis_index);
+          break;
+        case 'D':
+          if (n == "Delay") return read_delay(n);
+          break;
+        default: break;
+      }
+    }
+    return skip_unknown(n);
+  }
+
+  // The root's content, p_ after its start tag, through </Rob>.
+  RejectReason read_children() noexcept {
+    while (true) {
+      while (p_ != end_ && *p_ != '<') {
+        if (!is(*p_, kSpace)) return RejectReason::nested_garbage;  // text in the root
+        ++p_;
+      }
+      if (end_ - p_ < 2) return RejectReason::truncated;
+      if (p_[1] == '/') {
+        std::string_view name;
+        if (const auto r = read_end_tag(name); r != kOk) return r;
+        return name == "Rob" ? kOk : RejectReason::mismatched_tag;
+      }
+      if (p_[1] == '?' || p_[1] == '!') {
+        if (const auto r = skip_markup(); r != kOk) return r;
+        continue;
+      }
+      ++p_;
+      std::string_view name;
+      if (!read_name(name)) return RejectReason::malformed_xml;
+      if (const auto r = read_child(name); r != kOk) return r;
+    }
+  }
+
+  // After the root: only whitespace, NULs (some senders append them), comments.
+  [[gnu::noinline]] RejectReason read_trailer() noexcept {
+    XmlScanner scanner(p_, end_);
+    XmlToken t;
+    while (true) {
+      if (scanner.next(t) != kOk) return RejectReason::trailing_data;
+      if (t.kind == detail::TokenKind::end_of_input) return kOk;
+      if (t.kind != detail::TokenKind::text) return RejectReason::trailing_data;
+      for (const char c : t.text)
+        if (!detail::is_xml_space(c) && c != '\0') return RejectReason::trailing_data;
+    }
+  }
+
+  const char* p_;
+  const char* const end_;
+  RobFrame& out_;
+  bool has_ipoc_ = false;
+};
+
+RejectReason RobReader::read() noexcept {
+  // Prolog: whitespace, declarations, comments.
+  while (true) {
+    if (p_ == end_) return RejectReason::empty;
+    if (*p_ != '<') {
+      for (; p_ != end_ && *p_ != '<'; ++p_)
+        if (!is(*p_, kSpace)) return RejectReason::malformed_xml;
+      continue;
+    }
+    if (end_ - p_ < 2) return RejectReason::truncated;
+    if (p_[1] == '?' || p_[1] == '!') {
+      if (const auto r = skip_markup(); r != kOk) return r;
+      continue;
+    }
+    if (p_[1] == '/') {
+      std::string_view name;
+      const RejectReason r = read_end_tag(name);
+      return r != kOk ? r : RejectReason::malformed_xml;
+    }
+    break;
+  }
+
+  // The root's start tag: its name, then its Type (or TYPE) attribute.
+  ++p_;
+  std::string_view name;
+  if (!read_name(name)) return RejectReason::malformed_xml;
+  RejectReason pending = name == "Rob" ? kOk : RejectReason::wrong_root;
+  bool type_found = false;
+  bool self_closing = false;
+  const RejectReason syntax = read_attributes(self_closing, [&](std::string_view a, char quote) noexcept {
+    if (pending != kOk || a.size() != 4 || (a != "Type" && a != "TYPE")) return skip_value(quote);
+    std::string_view value;
+    if (const auto r = skip_value(quote, value); r != kOk) return r;
+    if (type_found) {
+      pending = RejectReason::duplicate_attribute;
+    } else {
+      type_found = true;
+      if (!out_.type.assign(value)) pending = RejectReason::bad_type;
+    }
+    return kOk;
+  });
+  if (syntax != kOk) return syntax;
+  if (pending != kOk) return pending;
+
+  if (!self_closing)
+    if (const auto r = read_children(); r != kOk) return r;
+  if (p_ != end_)
+    if (const auto r = read_trailer(); r != kOk) return r;
+  return has_ipoc_ ? kOk : RejectReason::missing_ipoc;
 }
 
 }  // namespace
 
 RejectReason parse_rob(std::string_view bytes, RobFrame& out) noexcept {
   out = RobFrame{};
-  bool has_ipoc = false;
-  const RejectReason r = detail::walk_packet(
-      bytes, "Rob", out.type, false, [&](const XmlToken& t, XmlScanner& s, XmlToken& scratch) noexcept {
-        const std::string_view n = t.name;
-        switch (n.empty() ? '\0' : n[0]) {  // one character picks the candidate
-          case 'R':
-            if (n == "RIst") return read_once(out.has_rist, s, t, detail::cartesian_index, out.rist, scratch);
-            if (n == "RSol") return read_once(out.has_rsol, s, t, detail::cartesian_index, out.rsol, scratch);
-            break;
-          case 'A':
-            if (n == "AIPos") return read_once(out.has_aipos, s, t, detail::axis_index, out.aipos, scratch);
-            if (n == "ASPos") return read_once(out.has_aspos, s, t, detail::axis_index, out.aspos, scratch);
-            break;
-          case 'D':
-            if (n == "Delay") return read_delay(out, s, t, scratch);
-            break;
-          case 'I':
-            if (n == "IPOC") {
-              if (has_ipoc) return RejectReason::duplicate_element;
-              has_ipoc = true;
-              std::string_view text;
-              if (const auto e = detail::read_text_element(s, t, text, scratch); e != RejectReason::accepted) return e;
-              return detail::parse_unsigned(text, out.ipoc, RejectReason::bad_ipoc);
-            }
-            break;
-          default: break;
-        }
-        return RejectReason::count_;  // unknown: skip it
-      });
-  if (r != RejectReason::accepted) return r;
-  if (!has_ipoc) return RejectReason::missing_ipoc;
-  return RejectReason::accepted;
+  if (bytes.size() > kMaxPacketBytes) return RejectReason::too_large;
+  return RobReader(bytes, out).read();
 }
 
 bool TypeName::assign(std::string_view s) noexcept {

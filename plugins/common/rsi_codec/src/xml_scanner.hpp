@@ -53,11 +53,14 @@ constexpr std::string_view trim(std::string_view s) noexcept {
 class XmlScanner {
  public:
   explicit XmlScanner(std::string_view input) noexcept : p_(input.data()), end_(input.data() + input.size()) {}
+  // Scans [begin, end): a parser that reads the common case itself hands the rest over here.
+  XmlScanner(const char* begin, const char* end) noexcept : p_(begin), end_(end) {}
 
   // Reads the next token into `t`. Returns accepted, or why the bytes are not XML.
   RejectReason next(XmlToken& t) noexcept;
 
   bool at_end() const noexcept { return p_ == end_; }
+  const char* position() const noexcept { return p_; }
 
  private:
   RejectReason read_tag(XmlToken& t) noexcept;

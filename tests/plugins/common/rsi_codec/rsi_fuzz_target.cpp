@@ -1,12 +1,16 @@
 // libFuzzer entry for the RSI codec (also compiled into the corpus replay test).
-// Properties checked on every input: no crash or out-of-bounds read (sanitizers), and every
+// Properties checked on every input: no crash or out-of-bounds read (sanitizers), parse_rob gives
+// the reason and values of the token-based parser it replaced (rob_reference.cpp), and every
 // accepted packet survives format -> parse with the same values (to the written precision).
 #include <mint/rsi/codec.hpp>
+
+#include "rob_reference.hpp"
 
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <string_view>
 
 namespace {
@@ -21,9 +25,25 @@ bool same(const std::array<double, N>& a, const std::array<double, N>& b) {
   return true;
 }
 
+template <std::size_t N>
+bool same_bits(const std::array<double, N>& a, const std::array<double, N>& b) {
+  for (std::size_t i = 0; i < N; ++i)
+    if (std::memcmp(&a[i], &b[i], sizeof(double)) != 0) return false;
+  return true;
+}
+
 void check_rob(std::string_view bytes) {
   mint::rsi::RobFrame in;
-  if (mint::rsi::parse_rob(bytes, in) != mint::rsi::RejectReason::accepted) return;
+  const mint::rsi::RejectReason reason = mint::rsi::parse_rob(bytes, in);
+  mint::rsi::RobFrame reference;
+  if (mint::rsi::test::parse_rob_reference(bytes, reference) != reason) __builtin_trap();
+  if (reason != mint::rsi::RejectReason::accepted) return;
+  if (reference.ipoc != in.ipoc || reference.delay != in.delay || reference.type.view() != in.type.view() ||
+      reference.has_rist != in.has_rist || reference.has_rsol != in.has_rsol || reference.has_aipos != in.has_aipos ||
+      reference.has_aspos != in.has_aspos || reference.has_delay != in.has_delay ||
+      !same_bits(reference.rist, in.rist) || !same_bits(reference.rsol, in.rsol) ||
+      !same_bits(reference.aipos, in.aipos) || !same_bits(reference.aspos, in.aspos))
+    __builtin_trap();
   std::array<char, mint::rsi::kMaxPacketBytes> buffer{};
   // A type with quotes or '&' parses (we do not decode entities) but is refused on output.
   const std::size_t n = mint::rsi::format_rob(in, buffer);
