@@ -5,6 +5,7 @@
 
 #include "xml_scanner.hpp"
 
+#include <bit>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -22,8 +23,8 @@ inline constexpr int kMaxShortDigits = 15;
 inline double short_decimal_value(std::uint64_t mantissa, int fraction_digits, bool negative) noexcept {
   static constexpr double kPow10[kMaxShortDigits + 1] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
                                                          1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
-  const double v = static_cast<double>(mantissa) / kPow10[fraction_digits];
-  return negative ? -v : v;
+  const double v = static_cast<double>(mantissa) / kPow10[fraction_digits];  // >= 0: the sign is one bit
+  return std::bit_cast<double>(std::bit_cast<std::uint64_t>(v) | (static_cast<std::uint64_t>(negative) << 63));
 }
 
 // Anything else (exponents, long mantissas, nan, inf) returns false and goes to std::from_chars.

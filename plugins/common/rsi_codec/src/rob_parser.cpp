@@ -14,10 +14,12 @@
 #include "numbers.hpp"
 
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <string_view>
+#include <type_traits>
 
 namespace mint::rsi {
 namespace {
@@ -46,8 +48,143 @@ constexpr std::array<std::uint8_t, 256> kClass = make_classes();
 constexpr bool is(char c, std::uint8_t k) noexcept { return (kClass[static_cast<unsigned char>(c)] & k) != 0; }
 constexpr std::uint64_t digit(char c) noexcept { return static_cast<std::uint64_t>(c - '0'); }
 
+// Eight bytes at a time (little-endian: the first byte is the lowest).
+constexpr bool kSwar = std::endian::native == std::endian::little;
+
+std::uint64_t load8(const char* p) noexcept {
+  std::uint64_t v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+// How many of the eight bytes, from the first, are ASCII digits (0..8). A byte is a digit when
+// its high nibble is 3 and adding 6 keeps it so; a carry out of a byte comes only from a
+// non-digit and moves up, past the first non-digit, so it cannot change the count.
+int leading_digits(std::uint64_t v) noexcept {
+  constexpr std::uint64_t kHigh = 0xF0F0F0F0F0F0F0F0u, kThrees = 0x3030303030303030u, kSixes = 0x0606060606060606u;
+  const std::uint64_t not_digit = ((v & kHigh) ^ kThrees) | (((v + kSixes) & kHigh) ^ kThrees);
+  return not_digit == 0 ? 8 : std::countr_zero(not_digit) / 8;
+}
+
+// The value of the first n (1..8) digits of v: shifted up so that they end the word (zeros,
+// i.e. leading 0 digits, before them), then pairs, quads and the two halves combined.
+std::uint64_t digits_value(std::uint64_t v, int n) noexcept {
+  v = (v & 0x0F0F0F0F0F0F0F0Fu) << (8 * (8 - n));
+  v = (v * 10 + (v >> 8)) & 0x00FF00FF00FF00FFu;
+  v = (v * 100 + (v >> 16)) & 0x0000FFFF0000FFFFu;
+  return (v * 10000 + (v >> 32)) & 0xFFFFFFFFu;
+}
+
+constexpr std::array<std::uint64_t, 8> kPow10Int{1, 10, 100, 1000, 10000, 100000, 1000000, 10000000};
+
+// What RSI writes, without a loop: at p (after the sign) at most 7 digits, a point and at most 7
+// digits, or the digits alone, then the quote (so |value| < 10^7: in range). The value is the
+// one parse_short_decimal gives for these bytes (the same integer, the same count of decimals).
+// Returns the position after the quote, or nullptr for anything else.
+[[gnu::always_inline]] inline const char* read_short_decimal(const char* p, const char* end, char quote, bool negative,
+                                                             double& value) noexcept {
+  if constexpr (!kSwar) return nullptr;
+  if (end - p < 16) return nullptr;
+  const std::uint64_t head = load8(p);
+  const int whole = leading_digits(head);
+  if (whole < 1 || whole > 7) return nullptr;
+  const char* const after = p + whole;
+  if (*after == quote) {
+    value = detail::short_decimal_value(digits_value(head, whole), 0, negative);
+    return after + 1;
+  }
+  const std::uint64_t tail = load8(after + 1);
+  const int decimals = leading_digits(tail);
+  if (*after != '.' || decimals < 1 || decimals > 7 || after[1 + decimals] != quote) return nullptr;
+  std::uint64_t mantissa = 0;
+  if (whole + decimals <= 8) {  // one word: the whole digits, then the decimals after them
+    const std::uint64_t whole_bytes = head & ((std::uint64_t{1} << (8 * whole)) - 1);
+    mantissa = digits_value(whole_bytes | (tail << (8 * whole)), whole + decimals);
+  } else {
+    mantissa = digits_value(head, whole) * kPow10Int[static_cast<std::size_t>(decimals)] + digits_value(tail, decimals);
+  }
+  value = detail::short_decimal_value(mantissa, decimals, negative);
+  return after + 2 + decimals;
+}
+
+// Where the first '"' is among the 16 bytes at p (p + 16 <= end); 16 when there is none. A byte
+// equal to '"' becomes zero after the xor; (x - 1) & ~x sets the high bit of the lowest zero byte
+// (a borrow can mark bytes above it too, never below).
+int first_quote(const char* p) noexcept {
+  constexpr std::uint64_t kOnes = 0x0101010101010101u, kHighs = 0x8080808080808080u, kQuotes = kOnes * '"';
+  const std::uint64_t lo = load8(p) ^ kQuotes, hi = load8(p + 8) ^ kQuotes;
+  const std::uint64_t in_lo = (lo - kOnes) & ~lo & kHighs, in_hi = (hi - kOnes) & ~hi & kHighs;
+  if (in_lo != 0) return std::countr_zero(in_lo) / 8;
+  return in_hi != 0 ? 8 + std::countr_zero(in_hi) / 8 : 16;
+}
+
+// ' ', the k-th name of the element (X Y Z A B C, or A1 .. A6), '=', '"': as load8 reads them.
+constexpr std::uint64_t attribute_prefix(bool axes, int k) noexcept {
+  const std::string_view names = "XYZABC";
+  std::uint64_t w = ' ';
+  int at = 1;
+  if (axes) {
+    w |= std::uint64_t{'A'} << 8;
+    w |= static_cast<std::uint64_t>('1' + k) << 16;
+    at = 3;
+  } else {
+    w |= static_cast<std::uint64_t>(static_cast<unsigned char>(names[static_cast<std::size_t>(k)])) << 8;
+    at = 2;
+  }
+  w |= std::uint64_t{'='} << (8 * at);
+  w |= std::uint64_t{'"'} << (8 * (at + 1));
+  return w;
+}
+
+// The form every controller writes a value element in, exactly: six times a space, the next name
+// in the order RSI writes them (X Y Z A B C, A1 .. A6), '="', a short decimal and '"'; then "/>".
+// p is after the element's name. For these bytes the general reader gives the same values and
+// nothing to refuse. Returns the position after "/>", or nullptr as soon as the bytes differ in
+// any way (then the general reader reads the element from its name again).
+template <bool kAxes>
+const char* read_values_fast(const char* p, const char* end, std::array<double, 6>& values) noexcept {
+  constexpr int kPrefixBytes = kAxes ? 5 : 4;
+  constexpr std::uint64_t kPrefixMask = (std::uint64_t{1} << (8 * kPrefixBytes)) - 1;
+  static constexpr std::array<std::uint64_t, 6> kPrefix{attribute_prefix(kAxes, 0), attribute_prefix(kAxes, 1),
+                                                        attribute_prefix(kAxes, 2), attribute_prefix(kAxes, 3),
+                                                        attribute_prefix(kAxes, 4), attribute_prefix(kAxes, 5)};
+  for (std::size_t k = 0; k < 6; ++k) {
+    // Room for the prefix and the 17 bytes a value is read from (its sign, then 16).
+    if (end - p < kPrefixBytes + 17 || (load8(p) & kPrefixMask) != kPrefix[k]) return nullptr;
+    const char* const v = p + kPrefixBytes;
+    // The next attribute starts after the closing quote: found first, so that it does not wait
+    // for the digits of this one (the values are read side by side, not one after the other).
+    const int quote = first_quote(v);
+    const bool negative = *v == '-';
+    const char* const after = v + quote + 1;
+    if (quote == 16 || read_short_decimal(v + (negative ? 1 : 0), end, '"', negative, values[k]) != after)
+      return nullptr;
+    p = after;
+  }
+  if (end - p < 2 || p[0] != '/' || p[1] != '>') return nullptr;
+  return p + 2;
+}
+
 // An unsigned value of at most this many digits cannot overflow 64 bits.
 constexpr std::ptrdiff_t kSafeUnsignedDigits = 19;
+
+// The first six bytes of a string as load8 reads them, masked.
+constexpr std::uint64_t kSixBytes = 0xFFFFFFFFFFFFu;
+constexpr std::uint64_t six_bytes(std::string_view s) noexcept {
+  std::uint64_t w = 0;
+  for (std::size_t i = 0; i < 6; ++i) w |= static_cast<std::uint64_t>(static_cast<unsigned char>(s[i])) << (8 * i);
+  return w;
+}
+
+// Decimal digits at p, at most kSafeUnsignedDigits: the position after them, or nullptr.
+const char* read_digits(const char* p, const char* end, std::uint64_t& value) noexcept {
+  const char* const begin = p;
+  std::uint64_t v = 0;
+  while (p != end && is(*p, kDigit)) v = v * 10 + digit(*p++);
+  if (p == begin || p - begin > kSafeUnsignedDigits) return nullptr;
+  value = v;
+  return p;
+}
 
 class RobReader {
  public:
@@ -93,6 +230,11 @@ class RobReader {
     const char* p = p_;
     const bool negative = p != end_ && *p == '-';
     if (negative) ++p;
+    if (const char* const after = read_short_decimal(p, end_, quote, negative, value)) {
+      p_ = after;
+      result = kOk;
+      return kOk;
+    }
     std::uint64_t mantissa = 0;
     const char* const digits_begin = p;
     while (p != end_ && is(*p, kDigit)) mantissa = mantissa * 10 + digit(*p++);
@@ -244,17 +386,23 @@ class RobReader {
     });
   }
 
-  // <RIst X=".." ... C=".."/> and the like; `index_of` maps an attribute name to 0..5 or -1.
-  template <class IndexOf>
-  RejectReason read_values(std::string_view name, bool& seen, std::array<double, 6>& values,
-                           IndexOf index_of) noexcept {
+  // <RIst X=".." ... C=".."/> (X Y Z A B C) and <AIPos A1=".." ... A6=".."/> (kAxes).
+  template <bool kAxes>
+  RejectReason read_values(std::string_view name, bool& seen, std::array<double, 6>& values) noexcept {
+    if (!seen) {
+      if (const char* const after = read_values_fast<kAxes>(p_, end_, values)) {
+        p_ = after;
+        seen = true;
+        return kOk;
+      }
+    }
     RejectReason pending = seen ? RejectReason::duplicate_element : kOk;  // said once the tag is read
     seen = true;
     std::uint32_t found = 0;
     bool self_closing = false;
     const RejectReason syntax = read_attributes(self_closing, [&](std::string_view a, char quote) noexcept {
       if (pending == kOk) {
-        const int i = index_of(a);
+        const int i = kAxes ? detail::axis_index(a) : detail::cartesian_index(a);
         if (i >= 0) {
           const std::uint32_t bit = 1u << i;
           if ((found & bit) == 0) {
@@ -340,8 +488,8 @@ class RobReader {
     if (n.size() == 4) {
       switch (n[0]) {
         case 'R':
-          if (n == "RIst") return read_values(n, out_.has_rist, out_.rist, detail::cartesian_index);
-          if (n == "RSol") return read_values(n, out_.has_rsol, out_.rsol, detail::cartesian_index);
+          if (n == "RIst") return read_values<false>(n, out_.has_rist, out_.rist);
+          if (n == "RSol") return read_values<false>(n, out_.has_rsol, out_.rsol);
           break;
         case 'I':
           if (n == "IPOC") return read_ipoc(n);
@@ -351,8 +499,8 @@ class RobReader {
     } else if (n.size() == 5) {
       switch (n[0]) {
         case 'A':
-          if (n == "AIPos") return read_values(n, out_.has_aipos, out_.aipos, detail::axis_index);
-          if (n == "ASPos") return read_values(n, out_.has_aspos, out_.aspos, detail::axis_index);
+          if (n == "AIPos") return read_values<true>(n, out_.has_aipos, out_.aipos);
+          if (n == "ASPos") return read_values<true>(n, out_.has_aspos, out_.aspos);
           break;
         case 'D':
           if (n == "Delay") return read_delay(n);
@@ -363,9 +511,81 @@ class RobReader {
     return skip_unknown(n);
   }
 
+  // A child exactly as a controller writes it, at p_: "<RIst X=\"..\" .. C=\"..\"/>" (read_values_fast),
+  // "<Delay D=\"0\"/>", "<IPOC>4208563</IPOC>", each the first of its kind. For these bytes the
+  // general reader gives the same values and nothing to refuse. False (p_ unmoved) for anything
+  // else: the general reader then reads the child.
+  bool read_child_fast() noexcept {
+    if (end_ - p_ < 8) return false;
+    const char* after = nullptr;
+    switch (load8(p_) & kSixBytes) {
+      case six_bytes("<RIst "):
+        if (out_.has_rist || (after = read_values_fast<false>(p_ + 5, end_, out_.rist)) == nullptr) return false;
+        out_.has_rist = true;
+        break;
+      case six_bytes("<RSol "):
+        if (out_.has_rsol || (after = read_values_fast<false>(p_ + 5, end_, out_.rsol)) == nullptr) return false;
+        out_.has_rsol = true;
+        break;
+      case six_bytes("<AIPos"):
+        if (out_.has_aipos || (after = read_values_fast<true>(p_ + 6, end_, out_.aipos)) == nullptr) return false;
+        out_.has_aipos = true;
+        break;
+      case six_bytes("<ASPos"):
+        if (out_.has_aspos || (after = read_values_fast<true>(p_ + 6, end_, out_.aspos)) == nullptr) return false;
+        out_.has_aspos = true;
+        break;
+      case six_bytes("<Delay"): {
+        std::uint64_t d = 0;
+        const char* p = p_ + 6;
+        if (out_.has_delay || end_ - p < 8 || std::memcmp(p, " D=\"", 4) != 0) return false;
+        p = read_digits(p + 4, end_, d);
+        if (p == nullptr || d > static_cast<std::uint64_t>(kMaxAbsValue) || end_ - p < 3 ||
+            std::memcmp(p, "\"/>", 3) != 0)
+          return false;
+        out_.delay = static_cast<std::int64_t>(d);
+        out_.has_delay = true;
+        after = p + 3;
+        break;
+      }
+      case six_bytes("<IPOC>"): {
+        std::uint64_t ipoc = 0;
+        const char* const p = has_ipoc_ ? nullptr : read_digits(p_ + 6, end_, ipoc);
+        if (p == nullptr || end_ - p < 7 || std::memcmp(p, "</IPOC>", 7) != 0) return false;
+        out_.ipoc = ipoc;
+        has_ipoc_ = true;
+        after = p + 7;
+        break;
+      }
+      default: return false;
+    }
+    p_ = after;
+    return true;
+  }
+
+  // Prolog and the root's start tag, p_ at the first byte.
+  RejectReason read_root(bool& self_closing) noexcept;
+
+  // The root's start tag as a controller writes it, "<Rob Type=\"KUKA\">", at the first byte: the
+  // general reader gives the same type and nothing to refuse. False (p_ unmoved) for anything else.
+  bool read_root_fast() noexcept {
+    constexpr std::string_view kHead = "<Rob Type=\"";
+    if (static_cast<std::size_t>(end_ - p_) < kHead.size() + 2 || std::memcmp(p_, kHead.data(), kHead.size()) != 0)
+      return false;
+    const char* const begin = p_ + kHead.size();
+    const char* q = begin;
+    while (q != end_ && *q != '"' && *q != '<' && q - begin <= static_cast<std::ptrdiff_t>(kMaxTypeChars)) ++q;
+    if (end_ - q < 2 || q[0] != '"' || q[1] != '>') return false;
+    if (!out_.type.assign(std::string_view(begin, static_cast<std::size_t>(q - begin)))) return false;
+    p_ = q + 2;
+    return true;
+  }
+
   // The root's content, p_ after its start tag, through </Rob>.
   RejectReason read_children() noexcept {
     while (true) {
+      if constexpr (kSwar)
+        if (read_child_fast()) continue;
       while (p_ != end_ && *p_ != '<') {
         if (!is(*p_, kSpace)) return RejectReason::nested_garbage;  // text in the root
         ++p_;
@@ -406,7 +626,7 @@ class RobReader {
   bool has_ipoc_ = false;
 };
 
-RejectReason RobReader::read() noexcept {
+RejectReason RobReader::read_root(bool& self_closing) noexcept {
   // Prolog: whitespace, declarations, comments.
   while (true) {
     if (p_ == end_) return RejectReason::empty;
@@ -434,7 +654,6 @@ RejectReason RobReader::read() noexcept {
   if (!read_name(name)) return RejectReason::malformed_xml;
   RejectReason pending = name == "Rob" ? kOk : RejectReason::wrong_root;
   bool type_found = false;
-  bool self_closing = false;
   const RejectReason syntax = read_attributes(self_closing, [&](std::string_view a, char quote) noexcept {
     if (pending != kOk || a.size() != 4 || (a != "Type" && a != "TYPE")) return skip_value(quote);
     std::string_view value;
@@ -448,8 +667,13 @@ RejectReason RobReader::read() noexcept {
     return kOk;
   });
   if (syntax != kOk) return syntax;
-  if (pending != kOk) return pending;
+  return pending;
+}
 
+RejectReason RobReader::read() noexcept {
+  bool self_closing = false;
+  if (!read_root_fast())
+    if (const auto r = read_root(self_closing); r != kOk) return r;
   if (!self_closing)
     if (const auto r = read_children(); r != kOk) return r;
   if (p_ != end_)
@@ -460,7 +684,8 @@ RejectReason RobReader::read() noexcept {
 }  // namespace
 
 RejectReason parse_rob(std::string_view bytes, RobFrame& out) noexcept {
-  out = RobFrame{};
+  static_assert(std::is_trivially_copyable_v<RobFrame>);
+  std::memset(static_cast<void*>(&out), 0, sizeof out);  // = RobFrame{} (all members zero), without a temporary
   if (bytes.size() > kMaxPacketBytes) return RejectReason::too_large;
   return RobReader(bytes, out).read();
 }
