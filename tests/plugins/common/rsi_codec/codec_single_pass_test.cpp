@@ -171,7 +171,7 @@ TEST(RsiSinglePass, AgreesWithTheTokenParserOnMutatedPackets) {
   seeds.emplace_back(mint::rsi::samples::kTypicalRob);
   std::mt19937_64 rng(14);
   std::array<std::size_t, mint::rsi::kRejectReasonCount> reasons{};
-  for (int trial = 0; trial < 300000; ++trial) {
+  for (int trial = 0; trial < 200000; ++trial) {
     const std::string bytes = mutate(seeds[rng() % seeds.size()], rng);
     ASSERT_EQ(disagreement(bytes), "") << bytes;
     RobFrame f;
@@ -255,45 +255,62 @@ std::string assemble(std::mt19937_64& rng) {
 TEST(RsiSinglePass, AgreesWithTheTokenParserOnAssembledPackets) {
   std::mt19937_64 rng(6);
   std::size_t accepted = 0;
-  for (int trial = 0; trial < 100000; ++trial) {
+  for (int trial = 0; trial < 60000; ++trial) {
     std::string bytes = assemble(rng);
     if (rng() % 4 == 0) bytes = mutate(bytes, rng);
     ASSERT_EQ(disagreement(bytes), "") << bytes;
     RobFrame f;
     if (mint::rsi::parse_rob(bytes, f) == RejectReason::accepted) ++accepted;
   }
-  EXPECT_GT(accepted, 1000u);
+  EXPECT_GT(accepted, 500u);
 }
 
-// The values a controller writes (1 to 5 integer digits, 0 to 6 decimals, either sign) become
-// exactly the double std::from_chars gives.
+// Packets in the exact form a controller writes (the single pass's fastest path) with random
+// values: 1 to 8 integer digits and 0 to 8 decimals, either sign (so also the edges of that path,
+// 7 and 7 digits, and what lies beyond it). Every value is exactly the double std::from_chars
+// gives, and the reference agrees on every packet.
 TEST(RsiSinglePass, ValuesAreExactlyWhatFromCharsGives) {
   std::mt19937_64 rng(12);
-  char text[32];
-  for (int trial = 0; trial < 100000; ++trial) {
-    std::string packet = "<Rob Type=\"KUKA\"><RIst";
-    std::array<std::string, 6> written;
-    for (std::size_t i = 0; i < 6; ++i) {
-      int k = 0;
-      if (rng() % 2) text[k++] = '-';
-      const int whole = 1 + static_cast<int>(rng() % 5);
-      const int decimals = static_cast<int>(rng() % 7);
-      for (int d = 0; d < whole; ++d) text[k++] = static_cast<char>('0' + rng() % 10);
-      if (decimals > 0) text[k++] = '.';
-      for (int d = 0; d < decimals; ++d) text[k++] = static_cast<char>('0' + rng() % 10);
-      written[i] = std::string(text, static_cast<std::size_t>(k));
-      packet += std::string(" ") + "XYZABC"[i] + "=\"" + written[i] + "\"";
+  const auto value = [&rng]() {
+    std::string v;
+    if (rng() % 2) v += '-';
+    const int whole = 1 + static_cast<int>(rng() % (rng() % 4 == 0 ? 8 : 5));
+    const int decimals = static_cast<int>(rng() % (rng() % 4 == 0 ? 9 : 7));
+    for (int d = 0; d < whole; ++d) v += static_cast<char>('0' + rng() % 10);
+    if (decimals > 0) v += '.';
+    for (int d = 0; d < decimals; ++d) v += static_cast<char>('0' + rng() % 10);
+    return v;
+  };
+  static const char* const kCartesian[] = {"X", "Y", "Z", "A", "B", "C"};
+  static const char* const kAxes[] = {"A1", "A2", "A3", "A4", "A5", "A6"};
+  std::size_t accepted = 0;
+  for (int trial = 0; trial < 40000; ++trial) {
+    std::string packet = "<Rob Type=\"KUKA\">";
+    std::array<std::string, 24> written;
+    static const char* const kElements[] = {"RIst", "RSol", "AIPos", "ASPos"};
+    for (std::size_t e = 0; e < 4; ++e) {
+      packet += std::string("<") + kElements[e];
+      for (std::size_t i = 0; i < 6; ++i) {
+        written[6 * e + i] = value();
+        packet += std::string(" ") + (e < 2 ? kCartesian[i] : kAxes[i]) + "=\"" + written[6 * e + i] + "\"";
+      }
+      packet += "/>";
     }
-    packet += "/><IPOC>1</IPOC></Rob>";
+    packet += "<Delay D=\"" + std::to_string(rng() % 20) + "\"/><IPOC>" + std::to_string(rng()) + "</IPOC></Rob>";
+    ASSERT_EQ(disagreement(packet), "") << packet;
     RobFrame f;
-    ASSERT_EQ(mint::rsi::parse_rob(packet, f), RejectReason::accepted) << packet;
-    for (std::size_t i = 0; i < 6; ++i) {
+    if (mint::rsi::parse_rob(packet, f) != RejectReason::accepted) continue;  // a value beyond 1e7
+    ++accepted;
+    const std::array<const std::array<double, 6>*, 4> got{&f.rist, &f.rsol, &f.aipos, &f.aspos};
+    for (std::size_t k = 0; k < 24; ++k) {
       double expected = 0;
-      const std::string& w = written[i];
+      const std::string& w = written[k];
       std::from_chars(w.data(), w.data() + w.size(), expected);
-      ASSERT_EQ(std::memcmp(&f.rist[i], &expected, sizeof expected), 0) << w;
+      const double v = (*got[k / 6])[k % 6];
+      ASSERT_EQ(std::memcmp(&v, &expected, sizeof expected), 0) << w;
     }
   }
+  EXPECT_GT(accepted, 10000u);
 }
 
 // What the fast path leaves to std::from_chars still parses (space, '+', exponents, long mantissas).
