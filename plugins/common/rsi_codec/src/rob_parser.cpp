@@ -143,6 +143,7 @@ constexpr std::uint64_t attribute_prefix(bool axes, int k) noexcept {
 // any way (then the general reader reads the element from its name again).
 template <bool kAxes>
 const char* read_values_fast(const char* p, const char* end, std::array<double, 6>& values) noexcept {
+  if constexpr (!kSwar) return nullptr;
   constexpr int kPrefixBytes = kAxes ? 5 : 4;
   constexpr std::uint64_t kPrefixMask = (std::uint64_t{1} << (8 * kPrefixBytes)) - 1;
   static constexpr std::array<std::uint64_t, 6> kPrefix{attribute_prefix(kAxes, 0), attribute_prefix(kAxes, 1),
@@ -584,12 +585,12 @@ class RobReader {
   // The root's content, p_ after its start tag, through </Rob>.
   RejectReason read_children() noexcept {
     while (true) {
-      if constexpr (kSwar)
-        if (read_child_fast()) continue;
       while (p_ != end_ && *p_ != '<') {
         if (!is(*p_, kSpace)) return RejectReason::nested_garbage;  // text in the root
         ++p_;
       }
+      if constexpr (kSwar)
+        if (read_child_fast()) continue;
       if (end_ - p_ < 2) return RejectReason::truncated;
       if (p_[1] == '/') {
         std::string_view name;
