@@ -23,8 +23,10 @@ inline constexpr int kMaxShortDigits = 15;
 inline double short_decimal_value(std::uint64_t mantissa, int fraction_digits, bool negative) noexcept {
   static constexpr double kPow10[kMaxShortDigits + 1] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
                                                          1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
-  const double v = static_cast<double>(mantissa) / kPow10[fraction_digits];  // >= 0: the sign is one bit
-  return std::bit_cast<double>(std::bit_cast<std::uint64_t>(v) | (static_cast<std::uint64_t>(negative) << 63));
+  // mantissa < 10^15 < 2^63: converted as a signed integer (one instruction on x86-64), exactly.
+  const double v = static_cast<double>(static_cast<std::int64_t>(mantissa)) / kPow10[fraction_digits];  // >= 0
+  return std::bit_cast<double>(std::bit_cast<std::uint64_t>(v) |
+                               (static_cast<std::uint64_t>(negative) << 63));  // the sign bit
 }
 
 // Anything else (exponents, long mantissas, nan, inf) returns false and goes to std::from_chars.

@@ -81,10 +81,19 @@ constexpr std::array<std::uint64_t, 8> kPow10Int{1, 10, 100, 1000, 10000, 100000
 // digits, or the digits alone, then the quote (so |value| < 10^7: in range). The value is the
 // one parse_short_decimal gives for these bytes (the same integer, the same count of decimals).
 // Returns the position after the quote, or nullptr for anything else.
+[[gnu::always_inline]] inline const char* decode_short_decimal(const char* p, char quote, bool negative,
+                                                               double& value) noexcept;
+
 [[gnu::always_inline]] inline const char* read_short_decimal(const char* p, const char* end, char quote, bool negative,
                                                              double& value) noexcept {
   if constexpr (!kSwar) return nullptr;
   if (end - p < 16) return nullptr;
+  return decode_short_decimal(p, quote, negative, value);
+}
+
+// read_short_decimal where p + 16 <= end is known.
+[[gnu::always_inline]] inline const char* decode_short_decimal(const char* p, char quote, bool negative,
+                                                               double& value) noexcept {
   const std::uint64_t head = load8(p);
   const int whole = leading_digits(head);
   if (whole < 1 || whole > 7) return nullptr;
@@ -110,7 +119,9 @@ constexpr std::array<std::uint64_t, 8> kPow10Int{1, 10, 100, 1000, 10000, 100000
 // Where the first '"' is among the 16 bytes at p (p + 16 <= end); 16 when there is none. A byte
 // equal to '"' becomes zero after the xor; (x - 1) & ~x sets the high bit of the lowest zero byte
 // (a borrow can mark bytes above it too, never below).
-int first_quote(const char* p) noexcept {
+// Not inlined: measured with GCC 12, read_values_fast runs at half the speed with it inlined
+// (and also slower with it written without branches).
+[[gnu::noinline]] int first_quote(const char* p) noexcept {
   constexpr std::uint64_t kOnes = 0x0101010101010101u, kHighs = 0x8080808080808080u, kQuotes = kOnes * '"';
   const std::uint64_t lo = load8(p) ^ kQuotes, hi = load8(p + 8) ^ kQuotes;
   const std::uint64_t in_lo = (lo - kOnes) & ~lo & kHighs, in_hi = (hi - kOnes) & ~hi & kHighs;
@@ -158,8 +169,7 @@ const char* read_values_fast(const char* p, const char* end, std::array<double, 
     const int quote = first_quote(v);
     const bool negative = *v == '-';
     const char* const after = v + quote + 1;
-    if (quote == 16 || read_short_decimal(v + (negative ? 1 : 0), end, '"', negative, values[k]) != after)
-      return nullptr;
+    if (quote == 16 || decode_short_decimal(v + (negative ? 1 : 0), '"', negative, values[k]) != after) return nullptr;
     p = after;
   }
   if (end - p < 2 || p[0] != '/' || p[1] != '>') return nullptr;
@@ -593,6 +603,10 @@ class RobReader {
         if (read_child_fast()) continue;
       if (end_ - p_ < 2) return RejectReason::truncated;
       if (p_[1] == '/') {
+        if (end_ - p_ >= 6 && std::memcmp(p_, "</Rob>", 6) == 0) {
+          p_ += 6;
+          return kOk;
+        }
         std::string_view name;
         if (const auto r = read_end_tag(name); r != kOk) return r;
         return name == "Rob" ? kOk : RejectReason::mismatched_tag;
