@@ -123,12 +123,18 @@ Recorder::Limits Recorder::default_limits(const std::filesystem::path& dir) {
 }
 
 Recorder::Recorder(const std::filesystem::path& csv_file, std::vector<std::string> columns, std::size_t queue_rows,
-                   Limits limits)
+                   Limits limits, RowSink sink)
     : file_(csv_file),
       columns_(std::move(columns)),
       ring_(queue_rows == 0 ? throw std::invalid_argument("Recorder queue_rows must be at least 1") : queue_rows,
             columns_.empty() ? throw std::invalid_argument("Recorder needs at least one column") : columns_.size()),
-      limits_(std::move(limits)) {
+      limits_(std::move(limits)),
+      sink_(std::move(sink)) {
+  if (!sink_.write_file) {
+    limits_ = {};
+    writer_ = std::thread([this] { writer_loop(); });
+    return;
+  }
   fd_ = ::open(file_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) throw std::runtime_error("cannot open " + file_.string() + " for writing: " + std::strerror(errno));
   std::string header;
@@ -241,6 +247,11 @@ void Recorder::writer_loop() {
     // Read the stop flag before draining: rows pushed before close() are then all visible.
     const bool stopping = stopping_.load(std::memory_order_acquire);
     while (!paused_.load(std::memory_order_acquire) && ring_.try_pop(row.data())) {
+      if (sink_.on_row) sink_.on_row(row.data());
+      if (!sink_.write_file) {
+        written_.fetch_add(1, std::memory_order_release);
+        continue;
+      }
       if (stopped_.load(std::memory_order_relaxed)) {
         not_recorded_.fetch_add(1, std::memory_order_release);
         continue;

@@ -131,14 +131,27 @@ void add_channel_codes(const sdk::Channels& channels, nlohmann::json& j) {
 
 }  // namespace
 
-void write_summary(const CycleParts& parts, const Cycle& cycle, const Recorder& recorder, RunResult& res) {
+void write_summary(const CycleParts& parts, const Cycle& cycle, const Recorder& recorder, RunResult& res,
+                   const std::vector<std::string>& plugins) {
   collect(cycle, recorder, parts.events, res);
   nlohmann::json j = counters_json(parts.cfg, res);
+  j["effective_config"] = kEffectiveConfigFile;
+  j["plugins_created"] = plugins;
   j["jitter_us"] = timing_json(cycle.stats().jitter.summary());
   add_stages(parts, cycle.stats(), j, res);
   add_reports(parts, j);
   add_channel_codes(parts.channels, j);
   std::ofstream(res.summary) << j.dump(2) << "\n";
+}
+
+void write_effective_config(const RunConfig& cfg, const std::vector<std::string>& plugins,
+                            const std::filesystem::path& dir) {
+  std::ofstream out(dir / kEffectiveConfigFile);
+  out << "# The effective configuration of this run, written by mint: " << cfg.file
+      << " with its --set overrides applied.\n# Relative file names in it are relative to the directory of "
+      << cfg.file << " (summary.json: config).\n# seed: " << cfg.cycle.seed << "\n# plugins:\n";
+  for (const auto& p : plugins) out << "#   " << p << "\n";
+  out << cfg.root.to_yaml() << "\n";
 }
 
 const ModuleFaults* mostly_faulty_module(const std::vector<ModuleFaults>& modules) noexcept {

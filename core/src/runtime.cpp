@@ -205,7 +205,11 @@ RunResult Runtime::run(const RunOptions& options) {
   const CycleParts parts = m.parts();
   const CoreChannels core_channels = add_core_channels(m.channels, m.module_names);
   std::vector<std::string> columns = prepare_output(opt.out_dir, m.channels, res);
-  Recorder recorder(res.csv, std::move(columns), 16384, recorder_limits(m.cfg, opt.out_dir, *m.log));
+  write_effective_config(m.cfg, m.host.created(), opt.out_dir);
+  RowSink sink;
+  sink.write_file = opt.write_csv;
+  if (opt.on_row) sink.on_row = [&opt, names = columns](const double* row) { opt.on_row(names, row); };
+  Recorder recorder(res.csv, std::move(columns), 16384, recorder_limits(m.cfg, opt.out_dir, *m.log), std::move(sink));
   LiveCounters live;
   StatusWriter status(opt.status_file.empty() ? opt.out_dir / "status.json" : opt.status_file,
                       status_base(m.cfg, opt.out_dir), live);
@@ -237,7 +241,7 @@ RunResult Runtime::run(const RunOptions& options) {
   shut_down_plugins(parts, res.watchdog_tripped, cycle.world_ended());
   recorder.close();
   housekeeping.stop();
-  write_summary(parts, cycle, recorder, res);
+  write_summary(parts, cycle, recorder, res, m.host.created());
   live.phase.store(static_cast<int>(RunPhase::ended), std::memory_order_relaxed);
   status.write_final(res.stop_reason);
   return res;

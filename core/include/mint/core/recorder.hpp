@@ -42,6 +42,14 @@ struct RecorderLimits {
   std::function<void(const std::string& why)> on_stop;
 };
 
+// Rows handed, in order, to a consumer on the writer thread (never the cycle thread), besides the
+// file or instead of it (write_file = false: no file is opened, nothing is formatted). An offline
+// tool that only needs a few columns of a run (mint compare) keeps them in memory this way.
+struct RowSink {
+  std::function<void(const double* row)> on_row;
+  bool write_file = true;
+};
+
 class Recorder {
  public:
   static constexpr int kFlushPeriodMs = 100;
@@ -58,8 +66,9 @@ class Recorder {
   // Opens (truncates) the file, throwing std::runtime_error naming it on failure; writes the
   // header row (columns exactly as given; the caller puts "time_s" first); starts the writer.
   // Throws std::invalid_argument if `columns` is empty or queue_rows is 0.
+  // With a sink that does not write the file, csv_file is not opened and the limits do not apply.
   Recorder(const std::filesystem::path& csv_file, std::vector<std::string> columns, std::size_t queue_rows = 16384,
-           Limits limits = {});
+           Limits limits = {}, RowSink sink = {});
   ~Recorder();  // close(), errors ignored (see error())
   Recorder(const Recorder&) = delete;
   Recorder& operator=(const Recorder&) = delete;
@@ -136,6 +145,7 @@ class Recorder {
   std::atomic<bool> stopping_{false};  // writer side: drain and exit
   std::atomic<bool> paused_{false};
   Limits limits_;
+  RowSink sink_;
   std::atomic<std::uint64_t> bytes_{0};  // in the file, header included
   std::atomic<bool> stopped_{false};
   std::atomic<std::uint64_t> not_recorded_{0};

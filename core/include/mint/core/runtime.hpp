@@ -34,6 +34,10 @@ struct RunOptions {
   // status.json (run_status.hpp, for `mint status`): rewritten about once a second by the
   // housekeeping thread. Empty: <out_dir>/status.json.
   std::filesystem::path status_file;
+  // Every recorded row, in order, off the cycle thread (the recorder's writer), with the column
+  // names (time_s first); with write_csv = false no run.csv is written (summary.json still is).
+  std::function<void(const std::vector<std::string>& columns, const double* row)> on_row;
+  bool write_csv = true;
   // Test hook, called on the cycle thread at the start of every tick and once more with
   // kAfterLastTick when the loop has ended (before shutdown). Must not allocate.
   void (*tick_hook)(std::uint64_t tick, void* user) = nullptr;

@@ -2,6 +2,7 @@
 // figures and report.md; `--analyse-only DIR` does the second half for a run recorded by `mint run`.
 // The running loop is the core's; metrics, plots and the report are mint_experiment's.
 #include "perp_commands.hpp"
+#include "perp_tools.hpp"
 
 #include <mint/experiment/commands.hpp>
 #include <mint/experiment/pattern.hpp>
@@ -11,6 +12,7 @@
 #include <fmt/ostream.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -53,11 +55,17 @@ struct ExperimentArgs {
   std::string duration;
   bool quiet = false;
   bool no_progress = false;
+  // `mint compare`'s runs: metrics.json only (computed from the rows in memory, no second read of
+  // a file), run.csv only with keep_csv; an interrupted run leaves no metrics.json (exit 130).
+  bool metrics_only = false;
+  bool keep_csv = false;
+  std::string command_line;  // run_identity(), written to command.txt with metrics_only (compare resumes by it)
 };
 
 // The configuration a recorded run was made with: the one given, else summary.json's "config".
 std::string config_of_run(const ExperimentArgs& a) {
   if (!a.cfg.config.empty()) return a.cfg.config;
+  if (auto eff = effective_config_of(a.analyse_only)) return eff->file;
   const std::filesystem::path summary = std::filesystem::path(a.analyse_only) / "summary.json";
   std::ifstream in(summary);
   if (!in)
@@ -78,7 +86,9 @@ int analyse_recorded_run(const ExperimentArgs& a) {
   return reporting_errors([&]() -> int {
     std::vector<core::Override> overrides;
     for (const auto& s : a.cfg.sets) overrides.push_back(core::parse_override(s));
-    const core::RunConfig cfg = core::load_config(config_of_run(a), overrides);
+    const auto eff = a.cfg.config.empty() ? effective_config_of(a.analyse_only) : std::nullopt;
+    const core::RunConfig cfg =
+        eff ? core::parse_config(eff->text, eff->file, overrides) : core::load_config(config_of_run(a), overrides);
     const auto* perp = find_perpendicularity(cfg);
     if (!perp) {
       fmt::print(std::cerr, "mint: error: {}: the experiment needs a module with plugin: perpendicularity\n", cfg.file);
@@ -91,6 +101,64 @@ int analyse_recorded_run(const ExperimentArgs& a) {
                a.analyse_only);
     return kExitOk;
   });
+}
+
+// Keeps the columns the metrics need from each recorded row (called on the recorder's writer thread).
+class RowCollector {
+ public:
+  explicit RowCollector(const experiment::ExperimentColumns& c) {
+    wanted_ = {c.time, c.cycle_us};
+    for (const auto& n : c.plane_abc) wanted_.push_back(n);
+    for (const auto& n : c.module_abc) wanted_.push_back(n);
+    for (const auto* axis : {&c.rx, &c.ry})
+      for (const auto* n : {&axis->target, &axis->response, &axis->error, &axis->estimate_raw, &axis->estimate_filtered})
+        wanted_.push_back(*n);
+  }
+  void add(const std::vector<std::string>& names, const double* row) {
+    if (!ready_) {
+      for (const auto& w : wanted_) {
+        const auto it = std::find(names.begin(), names.end(), w);
+        if (it == names.end() || std::find(table_.names.begin(), table_.names.end(), w) != table_.names.end()) continue;
+        table_.names.push_back(w);
+        index_.push_back(static_cast<std::size_t>(it - names.begin()));
+      }
+      table_.columns.resize(table_.names.size());
+      ready_ = true;
+    }
+    for (std::size_t i = 0; i < index_.size(); ++i) table_.columns[i].push_back(row[index_[i]]);
+  }
+  const sdk::CsvColumns& table() {
+    table_.file = "<the run's rows>";
+    return table_;
+  }
+
+ private:
+  std::vector<std::string> wanted_;
+  std::vector<std::size_t> index_;
+  sdk::CsvColumns table_;
+  bool ready_ = false;
+};
+
+// metrics.json from the rows in memory, written whole (a temporary file renamed), then command.txt.
+bool write_metrics_only(const ExperimentArgs& a, const sdk::CsvColumns& table,
+                        const experiment::ExperimentColumns& columns, const experiment::Tolerances& tol) {
+  try {
+    if (!table.find(columns.time)) throw std::runtime_error("the run recorded no row");
+    const auto dir = std::filesystem::path(a.out);
+    const auto m = experiment::compute_metrics(table, columns, tol, experiment::read_summary(dir / "summary.json"));
+    {
+      std::ofstream out(dir / "metrics.json.tmp");
+      out << experiment::metrics_json(m).dump();
+      if (!out) throw std::runtime_error("cannot write " + (dir / "metrics.json.tmp").string());
+    }
+    std::filesystem::rename(dir / "metrics.json.tmp", dir / "metrics.json");
+    std::ofstream(dir / "command.txt") << a.command_line;
+    if (!a.quiet) fmt::print("wrote {}/metrics.json\n", a.out);
+    return true;
+  } catch (const std::exception& e) {
+    fmt::print(std::cerr, "mint: error: experiment: {}\n", e.what());
+    return false;
+  }
 }
 
 int run_experiment(const ExperimentArgs& a) {
@@ -120,11 +188,24 @@ int run_experiment(const ExperimentArgs& a) {
     experiment::ProgressBar bar(std::cerr, total, "s", !a.no_progress && experiment::is_terminal(stderr));
     const double period_s = static_cast<double>(rt.config().cycle.period_ns) * 1e-9;
     opt.on_progress = [&](double, std::uint64_t tick) { bar.update(static_cast<double>(tick) * period_s); };
+    const auto columns = experiment::perpendicularity_columns(perp->instance, world_of(rt.config()));
+    RowCollector rows(columns);
+    if (a.metrics_only) {
+      opt.write_csv = a.keep_csv;
+      opt.on_row = [&rows](const std::vector<std::string>& names, const double* row) { rows.add(names, row); };
+    }
     const auto r = rt.run(opt);
     bar.finish();
     if (!a.quiet) print_run_result(r);
-    const int rc = experiment::write_experiment_outputs(
-        a.out, experiment::perpendicularity_columns(perp->instance, world_of(rt.config())), tolerances_of(*perp));
+    if (a.metrics_only) {
+      if (stop_flag()->load()) {
+        fmt::print(std::cerr, "mint: experiment interrupted: no metrics.json written in {}\n", a.out);
+        return 130;
+      }
+      return write_metrics_only(a, rows.table(), columns, tolerances_of(*perp)) && r.rows_dropped == 0 ? kExitOk
+                                                                                                        : kExitFailure;
+    }
+    const int rc = experiment::write_experiment_outputs(a.out, columns, tolerances_of(*perp));
     if (rc != 0) return kExitFailure;
     fmt::print("wrote {}/metrics.json, {}/report.md and plots in {}/plots\n", a.out, a.out, a.out);
     return r.rows_dropped == 0 ? kExitOk : kExitFailure;
@@ -150,7 +231,13 @@ void add_experiment_command(CLI::App& app, Action& action) {
       ->check(duration_validator());
   cmd->add_flag("--quiet", a->quiet, "no log lines");
   cmd->add_flag("--no-progress", a->no_progress, "no progress bar");
-  cmd->callback([&action, a] { action = [a] { return run_experiment(*a); }; });
+  cmd->add_flag("--metrics-only", a->metrics_only,
+                "only metrics.json (from the rows in memory) and summary.json: no run.csv, plots or report");
+  cmd->add_flag("--keep-csv", a->keep_csv, "with --metrics-only: write run.csv too");
+  cmd->callback([&action, a] {
+    a->command_line = run_identity(a->cfg.config, a->cfg.sets, a->duration);
+    action = [a] { return run_experiment(*a); };
+  });
 }
 
 }  // namespace mint::perp_tools

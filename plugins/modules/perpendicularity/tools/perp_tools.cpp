@@ -2,6 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <fstream>
+#include <sstream>
+
 namespace mint::perp_tools {
 
 namespace {
@@ -57,6 +60,29 @@ sdk::Owned<sdk::Estimator> PerpTools::make_estimator(const std::string& plugin_o
     throw std::runtime_error("estimator '" + plugin + "' cannot use the sensor layout of " + config.file + ": " +
                              (why.empty() ? std::string(sdk::to_string(r)) : why));
   return est;
+}
+
+std::optional<EffectiveConfig> effective_config_of(const std::filesystem::path& run_dir) {
+  std::ifstream in(run_dir / "config.yaml");
+  if (!in) return std::nullopt;
+  std::ostringstream text;
+  text << in.rdbuf();
+  EffectiveConfig e{text.str(), {}};
+  try {
+    const YAML::Node summary = YAML::LoadFile((run_dir / "summary.json").string());
+    if (summary["config"] && summary["config"].IsScalar()) e.file = summary["config"].Scalar();
+  } catch (const YAML::Exception&) {
+  }
+  if (e.file.empty()) e.file = (run_dir / "config.yaml").string();
+  return e;
+}
+
+std::string run_identity(const std::string& config, const std::vector<std::string>& sets,
+                         const std::string& duration) {
+  std::string s = "config " + std::filesystem::absolute(config).lexically_normal().string() + "\n";
+  for (const auto& set : sets) s += "set " + set + "\n";
+  if (!duration.empty()) s += "duration " + duration + "\n";
+  return s;
 }
 
 }  // namespace mint::perp_tools

@@ -8,6 +8,7 @@
 
 #include "layout.hpp"
 
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,5 +33,19 @@ struct PerpTools {
   // std::runtime_error when the estimator refuses the layout, naming why.
   sdk::Owned<sdk::Estimator> make_estimator(const std::string& plugin_override);
 };
+
+// A run directory's effective configuration (config.yaml, written by the runtime: the file with
+// its --set overrides) and the file it came from (summary.json "config"; relative file names in
+// the configuration are relative to that file's directory). nullopt when the run has none.
+struct EffectiveConfig {
+  std::string text;  // config.yaml
+  std::string file;  // the configuration file the run was started with
+};
+std::optional<EffectiveConfig> effective_config_of(const std::filesystem::path& run_dir);
+
+// What identifies a `mint experiment --metrics-only` run for `mint compare`'s resume: the
+// configuration, the overrides and the duration, one a line (written to DIR/command.txt).
+std::string run_identity(const std::string& config, const std::vector<std::string>& sets,
+                         const std::string& duration);
 
 }  // namespace mint::perp_tools

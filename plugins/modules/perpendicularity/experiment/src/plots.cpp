@@ -35,7 +35,7 @@ void write_value(std::ostream& out, double v) {
 fs::path install_scripts(const fs::path& plot_dir) {
   fs::path dir = plot_dir / "scripts";  // not const: returned by move
   fs::create_directories(dir);
-  for (const char* name : {"common.gp", "fig9.gp", "fig10.gp", "fig11.gp", "overlay.gp"}) {
+  for (const char* name : {"common.gp", "fig9.gp", "fig10.gp", "fig11.gp", "overlay.gp", "intervals.gp"}) {
     std::ofstream(dir / name, std::ios::binary) << embedded_script(name);
   }
   return dir;
@@ -273,6 +273,46 @@ PlotResult plot_overlay(const std::vector<std::string>& run_names, const std::ve
                            "; n=" + std::to_string(series.size()) + "; names=" + gnuplot_quote(names) +
                            "; ylab=" + gnuplot_quote(channel_label) + "; run_title=''";
   render(program, scripts, "overlay.gp", vars, plot_dir, options, figure, result);
+  result.figures.push_back(figure);
+  return result;
+}
+
+PlotResult plot_intervals(const std::vector<IntervalRow>& rows, const std::string& label, const std::string& title,
+                          const std::string& figure_name, const fs::path& plot_dir, const PlotOptions& options) {
+  PlotResult result;
+  const std::string program = gnuplot_program(options);
+  result.gnuplot_found = program_available(program);
+  fs::create_directories(plot_dir);
+  const fs::path data = plot_dir / (figure_name + ".dat"), points = plot_dir / (figure_name + "_seeds.dat");
+  {
+    std::ofstream d(data), p(points);
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      d << i + 1 << ' ';
+      write_value(d, rows[i].mean);
+      d << ' ';
+      write_value(d, std::isfinite(rows[i].low) ? rows[i].low : rows[i].mean);
+      d << ' ';
+      write_value(d, std::isfinite(rows[i].high) ? rows[i].high : rows[i].mean);
+      std::string n = rows[i].name;
+      std::replace(n.begin(), n.end(), '"', '\'');
+      d << " \"" << n << "\"\n";
+      for (const double v : rows[i].values) {
+        if (!std::isfinite(v)) continue;
+        p << i + 1 << ' ' << v << '\n';
+      }
+    }
+  }
+  Figure figure{figure_name, label + ": mean and 95 % confidence interval over seeds, each variant", {}};
+  if (!result.gnuplot_found) {
+    result.messages.push_back(std::string(kGnuplotInstallHint) + " [looked for '" + program + "']");
+    result.figures.push_back(figure);
+    return result;
+  }
+  const fs::path scripts = install_scripts(plot_dir);
+  const std::string vars = "data=" + gnuplot_quote(data.string()) + "; points=" + gnuplot_quote(points.string()) +
+                           "; n=" + std::to_string(rows.size()) + "; ylab=" + gnuplot_quote(label) +
+                           "; run_title=" + gnuplot_quote(title);
+  render(program, scripts, "intervals.gp", vars, plot_dir, options, figure, result);
   result.figures.push_back(figure);
   return result;
 }

@@ -43,6 +43,16 @@ PlotResult plot_overlay(const std::vector<std::string>& run_names, const std::ve
                         const std::string& channel_label, const std::string& figure_name,
                         const std::filesystem::path& plot_dir, const PlotOptions& options = {});
 
+// One metric of several variants: mean with its confidence interval, and every seed's value.
+struct IntervalRow {
+  std::string name;
+  double mean = kNaN, low = kNaN, high = kNaN;
+  std::vector<double> values;
+};
+PlotResult plot_intervals(const std::vector<IntervalRow>& rows, const std::string& label, const std::string& title,
+                          const std::string& figure_name, const std::filesystem::path& plot_dir,
+                          const PlotOptions& options = {});
+
 // The program that will be used, and whether it can be executed.
 std::string gnuplot_program(const PlotOptions& options);
 bool program_available(const std::string& program);
