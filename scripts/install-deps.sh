@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages mint needs to build, test and plot, and to make and check its
 # Debian packages (scripts/package.sh: dpkg-dev for dpkg-shlibdeps, lintian; systemd for
-# systemd-analyze verify). Safe to run again.
+# systemd-analyze verify), and GNU parallel for the test of `mint compare --plan`. Safe to run again.
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
@@ -9,6 +9,7 @@ packages=(
   nlohmann-json3-dev libtinyxml2-dev libmodbus-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
+  parallel
   clang-format
   dpkg-dev lintian systemd
 )

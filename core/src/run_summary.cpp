@@ -148,8 +148,8 @@ void write_effective_config(const RunConfig& cfg, const std::vector<std::string>
                             const std::filesystem::path& dir) {
   std::ofstream out(dir / kEffectiveConfigFile);
   out << "# The effective configuration of this run, written by mint: " << cfg.file
-      << " with its --set overrides applied.\n# Relative file names in it are relative to the directory of "
-      << cfg.file << " (summary.json: config).\n# seed: " << cfg.cycle.seed << "\n# plugins:\n";
+      << " with its --set overrides applied.\n# Relative file names in it are relative to the directory of " << cfg.file
+      << " (summary.json: config).\n# seed: " << cfg.cycle.seed << "\n# plugins:\n";
   for (const auto& p : plugins) out << "#   " << p << "\n";
   out << cfg.root.to_yaml() << "\n";
 }

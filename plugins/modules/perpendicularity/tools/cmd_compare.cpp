@@ -189,7 +189,8 @@ pid_t start_job(const Job& j) {
 std::string clock_text(double s) {
   if (!std::isfinite(s) || s < 0) return "?";
   const auto t = static_cast<long>(s + 0.5);
-  return t >= 3600 ? fmt::format("{}:{:02}:{:02}", t / 3600, t / 60 % 60, t % 60) : fmt::format("{}:{:02}", t / 60, t % 60);
+  return t >= 3600 ? fmt::format("{}:{:02}:{:02}", t / 3600, t / 60 % 60, t % 60)
+                   : fmt::format("{}:{:02}", t / 60, t % 60);
 }
 
 struct PoolResult {
@@ -305,7 +306,8 @@ int write_result(const std::vector<experiment::VariantRuns>& runs, const fs::pat
     fmt::print(std::cerr, "mint: error: no finished run to compare\n");
     return kExitFailure;
   }
-  return experiment::write_grid_comparison(runs, out, comparison_options(a, std::move(notes)), std::cout, std::cerr) == 0
+  return experiment::write_grid_comparison(runs, out, comparison_options(a, std::move(notes)), std::cout, std::cerr) ==
+                 0
              ? kExitOk
              : kExitConfigError;
 }
@@ -343,9 +345,9 @@ int collect(const CompareArgs& a) {
   const auto runs = gather(variants, jobs, missing);
   if (missing > 0) fmt::print("{} of {} runs of the plan are not finished: left out\n", missing, jobs.size());
   const fs::path out = a.out == "runs/compare" ? fs::path(a.collect) : fs::path(a.out);
-  return write_result(runs, out, a,
-                      {fmt::format("Collected from {}: {} of {} runs finished.", a.collect, jobs.size() - missing,
-                                   jobs.size())});
+  return write_result(
+      runs, out, a,
+      {fmt::format("Collected from {}: {} of {} runs finished.", a.collect, jobs.size() - missing, jobs.size())});
 }
 
 // `mint compare DIR1 DIR2 ...`: each a run directory (metrics.json), a variant's directory
@@ -383,8 +385,9 @@ int compare_directories(const CompareArgs& a) {
       }
     }
     if (v.runs.empty())
-      throw std::runtime_error(d + ": no metrics.json (nor seed-*/metrics.json); for a run recorded by mint run: "
-                                   "mint experiment --analyse-only " +
+      throw std::runtime_error(d +
+                               ": no metrics.json (nor seed-*/metrics.json); for a run recorded by mint run: "
+                               "mint experiment --analyse-only " +
                                d);
     for (const auto& other : runs)
       if (other.name == v.name) v.name += "_" + std::to_string(runs.size());
@@ -428,8 +431,9 @@ int run_compare(const CompareArgs& a) {
     }
   const std::vector<Variant> variants = experiment::expand_grid(a.inputs, axes, a.sets);
   if (variants.size() < 2 && a.seeds < 2) {
-    fmt::print(std::cerr, "mint: error: compare needs at least two variants (configurations, --sweep values), or one "
-                          "over --seeds N >= 2\n");
+    fmt::print(std::cerr,
+               "mint: error: compare needs at least two variants (configurations, --sweep values), or one "
+               "over --seeds N >= 2\n");
     return kExitConfigError;
   }
   // Every variant's configuration is loaded once here: a wrong --set fails now, not in 64 logs.
@@ -441,12 +445,13 @@ int run_compare(const CompareArgs& a) {
   write_plan(a.out, variants, jobs);
 
   const std::string seed_note =
-      a.seeds > 0 ? fmt::format("Seeds {}..{} (cycle.seed = {} + r for replicate r = 0..{}), the same for every variant.",
-                                a.seed_base, a.seed_base + a.seeds - 1, a.seed_base, a.seeds - 1)
-                  : std::string("One run a variant, with its configuration's cycle.seed.");
-  std::vector<std::string> notes{fmt::format("{} variants × {} seeds = {} runs.", variants.size(),
-                                             a.seeds > 0 ? a.seeds : 1, jobs.size()),
-                                 seed_note};
+      a.seeds > 0
+          ? fmt::format("Seeds {}..{} (cycle.seed = {} + r for replicate r = 0..{}), the same for every variant.",
+                        a.seed_base, a.seed_base + a.seeds - 1, a.seed_base, a.seeds - 1)
+          : std::string("One run a variant, with its configuration's cycle.seed.");
+  std::vector<std::string> notes{
+      fmt::format("{} variants × {} seeds = {} runs.", variants.size(), a.seeds > 0 ? a.seeds : 1, jobs.size()),
+      seed_note};
   if (!a.plan.empty()) {
     std::ofstream plan(a.plan);
     for (const auto& j : jobs) {
@@ -455,12 +460,12 @@ int run_compare(const CompareArgs& a) {
       plan << line << "\n";
     }
     if (!plan) throw std::runtime_error("cannot write " + a.plan);
-    fmt::print("wrote {} ({} command lines, one a run) and {}/plan.json; when they have run: mint compare --collect {}\n",
-               a.plan, jobs.size(), a.out, a.out);
+    fmt::print(
+        "wrote {} ({} command lines, one a run) and {}/plan.json; when they have run: mint compare --collect {}\n",
+        a.plan, jobs.size(), a.out, a.out);
     return kExitOk;
   }
-  const int jobs_at_once =
-      a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int jobs_at_once = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const PoolResult pool = run_pool(jobs, variants, jobs_at_once, !a.no_progress);
   std::size_t missing = 0;
   const auto runs = gather(variants, jobs, missing);

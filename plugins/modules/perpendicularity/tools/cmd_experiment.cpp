@@ -111,7 +111,8 @@ class RowCollector {
     for (const auto& n : c.plane_abc) wanted_.push_back(n);
     for (const auto& n : c.module_abc) wanted_.push_back(n);
     for (const auto* axis : {&c.rx, &c.ry})
-      for (const auto* n : {&axis->target, &axis->response, &axis->error, &axis->estimate_raw, &axis->estimate_filtered})
+      for (const auto* n :
+           {&axis->target, &axis->response, &axis->error, &axis->estimate_raw, &axis->estimate_filtered})
         wanted_.push_back(*n);
   }
   void add(const std::vector<std::string>& names, const double* row) {
@@ -203,7 +204,7 @@ int run_experiment(const ExperimentArgs& a) {
         return 130;
       }
       return write_metrics_only(a, rows.table(), columns, tolerances_of(*perp)) && r.rows_dropped == 0 ? kExitOk
-                                                                                                        : kExitFailure;
+                                                                                                       : kExitFailure;
     }
     const int rc = experiment::write_experiment_outputs(a.out, columns, tolerances_of(*perp));
     if (rc != 0) return kExitFailure;

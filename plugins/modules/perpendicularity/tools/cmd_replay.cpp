@@ -40,11 +40,13 @@ std::string config_of_run(const std::filesystem::path& csv) {
 
 int run_replay(const ReplayArgs& a) {
   return reporting_errors([&]() -> int {
+    // The run's effective configuration (its --set overrides included), else the file it names.
+    const auto eff = a.config.empty() ? effective_config_of(std::filesystem::path(a.csv).parent_path()) : std::nullopt;
     const std::string config = a.config.empty() ? config_of_run(a.csv) : a.config;
-    if (config.empty())
+    if (config.empty() && !eff)
       throw std::runtime_error("no --config given and no config named in " +
                                (std::filesystem::path(a.csv).parent_path() / "summary.json").string());
-    PerpTools tools(config, {}, a.module);
+    PerpTools tools = eff ? PerpTools(*eff, a.module) : PerpTools(config, {}, a.module);
     auto est = tools.make_estimator(a.estimator);
     const std::string est_name =
         a.estimator.empty() ? tools.module->params.child("estimator").string("plugin") : a.estimator;
@@ -104,7 +106,8 @@ void add_replay_command(CLI::App& app, Action& action) {
   auto a = std::make_shared<ReplayArgs>();
   auto* cmd = app.add_subcommand("replay", "re-estimate a recorded run's distances with another estimator");
   cmd->add_option("csv", a->csv, "run.csv of a recorded run")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--config", a->config, "configuration (default: the one in the run's summary.json)");
+  cmd->add_option("--config", a->config,
+                  "configuration (default: the run's effective one, config.yaml, with its --set overrides)");
   cmd->add_option("--estimator", a->estimator, "estimator plugin (default: the configured one)");
   cmd->add_option("--module", a->module, "module instance (default: the first perpendicularity module)");
   cmd->add_option("--distances", a->distances, "filtered (default) or raw distances");

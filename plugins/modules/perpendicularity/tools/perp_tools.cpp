@@ -22,9 +22,13 @@ sdk::CycleInfo cycle_of(const core::RunConfig& cfg) {
 
 PerpTools::PerpTools(const std::string& config_file, const std::vector<core::Override>& overrides,
                      const std::string& module_name)
-    : config(core::load_config(config_file, overrides)),
-      loader(make_loader(config)),
-      host(loader, cycle_of(config), core::default_logger()) {
+    : PerpTools(core::load_config(config_file, overrides), module_name) {}
+
+PerpTools::PerpTools(const EffectiveConfig& effective, const std::string& module_name)
+    : PerpTools(core::parse_config(effective.text, effective.file), module_name) {}
+
+PerpTools::PerpTools(core::RunConfig cfg, const std::string& module_name)
+    : config(std::move(cfg)), loader(make_loader(config)), host(loader, cycle_of(config), core::default_logger()) {
   for (const auto& m : config.modules) {
     if ((module_name.empty() && m.plugin == "perpendicularity") || m.instance == module_name) {
       module = &m;
@@ -77,8 +81,7 @@ std::optional<EffectiveConfig> effective_config_of(const std::filesystem::path& 
   return e;
 }
 
-std::string run_identity(const std::string& config, const std::vector<std::string>& sets,
-                         const std::string& duration) {
+std::string run_identity(const std::string& config, const std::vector<std::string>& sets, const std::string& duration) {
   std::string s = "config " + std::filesystem::absolute(config).lexically_normal().string() + "\n";
   for (const auto& set : sets) s += "set " + set + "\n";
   if (!duration.empty()) s += "duration " + duration + "\n";

@@ -15,6 +15,13 @@
 
 namespace mint::perp_tools {
 
+// A run directory's effective configuration (config.yaml, written by the runtime: the file with
+// its --set overrides) and the file it came from (summary.json "config"; relative file names in
+// the configuration are relative to that file's directory). nullopt when the run has none.
+struct EffectiveConfig {
+  std::string text;  // config.yaml
+  std::string file;  // the configuration file the run was started with
+};
 struct PerpTools {
   core::RunConfig config;
   core::PluginLoader loader;
@@ -28,24 +35,19 @@ struct PerpTools {
   // source to read its spec. Throws sdk::ConfigError / core::LoadError.
   PerpTools(const std::string& config_file, const std::vector<core::Override>& overrides,
             const std::string& module_name);
+  // The same from a run's effective configuration (see effective_config_of).
+  PerpTools(const EffectiveConfig& effective, const std::string& module_name);
+  PerpTools(core::RunConfig config, const std::string& module_name);
 
   // The module's estimator (or `plugin_override`), with the layout's geometry set. Throws
   // std::runtime_error when the estimator refuses the layout, naming why.
   sdk::Owned<sdk::Estimator> make_estimator(const std::string& plugin_override);
 };
 
-// A run directory's effective configuration (config.yaml, written by the runtime: the file with
-// its --set overrides) and the file it came from (summary.json "config"; relative file names in
-// the configuration are relative to that file's directory). nullopt when the run has none.
-struct EffectiveConfig {
-  std::string text;  // config.yaml
-  std::string file;  // the configuration file the run was started with
-};
 std::optional<EffectiveConfig> effective_config_of(const std::filesystem::path& run_dir);
 
 // What identifies a `mint experiment --metrics-only` run for `mint compare`'s resume: the
 // configuration, the overrides and the duration, one a line (written to DIR/command.txt).
-std::string run_identity(const std::string& config, const std::vector<std::string>& sets,
-                         const std::string& duration);
+std::string run_identity(const std::string& config, const std::vector<std::string>& sets, const std::string& duration);
 
 }  // namespace mint::perp_tools

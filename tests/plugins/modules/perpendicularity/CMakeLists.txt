@@ -10,3 +10,13 @@ add_test(NAME perpendicularity.experiment_commands
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/experiment_commands
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/experiment_commands.cmake)
 set_tests_properties(perpendicularity.experiment_commands PROPERTIES TIMEOUT 120)
+
+# `mint compare`: grids, an interrupted sweep resumed, seeds, effective configurations, replay;
+# the plan run by GNU parallel when it is installed (scripts/install-deps.sh).
+find_program(MINT_GNU_PARALLEL parallel)
+add_test(NAME perpendicularity.compare_commands
+         COMMAND ${CMAKE_COMMAND} -DMINT=$<TARGET_FILE:mint> -DMINT_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/compare_commands
+                 "-DPARALLEL=$<$<BOOL:${MINT_GNU_PARALLEL}>:${MINT_GNU_PARALLEL}>"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_commands.cmake)
+set_tests_properties(perpendicularity.compare_commands PROPERTIES TIMEOUT 300)

@@ -1,5 +1,5 @@
-#include <mint/experiment/grid_comparison.hpp>
 #include <mint/experiment/grid.hpp>
+#include <mint/experiment/grid_comparison.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -194,14 +194,16 @@ std::string grid_comparison_markdown(const std::vector<VariantRuns>& variants, c
   std::string out = "# " + o.title + "\n\n";
   for (const auto& n : o.notes) out += n + "\n";
   if (!o.notes.empty()) out += "\n";
-  out += "Each cell: mean ± half-width of the 95 % confidence interval of the mean over the seeds "
-         "(Student t, n − 1 degrees of freedom), then the standard deviation (s) and the number of seeds "
-         "(n) when they differ across variants. docs/metrics.md defines every metric.\n\n";
+  out +=
+      "Each cell: mean ± half-width of the 95 % confidence interval of the mean over the seeds "
+      "(Student t, n − 1 degrees of freedom), then the standard deviation (s) and the number of seeds "
+      "(n) when they differ across variants. docs/metrics.md defines every metric.\n\n";
 
   const auto groups = identical_variants(variants);
   if (!groups.empty()) {
-    out += "## Identical variants\n\nThese variants gave the same value of every metric on every common seed: "
-           "the swept setting changed nothing in these runs.\n\n";
+    out +=
+        "## Identical variants\n\nThese variants gave the same value of every metric on every common seed: "
+        "the swept setting changed nothing in these runs.\n\n";
     for (const auto& g : groups) {
       out += "-";
       for (const auto i : g) out += " `" + variants[i].name + "`";
@@ -213,18 +215,19 @@ std::string grid_comparison_markdown(const std::vector<VariantRuns>& variants, c
   if (!o.rank.empty()) {
     const auto rows = rank_variants(variants, o.rank, o.alpha);
     const MetricInfo info = metric_info(o.rank);
-    out += "## Ranking by " + o.rank + (info.unit.empty() ? "" : " (" + info.unit + ")") + ", " + to_string(info.better) +
-           " is better\n\n";
+    out += "## Ranking by " + o.rank + (info.unit.empty() ? "" : " (" + info.unit + ")") + ", " +
+           to_string(info.better) + " is better\n\n";
     out += "Against the best: paired t-test over the common seeds (two-sided; significant when p < " + num(o.alpha) +
            ").\n\n| rank | variant | mean | 95 % CI | s | n | Δ vs best | p | significant |\n"
            "|---:|---|---:|---|---:|---:|---:|---:|---|\n";
     for (std::size_t k = 0; k < rows.size(); ++k) {
       const auto& r = rows[k];
-      out += "| " + std::to_string(k + 1) + " | " + variants[r.variant].name + " | " + num(r.summary.mean) + " | " +
-             (std::isfinite(r.summary.ci_low) ? "[" + num(r.summary.ci_low) + ", " + num(r.summary.ci_high) + "]" : "") +
-             " | " + num(r.summary.sd) + " | " + std::to_string(r.summary.n) + " | " +
-             (k == 0 ? "best" : num(r.vs_best.mean_difference)) + " | " + (k == 0 ? "" : pvalue(r.vs_best.p)) + " | " +
-             (k == 0 ? "" : (r.significant ? "yes" : "no")) + " |\n";
+      out +=
+          "| " + std::to_string(k + 1) + " | " + variants[r.variant].name + " | " + num(r.summary.mean) + " | " +
+          (std::isfinite(r.summary.ci_low) ? "[" + num(r.summary.ci_low) + ", " + num(r.summary.ci_high) + "]" : "") +
+          " | " + num(r.summary.sd) + " | " + std::to_string(r.summary.n) + " | " +
+          (k == 0 ? "best" : num(r.vs_best.mean_difference)) + " | " + (k == 0 ? "" : pvalue(r.vs_best.p)) + " | " +
+          (k == 0 ? "" : (r.significant ? "yes" : "no")) + " |\n";
     }
     out += "\n";
   }
@@ -302,8 +305,8 @@ std::string grid_runs_csv(const std::vector<VariantRuns>& variants) {
   return out;
 }
 
-int write_grid_comparison(const std::vector<VariantRuns>& variants, const fs::path& out,
-                          const GridComparisonOptions& o, std::ostream& log, std::ostream& err) {
+int write_grid_comparison(const std::vector<VariantRuns>& variants, const fs::path& out, const GridComparisonOptions& o,
+                          std::ostream& log, std::ostream& err) {
   const auto keys = all_keys(variants);
   std::vector<std::string> asked = o.plot_metrics;
   if (!o.rank.empty()) asked.push_back(o.rank);
@@ -337,8 +340,8 @@ int write_grid_comparison(const std::vector<VariantRuns>& variants, const fs::pa
       r.high = s.ci_high;
       rows.push_back(std::move(r));
     }
-    const PlotResult pr = plot_intervals(rows, label_of(key), key + " over seeds", "metric_" + file_safe(key),
-                                         out / "plots", o.plot);
+    const PlotResult pr =
+        plot_intervals(rows, label_of(key), key + " over seeds", "metric_" + file_safe(key), out / "plots", o.plot);
     for (const auto& m : pr.messages) err << "compare: " << m << "\n";
     for (const auto& f : pr.figures)
       for (const auto& file : f.files) log << "wrote " << file.string() << "\n";

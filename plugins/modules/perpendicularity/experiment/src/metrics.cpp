@@ -74,38 +74,42 @@ std::vector<TargetStep> detect_steps(const Series& target, const std::vector<Hol
 StepResponse analyse_step(const Series& response, const Series& error, const TargetStep& step, double tolerance_deg) {
   StepResponse out;
   const auto& t = response.t;
-  const double delta = step.to - step.from;
 
-  // Rise time and overshoot, on p(t) = (response - from) / delta.
+  // Rise time and overshoot on p(t) = (response(t) - r0) / (to - r0), r0 = the response where it
+  // starts (its first valid sample of the step): a response that sat off the old target (a dead
+  // zone's residual) is measured over the way it actually has to go.
+  double r0 = kNaN;
+  for (std::size_t k = step.begin; k < step.end && !finite(r0); ++k) r0 = response.y[k];
+  const double delta = step.to - r0;
   double t10 = kNaN, t90 = kNaN;
   std::size_t k90 = step.end;
-  bool first_sample = true, moved_early = false;
   std::size_t prev = step.end;
-  for (std::size_t k = step.begin; k < step.end; ++k) {
-    const double r = response.y[k];
-    if (!finite(r)) continue;
-    const double p = (r - step.from) / delta;
-    if (first_sample) {
-      first_sample = false;
-      if (p >= 0.1) {
-        moved_early = true;
+  // Judged when the response still has at least a quarter of the target's step to go, that way.
+  const double target_delta = step.to - step.from;
+  if (finite(r0) && delta * target_delta > 0.0 && std::abs(delta) >= 0.25 * std::abs(target_delta)) {
+    for (std::size_t k = step.begin; k < step.end; ++k) {
+      const double r = response.y[k];
+      if (!finite(r)) continue;
+      const double p = (r - r0) / delta;
+      if (!finite(t10) && p >= 0.1) t10 = crossing(t[prev], (response.y[prev] - r0) / delta, t[k], p, 0.1);
+      if (finite(t10) && p >= 0.9) {
+        t90 = crossing(t[prev], (response.y[prev] - r0) / delta, t[k], p, 0.9);
+        k90 = k;
         break;
       }
+      prev = k;
     }
-    if (!finite(t10) && p >= 0.1) t10 = crossing(t[prev], (response.y[prev] - step.from) / delta, t[k], p, 0.1);
-    if (finite(t10) && p >= 0.9) {
-      t90 = crossing(t[prev], (response.y[prev] - step.from) / delta, t[k], p, 0.9);
-      k90 = k;
-      break;
-    }
-    prev = k;
   }
-  if (!moved_early && finite(t90)) {
+  if (finite(t90)) {
     out.rise_time_s = t90 - t10;
+    // Overshoot: the peak within the transient, three times as long after the 90 % crossing as
+    // the response took to get there, so that a later correction in the same hold (noise
+    // crossing a dead zone) is not counted as one.
+    const double window_end = t90 + 3.0 * (t90 - step.t0);
     double peak = 1.0;
-    for (std::size_t k = k90; k < step.end; ++k) {
+    for (std::size_t k = k90; k < step.end && t[k] <= window_end; ++k) {
       const double r = response.y[k];
-      if (finite(r)) peak = std::max(peak, (r - step.from) / delta);
+      if (finite(r)) peak = std::max(peak, (r - r0) / delta);
     }
     out.overshoot_pct = (peak - 1.0) * 100.0;
   }

@@ -50,7 +50,7 @@ TEST(Grid, CartesianProductNamesAndCount) {
   ASSERT_EQ(v.size(), 6u);
   const std::vector<std::string> names{"gain=0.5+estimator=vectorial", "gain=0.5+estimator=tangent",
                                        "gain=0.5+estimator=plane_fit", "gain=1+estimator=vectorial",
-                                       "gain=1+estimator=tangent",   "gain=1+estimator=plane_fit"};
+                                       "gain=1+estimator=tangent",     "gain=1+estimator=plane_fit"};
   for (std::size_t i = 0; i < v.size(); ++i) EXPECT_EQ(v[i].name, names[i]);
   EXPECT_EQ(v[4].sets, (std::vector<std::string>{"cycle.stop_after_s=10", "modules[0].params.compensator.params.gain=1",
                                                  "modules[0].params.estimator.plugin=tangent"}));

@@ -191,3 +191,33 @@ TEST(TrackingError, MeanRmsMax) {
   EXPECT_DOUBLE_EQ(percentile_of({1, 2, 3, 4, 5, 6, 7, 8, 9, 10}, 99.0), 10.0);
   EXPECT_DOUBLE_EQ(percentile_of({1, 2, 3, 4, 5, 6, 7, 8, 9, 10}, 50.0), 5.0);
 }
+
+TEST(RiseTime, MeasuredFromWhereTheResponseStarts) {
+  // The response sat 0.3 below the old target (a dead zone's residual) and goes first order to
+  // the new one: p runs from that start, so the rise is still tau ln 9 (measured from the old
+  // target it would start at p = -0.3 and be longer).
+  const double tau = 0.1;
+  Series target, response, error;
+  target.t = response.t = error.t = times(0.001, 10.0 - 0.001);
+  for (double t : target.t) {
+    const double tgt = t < 5.0 ? 0.0 : 1.0;
+    const double r = t < 5.0 ? -0.3 : 1.0 - 1.3 * std::exp(-(t - 5.0) / tau);
+    target.y.push_back(tgt);
+    response.y.push_back(r);
+    error.y.push_back(tgt - r);
+  }
+  const auto steps = detect_steps(target, detect_holds(target.t, {&target.y}));
+  ASSERT_EQ(steps.size(), 1u);
+  const auto r = analyse_step(response, error, steps[0], 0.05);
+  EXPECT_NEAR(r.rise_time_s, tau * std::log(9.0), 1e-5);
+  EXPECT_NEAR(r.overshoot_pct, 0.0, 1e-9);
+}
+
+TEST(Overshoot, ALaterCorrectionInTheHoldIsNotAnOvershoot) {
+  // A first-order rise to 1, then 3 s later a jump to 1.4 (a correction noise triggered): the
+  // first peak is 1, so no overshoot.
+  const auto s = staircase({0.0, 1.0}, 5.0, 0.01, [](double e) { return e < 3.0 ? 1.0 - std::exp(-e / 0.1) : 1.4; });
+  const auto r = analyse_step(s.response, s.error, steps_of(s)[0], 0.5);
+  EXPECT_NEAR(r.rise_time_s, 0.1 * std::log(9.0), 2e-3);
+  EXPECT_NEAR(r.overshoot_pct, 0.0, 1e-6);
+}

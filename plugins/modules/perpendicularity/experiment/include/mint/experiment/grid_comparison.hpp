@@ -34,7 +34,7 @@ const std::vector<std::string>& compared_metric_keys();
 struct VariantRuns {
   std::string name;
   std::vector<std::pair<std::string, std::string>> coordinates;  // sweep axis label, value
-  std::vector<std::uint64_t> seeds;                               // one a run, same order as runs
+  std::vector<std::uint64_t> seeds;                              // one a run, same order as runs
   std::vector<FlatMetrics> runs;
 };
 

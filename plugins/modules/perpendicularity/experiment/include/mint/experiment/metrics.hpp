@@ -44,11 +44,15 @@ std::vector<Hold> detect_holds(const std::vector<double>& t, const std::vector<c
 std::vector<TargetStep> detect_steps(const Series& target, const std::vector<Hold>& holds,
                                      const StepDetection& options = {});
 
-// One step's response. With p(t) = (response(t) - from) / (to - from):
+// One step's response, on the noise-free response (the true module orientation of the world).
+// With r0 = the response at the step's first valid sample (where it starts) and
+// p(t) = (response(t) - r0) / (to - r0):
+//   judged only when the response has at least a quarter of the target's step (to - from) to go
+//     in the step's direction; otherwise rise time and overshoot are NaN.
 //   rise time: from p first reaching 0.1 to p first reaching 0.9 (crossings interpolated
-//     linearly between samples); NaN if p never reaches 0.9 in the hold, or already was >= 0.1 at
-//     the step (the response moved before the target).
-//   overshoot: (max p after the 90 % crossing - 1) * 100, at least 0; NaN without a rise.
+//     linearly between samples); NaN if p never reaches 0.9 in the hold (e.g. a dead zone).
+//   overshoot: (max p - 1) * 100, at least 0, over the transient: from the 90 % crossing t90
+//     to t90 + 3 (t90 - t0); NaN without a rise.
 //   settling time: from t0 until |error| enters the tolerance band for the last time in the hold
 //     (interpolated); 0 if it never leaves the band, NaN if it is outside at the end of the hold.
 struct StepResponse {

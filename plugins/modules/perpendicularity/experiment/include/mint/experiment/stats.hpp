@@ -15,9 +15,9 @@ double student_t_cdf(double t, double dof);
 double student_t_quantile(double p, double dof);
 
 struct Summary {
-  std::size_t n = 0;        // finite values
-  double mean = kNaN;  // NaN when n = 0
-  double sd = kNaN;    // sample standard deviation (n - 1); NaN when n < 2
+  std::size_t n = 0;                     // finite values
+  double mean = kNaN;                    // NaN when n = 0
+  double sd = kNaN;                      // sample standard deviation (n - 1); NaN when n < 2
   double ci_low = kNaN, ci_high = kNaN;  // mean -+ t(0.975, n-1) std / sqrt(n); NaN when n < 2
 };
 // Of the finite values (NaN, e.g. a metric a run could not compute, are left out).
