@@ -326,7 +326,8 @@ void Cycle::record() noexcept {
   stats_.send.add(static_cast<double>(t_sent_ - t_sending_) * 1e-3);
   const double cycle_us = static_cast<double>(t_sent_ - t_received_) * 1e-3;
   stats_.cycle.add(cycle_us);
-  if (t_sent_ - t_received_ > cfg_.cycle.period_ns) ++res_.overruns;
+  // Offline, a tick longer than the period in wall time overruns nothing (no deadline to miss).
+  if (cfg_.cycle.clock != sdk::ClockKind::offline && t_sent_ - t_received_ > cfg_.cycle.period_ns) ++res_.overruns;
 
   sdk::Channels& c = parts_.channels;
   const Eigen::AngleAxisd aa(merged_.linear());

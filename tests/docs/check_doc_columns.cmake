@@ -1,6 +1,6 @@
 # Every run.csv column (and cycle stage) the docs name exists in a run: runs the prototype, DFP
 # and drilling configurations for a few ticks, then looks up each `perp.x`, `world.x`, `core.x`,
-# `drill.x` named in docs/*.md, README.md and the plugins' READMEs in their run.csv headers (or
+# `drill.x`, `robot.x` named in docs/*.md, README.md and the plugins' READMEs in their run.csv headers (or
 # among the stages of summary.json). Names with a placeholder (upper case, <...>) and
 # configuration paths (.params.) are not column names and are left out.
 #   -DMINT=<mint> -DROOT=<source dir> -DWORK_DIR=<scratch>
@@ -31,7 +31,7 @@ set(checked 0)
 set(missing "")
 foreach(doc IN LISTS docs)
   file(READ "${doc}" text)
-  string(REGEX MATCHALL "`(perp|world|core|drill)\\.[a-z0-9_.]+`" names "${text}")
+  string(REGEX MATCHALL "`(perp|world|core|drill|robot)\\.[a-z0-9_.]+`" names "${text}")
   foreach(quoted IN LISTS names)
     string(REGEX REPLACE "^`(.*)`$" "\\1" name "${quoted}")
     if(name MATCHES "\\.params\\.|\\.(hpp|cpp|md|yaml)$|\\.$")
