@@ -84,9 +84,10 @@ StepResponse analyse_step(const Series& response, const Series& error, const Tar
   double t10 = kNaN, t90 = kNaN;
   std::size_t k90 = step.end;
   std::size_t prev = step.end;
-  // Judged when the response still has at least a quarter of the target's step to go, that way.
+  // Judged when the response still has at least half of the target's step to go, that way (nearer, the
+  // figures relative to (to - r0) would blow up).
   const double target_delta = step.to - step.from;
-  if (finite(r0) && delta * target_delta > 0.0 && std::abs(delta) >= 0.25 * std::abs(target_delta)) {
+  if (finite(r0) && delta * target_delta > 0.0 && std::abs(delta) >= 0.5 * std::abs(target_delta)) {
     for (std::size_t k = step.begin; k < step.end; ++k) {
       const double r = response.y[k];
       if (!finite(r)) continue;

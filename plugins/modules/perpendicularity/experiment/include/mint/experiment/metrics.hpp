@@ -47,7 +47,7 @@ std::vector<TargetStep> detect_steps(const Series& target, const std::vector<Hol
 // One step's response, on the noise-free response (the true module orientation of the world).
 // With r0 = the response at the step's first valid sample (where it starts) and
 // p(t) = (response(t) - r0) / (to - r0):
-//   judged only when the response has at least a quarter of the target's step (to - from) to go
+//   judged only when the response has at least half of the target's step (to - from) to go
 //     in the step's direction; otherwise rise time and overshoot are NaN.
 //   rise time: from p first reaching 0.1 to p first reaching 0.9 (crossings interpolated
 //     linearly between samples); NaN if p never reaches 0.9 in the hold (e.g. a dead zone).
