@@ -42,9 +42,8 @@ foreach(i RANGE 3)
   string(JSON name GET "${plan}" variants ${i} name)
   list(APPEND names "${name}")
 endforeach()
-set(expected "estimator=vectorial+deadband_deg=0.5_1.5;estimator=vectorial+deadband_deg=0.2_0.6;"
-             "estimator=tangent+deadband_deg=0.5_1.5;estimator=tangent+deadband_deg=0.2_0.6")
-string(JOIN "" expected ${expected})
+set(expected "estimator=vectorial+deadband_deg=0.5_1.5" "estimator=vectorial+deadband_deg=0.2_0.6"
+             "estimator=tangent+deadband_deg=0.5_1.5" "estimator=tangent+deadband_deg=0.2_0.6")
 if(NOT nv EQUAL 4 OR NOT names STREQUAL expected)
   message(FATAL_ERROR "grid variants: ${nv}: ${names}")
 endif()
