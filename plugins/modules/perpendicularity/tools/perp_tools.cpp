@@ -82,7 +82,9 @@ std::optional<EffectiveConfig> effective_config_of(const std::filesystem::path& 
 }
 
 std::string run_identity(const std::string& config, const std::vector<std::string>& sets, const std::string& duration) {
-  std::string s = "config " + std::filesystem::absolute(config).lexically_normal().string() + "\n";
+  std::error_code ec;
+  const auto path = config.empty() ? std::filesystem::path() : std::filesystem::absolute(config, ec);
+  std::string s = "config " + (ec ? config : path.lexically_normal().string()) + "\n";
   for (const auto& set : sets) s += "set " + set + "\n";
   if (!duration.empty()) s += "duration " + duration + "\n";
   return s;
