@@ -292,3 +292,53 @@ TEST(Recorder, DefaultLimitsAreAFractionOfTheFreeSpace) {
   EXPECT_GE(l.min_free_bytes, 16ull << 20);
   EXPECT_LE(l.min_free_bytes, 1ull << 30);
 }
+
+// A row sink (mint compare's runs): every pushed row reaches it, in order, on the writer thread;
+// without the file nothing is opened and the rows still count as written.
+TEST(Recorder, RowSinkGetsEveryRowWithoutAFile) {
+  const auto file = temp_file("sink");
+  fs::remove(file);
+  std::vector<double> seen;
+  std::thread::id sink_thread;
+  mint::core::RowSink sink;
+  sink.write_file = false;
+  sink.on_row = [&](const double* row) {
+    seen.push_back(row[0]);
+    seen.push_back(row[1]);
+    sink_thread = std::this_thread::get_id();
+  };
+  {
+    Recorder rec(file, {"time_s", "x"}, 8, {}, sink);
+    for (int i = 0; i < 1000; ++i) {
+      const double row[2] = {i * 0.012, -0.5 * i};
+      ASSERT_TRUE(rec.push_wait(row));
+    }
+    rec.close();
+    EXPECT_EQ(rec.rows_written(), 1000u);
+    EXPECT_EQ(rec.rows_dropped(), 0u);
+  }
+  EXPECT_FALSE(fs::exists(file));
+  ASSERT_EQ(seen.size(), 2000u);
+  for (int i = 0; i < 1000; ++i) {
+    EXPECT_EQ(seen[2 * i], i * 0.012);
+    EXPECT_EQ(seen[2 * i + 1], -0.5 * i);
+  }
+  EXPECT_NE(sink_thread, std::this_thread::get_id());
+}
+
+TEST(Recorder, RowSinkBesidesTheFile) {
+  const auto file = temp_file("sink_and_file");
+  std::size_t rows = 0;
+  mint::core::RowSink sink;
+  sink.on_row = [&](const double*) { ++rows; };
+  {
+    Recorder rec(file, {"time_s"}, 8, {}, sink);
+    for (int i = 0; i < 10; ++i) {
+      const double row[1] = {static_cast<double>(i)};
+      ASSERT_TRUE(rec.push_wait(row));
+    }
+  }
+  EXPECT_EQ(rows, 10u);
+  EXPECT_EQ(split(read_text(file), '\n').size(), 12u);  // header, 10 rows, the empty rest
+  fs::remove(file);
+}
