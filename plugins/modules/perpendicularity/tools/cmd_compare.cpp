@@ -471,11 +471,12 @@ int run_compare(const CompareArgs& a) {
   const auto runs = gather(variants, jobs, missing);
   fmt::print("{} runs in {:.2f} s wall ({} at a time){}\n", pool.ran, pool.wall_s, jobs_at_once,
              pool.failed ? fmt::format(", {} failed", pool.failed) : std::string());
-  if (pool.interrupted)
+  const bool interrupted = pool.interrupted && missing > 0;  // a Ctrl-C after the last run ended is none
+  if (interrupted)
     notes.push_back(fmt::format("Interrupted: {} of {} runs finished; the same command resumes.", jobs.size() - missing,
                                 jobs.size()));
   const int rc = runs.empty() ? kExitFailure : write_result(runs, a.out, a, notes);
-  if (pool.interrupted) {
+  if (interrupted) {
     fmt::print(std::cerr, "mint: interrupted: {} of {} runs finished (kept); run the same command again to finish\n",
                jobs.size() - missing, jobs.size());
     return 130;
