@@ -2,6 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <fstream>
+#include <sstream>
+
 namespace mint::perp_tools {
 
 namespace {
@@ -19,9 +22,13 @@ sdk::CycleInfo cycle_of(const core::RunConfig& cfg) {
 
 PerpTools::PerpTools(const std::string& config_file, const std::vector<core::Override>& overrides,
                      const std::string& module_name)
-    : config(core::load_config(config_file, overrides)),
-      loader(make_loader(config)),
-      host(loader, cycle_of(config), core::default_logger()) {
+    : PerpTools(core::load_config(config_file, overrides), module_name) {}
+
+PerpTools::PerpTools(const EffectiveConfig& effective, const std::string& module_name)
+    : PerpTools(core::parse_config(effective.text, effective.file), module_name) {}
+
+PerpTools::PerpTools(core::RunConfig cfg, const std::string& module_name)
+    : config(std::move(cfg)), loader(make_loader(config)), host(loader, cycle_of(config), core::default_logger()) {
   for (const auto& m : config.modules) {
     if ((module_name.empty() && m.plugin == "perpendicularity") || m.instance == module_name) {
       module = &m;
@@ -57,6 +64,30 @@ sdk::Owned<sdk::Estimator> PerpTools::make_estimator(const std::string& plugin_o
     throw std::runtime_error("estimator '" + plugin + "' cannot use the sensor layout of " + config.file + ": " +
                              (why.empty() ? std::string(sdk::to_string(r)) : why));
   return est;
+}
+
+std::optional<EffectiveConfig> effective_config_of(const std::filesystem::path& run_dir) {
+  std::ifstream in(run_dir / "config.yaml");
+  if (!in) return std::nullopt;
+  std::ostringstream text;
+  text << in.rdbuf();
+  EffectiveConfig e{text.str(), {}};
+  try {
+    const YAML::Node summary = YAML::LoadFile((run_dir / "summary.json").string());
+    if (summary["config"] && summary["config"].IsScalar()) e.file = summary["config"].Scalar();
+  } catch (const YAML::Exception&) {
+  }
+  if (e.file.empty()) e.file = (run_dir / "config.yaml").string();
+  return e;
+}
+
+std::string run_identity(const std::string& config, const std::vector<std::string>& sets, const std::string& duration) {
+  std::error_code ec;
+  const auto path = config.empty() ? std::filesystem::path() : std::filesystem::absolute(config, ec);
+  std::string s = "config " + (ec ? config : path.lexically_normal().string()) + "\n";
+  for (const auto& set : sets) s += "set " + set + "\n";
+  if (!duration.empty()) s += "duration " + duration + "\n";
+  return s;
 }
 
 }  // namespace mint::perp_tools
