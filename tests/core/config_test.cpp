@@ -126,10 +126,14 @@ TEST(Config, AnOverrideErrorNamesTheSet) {
             "--set cycle.period_ms=-3: value -3 out of range [0.5, 1000]");
   EXPECT_EQ(error_of(kGood, {{"cycle.clock", "fast"}}),
             "--set cycle.clock=fast: expected realtime, robot or offline, got 'fast'");
-  // Below an override that sets a whole map: the key inside it is named too.
+  // Below an override that sets a whole map: the key inside it is named too. A value holding
+  // ": " is quoted as a shell would, so that the place ends at the first ": " after it.
   EXPECT_EQ(error_of(kGood, {{"cycle.realtime", "{ priority: 200 }"}}),
-            "--set cycle.realtime={ priority: 200 }: cycle.realtime.priority: SCHED_FIFO priority must be in [0, 99] "
+            "--set 'cycle.realtime={ priority: 200 }': cycle.realtime.priority: SCHED_FIFO priority must be in [0, 99] "
             "(0 = leave the scheduler alone)");
+  EXPECT_EQ(error_of(kGood, {{"cycle.realtime", "{ priority: 200, cpu: 'x' }"}})
+                .rfind("--set 'cycle.realtime={ priority: 200, cpu: '\\''x'\\'' }': ", 0),
+            0u);
   // A list index as the path names it; the last --set of a path wins.
   EXPECT_EQ(error_of(kGood, {{"cycle.seed", "1"}, {"cycle.seed", "-1"}}),
             "--set cycle.seed=-1: the seed must not be negative");
