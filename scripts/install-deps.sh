@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian packages mint needs to build, test and plot, and to make and check its
 # Debian packages (scripts/package.sh: dpkg-dev for dpkg-shlibdeps, lintian; systemd for
-# systemd-analyze verify). Safe to run again.
+# systemd-analyze verify). The live view (docs/live.md): cpp-httplib and Chart.js to build, headless
+# Chromium for its browser test. Safe to run again.
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
@@ -9,6 +10,7 @@ packages=(
   nlohmann-json3-dev libtinyxml2-dev libmodbus-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
+  libcpp-httplib-dev libjs-chart.js chromium
   clang-format
   dpkg-dev lintian systemd
 )

@@ -16,7 +16,7 @@ namespace mint::app {
 void add_run_command(CLI::App& app, Action& action) {
   struct RunArgs {
     ConfigOptions cfg;
-    std::string clock, duration, status_file;
+    std::string clock, duration, status_file, live;
     RunDirChoice dir;
     std::uint64_t cycles = 0;
     bool quiet = false;
@@ -37,6 +37,15 @@ void add_run_command(CLI::App& app, Action& action) {
   cmd->add_option("--status-file", a->status_file,
                   "write the run's status here about once a second, for `mint status` (default: DIR/status.json)")
       ->type_name("FILE");
+  cmd->add_option("--live", a->live,
+                  "serve the live view (a dashboard in the browser) at [HOST:]PORT, host 127.0.0.1 unless given; "
+                  "docs/live.md")
+      ->type_name("[HOST:]PORT")
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            return core::parse_host_port(v, "127.0.0.1") ? std::string() : "expected [HOST:]PORT such as 8080";
+          },
+          ""));
   cmd->add_flag("--quiet", a->quiet, "no log lines");
   cmd->add_flag("--allow-faulty-run", a->allow_faulty,
                 "exit 0 even when a module was in fault on more than half of its ticks (else exit 3)");
@@ -50,6 +59,7 @@ void add_run_command(CLI::App& app, Action& action) {
       opt.quiet = a->quiet;
       if (a->quiet) core::default_logger()->set_level(spdlog::level::warn);  // the plugins' creation too
       opt.status_file = a->status_file;
+      opt.live = a->live;
       install_stop_signals();
       opt.stop_flag = stop_flag();
       return with_runtime(a->cfg, tw, [&](core::Runtime& rt) {

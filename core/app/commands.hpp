@@ -1,6 +1,6 @@
 #pragma once
 // The `mint` program's built-in commands: the generic ones (run, check, plugins, plugin-check,
-// new-plugin, rt-check, status, help). Each file adds one subcommand to the CLI and runs it. Any other command is
+// new-plugin, rt-check, status, view, help). Each file adds one subcommand to the CLI and runs it. Any other command is
 // an extension shipped by a plugin package (extensions.hpp).
 #include <mint/cli/options.hpp>
 #include <mint/cli/session.hpp>
@@ -17,5 +17,6 @@ void add_new_plugin_command(CLI::App& app, Action& action);
 void add_rt_check_command(CLI::App& app, Action& action);
 void add_status_command(CLI::App& app, Action& action);
 void add_help_command(CLI::App& app, Action& action);
+void add_view_command(CLI::App& app, Action& action);  // mint view RUN_DIR (docs/live.md)
 
 }  // namespace mint::app

@@ -40,6 +40,7 @@ int run_mint(int argc, char** argv) {
   mint::app::add_new_plugin_command(app, action);
   mint::app::add_rt_check_command(app, action);
   mint::app::add_status_command(app, action);
+  mint::app::add_view_command(app, action);
   mint::app::add_help_command(app, action);
   if (argc >= 2 && argv[1][0] != '-') {
     std::vector<std::string> built_ins;

@@ -137,7 +137,7 @@ RunConfig build(const Params& root, const std::string& file, sdk::ConfigErrorCol
   // Each part is checked even when an earlier one failed: one pass reports every error.
   errors.collect([&] {
     root.reject_unknown_keys(
-        {"mint", "description", "cycle", "limits", "world", "robot", "modules", "record", "plugin_path"});
+        {"mint", "description", "cycle", "limits", "world", "robot", "modules", "record", "plugin_path", "live"});
   });
   errors.collect([&] {
     const auto version = root.integer("mint");
@@ -151,6 +151,9 @@ RunConfig build(const Params& root, const std::string& file, sdk::ConfigErrorCol
   read_plugins(root, cfg, errors);
   errors.collect([&] { read_record(root.child_or_empty("record"), cfg); });
   errors.collect([&] { read_plugin_path(root, file, cfg); });
+  errors.collect([&] {
+    if (root.has("live")) cfg.live = read_live_config(root.child("live"));
+  });
   return cfg;
 }
 

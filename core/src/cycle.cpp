@@ -1,5 +1,7 @@
 #include "cycle.hpp"
 
+#include "telemetry_setup.hpp"
+
 #include <mint/core/arbitration.hpp>
 #include <mint/sdk/geometry.hpp>
 #include <mint/sdk/step_limit.hpp>
@@ -69,7 +71,7 @@ Cycle::Cycle(const CycleParts& parts, const CoreChannels& channels, const RunOpt
       stopping_module_(parts.modules.size()),
       scheduler_(mono_, cfg_.cycle.period_ns),
       limiter_(cfg_.limits),
-      row_(1 + parts.channels.size(), sdk::kNaN),
+      row_(1 + parts.channels.size() + kTelemetryExtraColumns, sdk::kNaN),
       outputs_(parts.modules.size()),
       contributes_(parts.modules.size(), 0) {
   const std::size_t n = parts.modules.size();
@@ -346,6 +348,12 @@ void Cycle::record() noexcept {
   // record is the point of the run. On a real clock a full queue drops (and counts) instead.
   if (cfg_.cycle.clock == sdk::ClockKind::offline) recorder_.push_wait(row_.data());
   else recorder_.push(row_.data());
+  if (telemetry_) {  // never waits: a full ring drops the sample (telemetry.hpp)
+    const sdk::Pose& total = limiter_.total();
+    row_[1 + c.size()] = sdk::rad2deg(Eigen::AngleAxisd(total.linear()).angle());
+    row_[2 + c.size()] = total.translation().norm();
+    telemetry_->push(row_.data());
+  }
   if (live_) publish();
 }
 

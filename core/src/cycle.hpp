@@ -14,6 +14,7 @@
 #include <mint/core/runtime.hpp>
 #include <mint/core/scheduler.hpp>
 #include <mint/core/stats.hpp>
+#include <mint/core/telemetry.hpp>
 #include <mint/core/watchdog.hpp>
 #include <mint/sdk/channels.hpp>
 #include <mint/sdk/module.hpp>
@@ -82,6 +83,8 @@ class Cycle {
   // The world ended the run (stop_at_pattern_end): the robot is to be sent Stop with the last answer.
   bool world_ended() const noexcept { return world_ended_; }
   const CycleStats& stats() const noexcept { return stats_; }
+  // The live view: each recorded row, and the accumulated correction, go to it too (null: none).
+  void set_telemetry(Telemetry* t) noexcept { telemetry_ = t; }
   const PeriodicScheduler& scheduler() const noexcept { return scheduler_; }
   const std::vector<ModuleFaults>& faults() const noexcept { return faults_; }
   const std::vector<ModuleArbitration>& arbitration() const noexcept { return arbitration_; }
@@ -134,7 +137,8 @@ class Cycle {
   MonotonicClock mono_;
   PeriodicScheduler scheduler_;
   CorrectionLimiter limiter_;
-  std::vector<double> row_;
+  std::vector<double> row_;  // run.csv's row, then the values only telemetry gets
+  Telemetry* telemetry_ = nullptr;
   sdk::TimeNs last_packet_ns_ = -1;
 
   // Per tick.

@@ -1,5 +1,6 @@
 #include <mint/core/realtime.hpp>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 
@@ -71,6 +72,26 @@ std::vector<std::string> apply_realtime(const RealtimeSettings& settings) noexce
     if (settings.lock_memory) lock_memory(warnings);
   } catch (...) {
     // Only allocation of a warning text can throw; what was applied stays applied.
+  }
+  return warnings;
+}
+
+std::vector<std::string> apply_normal_scheduling() noexcept {
+  std::vector<std::string> warnings;
+  try {
+    sched_param param{};
+    param.sched_priority = 0;
+    if (const int rc = pthread_setschedparam(pthread_self(), SCHED_OTHER, &param); rc != 0)
+      warnings.push_back("could not return a helper thread to normal scheduling (" + error_text(rc) + ")");
+    // Every CPU the machine has: the kernel keeps those of this process's cpuset.
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    const long configured = sysconf(_SC_NPROCESSORS_CONF);
+    for (long c = 0; c < std::min<long>(configured > 0 ? configured : 1, CPU_SETSIZE); ++c)
+      CPU_SET(static_cast<std::size_t>(c), &set);
+    if (const int rc = pthread_setaffinity_np(pthread_self(), sizeof set, &set); rc != 0)
+      warnings.push_back("could not let a helper thread run on every CPU (" + error_text(rc) + ")");
+  } catch (...) {
   }
   return warnings;
 }

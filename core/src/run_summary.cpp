@@ -87,6 +87,11 @@ nlohmann::json counters_json(const RunConfig& cfg, const RunResult& res) {
                     {"rows_not_recorded", res.rows_not_recorded},
                     {"max_bytes", res.record_max_bytes},
                     {"bytes", res.bytes_recorded}};
+  if (res.live)
+    j["telemetry"] = {{"rows", res.telemetry_rows},
+                      {"dropped", res.telemetry_dropped},
+                      {"frames", res.telemetry_frames},
+                      {"datagrams", res.telemetry_datagrams}};
   return j;
 }
 

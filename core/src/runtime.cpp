@@ -3,6 +3,7 @@
 #include "cycle.hpp"
 #include "run_setup.hpp"
 #include "run_summary.hpp"
+#include "telemetry_setup.hpp"
 
 #include <mint/core/arbitration.hpp>
 #include <mint/core/plugin_host.hpp>
@@ -84,6 +85,7 @@ struct Runtime::Impl {
   std::shared_ptr<spdlog::logger> log;
   EventQueue& events;
   sdk::Channels& channels;
+  PluginLoader& loader;
 
   // Declaration order matters (destruction runs backwards): the modules and the sensors they own
   // go before the robot, and all of them before the world, whose services they use.
@@ -106,7 +108,8 @@ struct Runtime::Impl {
         host(l, cycle_info(cfg), default_logger()),
         log(default_logger()),
         events(host.events()),
-        channels(host.channels()) {
+        channels(host.channels()),
+        loader(l) {
     world = create_world(host, cfg);  // first: the others may use its services
     // The robot and each module are created even when one before them failed, so that one pass
     // (`mint check`) reports every plugin's errors.
@@ -205,6 +208,7 @@ RunResult Runtime::run(const RunOptions& options) {
   const CycleParts parts = m.parts();
   const CoreChannels core_channels = add_core_channels(m.channels, m.module_names);
   std::vector<std::string> columns = prepare_output(opt.out_dir, m.channels, res);
+  std::unique_ptr<Telemetry> telemetry = start_telemetry(m.cfg, opt, columns, m.loader, *m.log);
   Recorder recorder(res.csv, std::move(columns), 16384, recorder_limits(m.cfg, opt.out_dir, *m.log));
   LiveCounters live;
   StatusWriter status(opt.status_file.empty() ? opt.out_dir / "status.json" : opt.status_file,
@@ -216,6 +220,7 @@ RunResult Runtime::run(const RunOptions& options) {
 
   Cycle cycle(parts, core_channels, opt, res, recorder, watchdog);
   cycle.publish_to(&live);
+  cycle.set_telemetry(telemetry.get());
   const auto wall_start = std::chrono::steady_clock::now();
   live.phase.store(static_cast<int>(RunPhase::running), std::memory_order_relaxed);
   res.cycles = cycle.run();
@@ -236,6 +241,14 @@ RunResult Runtime::run(const RunOptions& options) {
   // Shutdown, then flush everything.
   shut_down_plugins(parts, res.watchdog_tripped, cycle.world_ended());
   recorder.close();
+  if (telemetry) {
+    telemetry->stop();
+    res.live = true;
+    res.telemetry_rows = telemetry->rows();
+    res.telemetry_dropped = telemetry->dropped();
+    res.telemetry_frames = telemetry->frames();
+    res.telemetry_datagrams = telemetry->datagrams();
+  }
   housekeeping.stop();
   write_summary(parts, cycle, recorder, res);
   live.phase.store(static_cast<int>(RunPhase::ended), std::memory_order_relaxed);

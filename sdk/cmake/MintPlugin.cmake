@@ -1,11 +1,13 @@
 # mint_add_plugin(<name> KIND <sensor|filter|estimator|compensator|robot|module|world>
-#                 SOURCES <files...> [LIBRARIES <targets...>])
+#                 SOURCES <files...> [LIBRARIES <targets...>] [LIVE_LAYOUT <file.json>])
 # Builds a mint plugin: a shared module named mint_<kind>_<name>.so, the file name the loader
 # looks for. Works in the mint source tree and out of tree after find_package(mint).
 # Out of tree the file lands in the current binary directory (point MINT_PLUGIN_PATH at it);
 # set MINT_PLUGIN_OUTPUT_DIR to choose another, and MINT_PLUGIN_INSTALL_DIR to get an install rule.
+# LIVE_LAYOUT: the plugin's panels in the live view (docs/live.md), copied beside the library as
+# mint_<kind>_<name>.live.json (and installed there).
 function(mint_add_plugin name)
-  cmake_parse_arguments(ARG "" "KIND" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(ARG "" "KIND;LIVE_LAYOUT" "SOURCES;LIBRARIES" ${ARGN})
   set(kinds sensor filter estimator compensator robot module world)
   if(NOT ARG_KIND IN_LIST kinds)
     message(FATAL_ERROR "mint_add_plugin(${name}): KIND must be one of ${kinds}, got '${ARG_KIND}'")
@@ -31,6 +33,18 @@ function(mint_add_plugin name)
     if(TARGET mint_sdk)  # in mint's own tree: libmint_sdk is installed in <libdir>, found from the plugin's folder
       file(RELATIVE_PATH to_libdir "/${MINT_PLUGIN_INSTALL_DIR}" "/${CMAKE_INSTALL_LIBDIR}")
       set_target_properties(${target} PROPERTIES INSTALL_RPATH "$ORIGIN/${to_libdir}")
+    endif()
+  endif()
+  if(ARG_LIVE_LAYOUT)
+    get_filename_component(layout "${ARG_LIVE_LAYOUT}" ABSOLUTE)
+    add_custom_command(TARGET ${target} POST_BUILD
+                       COMMAND ${CMAKE_COMMAND} -E copy_if_different "${layout}"
+                               "$<TARGET_FILE_DIR:${target}>/${target}.live.json"
+                       VERBATIM)
+    set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS "${layout}")  # an edited layout is copied again
+    if(DEFINED MINT_PLUGIN_INSTALL_DIR)
+      install(FILES "${layout}" DESTINATION "${MINT_PLUGIN_INSTALL_DIR}" RENAME "${target}.live.json"
+              COMPONENT plugins)
     endif()
   endif()
   set(MINT_LAST_PLUGIN_TARGET ${target} PARENT_SCOPE)

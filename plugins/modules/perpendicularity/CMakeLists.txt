@@ -12,7 +12,8 @@ target_link_libraries(mint_perpendicularity_core PUBLIC mint::sdk PRIVATE mint_w
 set_target_properties(mint_perpendicularity_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 mint_add_plugin(perpendicularity KIND module SOURCES perpendicularity.cpp
-                LIBRARIES mint_perpendicularity_core mint_plane_math)
+                LIBRARIES mint_perpendicularity_core mint_plane_math
+                LIVE_LAYOUT live_layout.json)  # its panels in the live view (docs/live.md)
 
 add_subdirectory(experiment)
 add_subdirectory(calibration)

@@ -67,6 +67,29 @@ struct LimitsConfig {
   double max_step_change_translation_mm = 0;
 };
 
+// `live:` (docs/live.md): the live view of a run. A browser dashboard over HTTP (host, port) and a
+// PlotJuggler stream over UDP (plotjuggler); either, both, or neither (no block: no telemetry).
+struct LiveConfig {
+  bool dashboard = false;          // serve the dashboard (`port:` or --live)
+  std::string host = "127.0.0.1";  // the dashboard listens here
+  int port = 0;                    // 0: any free port (the log line names it)
+  double rate_hz = 25;             // frames per second of run time, each with min/max over its interval
+  int max_clients = 4;             // dashboard streams at once; the next is refused with 503
+  std::string plotjuggler_host;    // empty: no PlotJuggler stream
+  int plotjuggler_port = 0;
+  bool enabled() const noexcept { return dashboard || plotjuggler_port > 0; }
+};
+
+// The `live:` block (its keys checked and located). In a separate file: core/src/live_config.cpp.
+LiveConfig read_live_config(const sdk::Params& live);
+// "[HOST:]PORT" (HOST defaults to `default_host`; PORT 0 to 65535); nullopt when the text is not
+// such an address.
+struct HostPort {
+  std::string host;
+  int port = 0;
+};
+std::optional<HostPort> parse_host_port(std::string_view text, std::string_view default_host);
+
 struct RunConfig {
   std::string file;
   sdk::Params root;
@@ -82,6 +105,7 @@ struct RunConfig {
   // space of the output folder's file system at the start (Recorder::default_max_bytes).
   std::optional<std::uint64_t> record_max_bytes;
   std::vector<std::filesystem::path> plugin_path;
+  std::optional<LiveConfig> live;  // `live:`; `mint run --live` adds or overrides it
 };
 
 // One `--set key.path=value` override; the value is parsed as YAML (a scalar, [list] or {map}).

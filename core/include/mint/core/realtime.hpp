@@ -18,4 +18,10 @@ struct RealtimeSettings {
 // throws, never aborts.
 std::vector<std::string> apply_realtime(const RealtimeSettings& settings) noexcept;
 
+// The opposite, for a helper thread (the live view's): normal scheduling (SCHED_OTHER, nice
+// unchanged) and every CPU this process may use, whatever the thread that created it had (a new
+// thread inherits its creator's policy and affinity, so one started from a SCHED_FIFO thread
+// pinned to the cycle's CPU would compete with the cycle). Returns what could not be done.
+std::vector<std::string> apply_normal_scheduling() noexcept;
+
 }  // namespace mint::core

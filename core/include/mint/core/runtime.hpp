@@ -34,6 +34,7 @@ struct RunOptions {
   // status.json (run_status.hpp, for `mint status`): rewritten about once a second by the
   // housekeeping thread. Empty: <out_dir>/status.json.
   std::filesystem::path status_file;
+  std::string live;  // `mint run --live [HOST:]PORT`: the live view's dashboard there (docs/live.md)
   // Test hook, called on the cycle thread at the start of every tick and once more with
   // kAfterLastTick when the loop has ended (before shutdown). Must not allocate.
   void (*tick_hook)(std::uint64_t tick, void* user) = nullptr;
@@ -113,6 +114,10 @@ struct RunResult {
   double sim_time_s = 0;
   double jitter_p50_us = 0, jitter_p99_us = 0, jitter_max_us = 0;
   std::vector<StageTiming> stages;
+  // The live view (docs/live.md), when on: rows handed to it, rows dropped (its ring was full),
+  // frames sent.
+  bool live = false;
+  std::uint64_t telemetry_rows = 0, telemetry_dropped = 0, telemetry_frames = 0, telemetry_datagrams = 0;
   std::string stop_reason;
   std::filesystem::path csv, summary;
 };

@@ -1,0 +1,384 @@
+// mint's dashboard (docs/live.md): one page for a live run (/events, Server-Sent Events) and for a
+// recorded one (mint view: /api/frames and a time slider). It knows the core's own channels;
+// everything about a plugin comes from the layout its package ships (meta.instances[].layout),
+// or, without one, a table of the plugin's channels. Read-only: it only GETs.
+'use strict';
+
+const state = {
+  meta: null, col: new Map(), frames: [], paused: false, ended: false, windowS: 10,
+  custom: [], panels: [], live: true, sliderT: null, dirty: true,
+};
+const COLORS = ['#2563eb', '#e8590c', '#2f9e44', '#9c36b5', '#c92a2a', '#0b7285', '#5f3dc4', '#e67700'];
+
+function el(tag, attrs, ...kids) {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs || {})) {
+    if (k === 'class') e.className = v; else if (k === 'text') e.textContent = v; else e.setAttribute(k, v);
+  }
+  for (const k of kids) if (k != null) e.append(k);
+  return e;
+}
+
+function fmt(v) {
+  if (v === null || v === undefined || Number.isNaN(v)) return '–';
+  if (Number.isInteger(v) && Math.abs(v) < 1e9) return String(v);
+  const a = Math.abs(v);
+  if (a !== 0 && (a < 1e-3 || a >= 1e6)) return v.toExponential(3);
+  return v.toFixed(a < 1 ? 4 : a < 100 ? 3 : 1);
+}
+
+function latest() { return state.frames.length ? state.frames[state.frames.length - 1] : null; }
+// The frame shown as "now": the newest, or the slider's in a recorded run.
+function current() {
+  if (state.live || state.sliderT === null) return latest();
+  let lo = 0, hi = state.frames.length - 1;
+  while (lo < hi) { const m = (lo + hi + 1) >> 1; if (state.frames[m].t <= state.sliderT) lo = m; else hi = m - 1; }
+  return state.frames[lo] || null;
+}
+function value(frame, name, which) {
+  const i = state.col.get(name);
+  if (!frame || i === undefined) return null;
+  return frame[which || 'v'][i];
+}
+
+function globRe(pattern, any) {
+  return new RegExp('^' + pattern.split('*').map((s) => s.replace(/[.+?^${}()|[\]\\]/g, '\\$&')).join(any) + '$');
+}
+// Channel names of a layout are relative to their instance; '*' stands for any part of a name
+// without a dot (a sensor's name); a name starting with '/' is absolute.
+function resolve(instance, pattern) {
+  const full = pattern.startsWith('/') ? pattern.slice(1) : instance + '.' + pattern;
+  if (!full.includes('*')) return state.col.has(full) ? [full] : [];
+  const re = globRe(full, '[^.]*');
+  return state.meta.columns.filter((c) => re.test(c));
+}
+function param(inst, path, index) {
+  let p = inst ? inst.params : null;
+  for (const k of String(path).split('.')) p = p && typeof p === 'object' ? p[k] : undefined;
+  if (Array.isArray(p)) p = p[index || 0];
+  return typeof p === 'number' ? p : null;
+}
+function label(labels, v) {
+  if (v === null || v === undefined) return '–';
+  const key = String(Math.round(v));
+  return labels && labels[key] !== undefined ? labels[key] : fmt(v);
+}
+
+// --- panels
+
+function panel(title, ...kids) {
+  const s = el('section', {class: 'panel'}, el('h2', {text: title}), ...kids);
+  document.getElementById('panels').append(s);
+  return s;
+}
+
+function valuesTable(rows) {
+  const tb = el('tbody');
+  for (const r of rows) {
+    const td = el('td', {class: 'value', 'data-channel': r.channel});
+    tb.append(el('tr', {}, el('td', {text: r.label || r.channel, title: r.channel}), td));
+    state.panels.push({kind: 'value', td, channel: r.channel, labels: r.labels});
+  }
+  return el('table', {}, tb);
+}
+
+function bars(rows) {
+  const tb = el('tbody');
+  for (const r of rows) {
+    const bar = el('div', {class: 'bar'}, el('div'));
+    const td = el('td', {class: 'value', 'data-channel': r.channel});
+    tb.append(el('tr', {}, el('td', {text: r.label, title: r.channel}), td,
+                 el('td', {class: 'num', text: '/ ' + fmt(r.limit)}), el('td', {style: 'width:40%'}, bar)));
+    state.panels.push({kind: 'bar', td, bar, channel: r.channel, limit: r.limit});
+  }
+  return el('table', {}, tb);
+}
+
+function chartOptions(unit) {
+  return {animation: false, parsing: false, normalized: true, responsive: true, maintainAspectRatio: false,
+          scales: {x: {type: 'linear', title: {display: true, text: 's'}},
+                   y: {title: {display: !!unit, text: unit || ''}}},
+          plugins: {legend: {labels: {boxWidth: 10, filter: (i) => i.text !== ''}}, tooltip: {enabled: false}}};
+}
+
+// A plot of channels: each its last value per frame and, shaded, its min..max over the frame.
+function plot(container, series, opts) {
+  const canvas = el('canvas', {'data-points': '0'});
+  container.append(el('div', {class: 'chart'}, canvas));
+  const datasets = [];
+  series.forEach((s, k) => {
+    const c = COLORS[k % COLORS.length];
+    datasets.push({label: s.label || s.channel, data: [], borderColor: c, backgroundColor: c, borderWidth: 1.5,
+                   pointRadius: 0, channel: s.channel, which: 'v'});
+    if (s.band !== false) {
+      datasets.push({label: '', data: [], borderWidth: 0, pointRadius: 0, channel: s.channel, which: 'lo',
+                     backgroundColor: c + '22'});
+      datasets.push({label: '', data: [], borderWidth: 0, pointRadius: 0, channel: s.channel, which: 'hi',
+                     backgroundColor: c + '22', fill: '-1'});
+    }
+  });
+  for (const [k, line] of ((opts && opts.lines) || []).entries())
+    datasets.push({label: line.label, data: [], borderColor: '#888', borderDash: [4, 3], borderWidth: 1,
+                   pointRadius: 0, constant: line.value, backgroundColor: '#8882', fill: k === 1 ? '-1' : false});
+  const chart = new Chart(canvas, {type: 'line', data: {datasets}, options: chartOptions(opts && opts.unit)});
+  const p = {kind: 'plot', chart, canvas};
+  state.panels.push(p);
+  return p;
+}
+
+function corePanels() {
+  const m = state.meta, L = m.limits || {};
+  const cyc = panel('Cycle', valuesTable([
+    {channel: 'core.cycle_us', label: 'cycle (µs)'},
+    {channel: 'telemetry.cycle_p99_us', label: 'cycle p99, last 10 s (µs)'},
+    {channel: 'telemetry.overruns', label: 'overruns'},
+    {channel: 'telemetry.dropped', label: 'live samples dropped'},
+    {channel: 'core.fault', label: 'core fault', labels: {0: 'none', 1: 'module error', 2: 'module threw',
+      3: 'module overrun', 4: 'robot invalid', 5: 'module fault', 6: 'correction invalid'}},
+    {channel: 'core.limited', label: 'limited', labels: {0: 'no', 1: 'yes'}},
+    {channel: 'core.robot_valid', label: 'robot state', labels: {0: 'invalid', 1: 'valid'}},
+  ].filter((r) => state.col.has(r.channel))));
+  plot(cyc, [{channel: 'core.cycle_us', label: 'cycle µs'}],
+       {unit: 'µs', lines: m.period_ms ? [{label: 'period', value: m.period_ms * 1000}] : []});
+  const cmd = panel('Command vs limits', bars([
+    ['core.cmd_x_mm', 'step x (mm)', L.max_step_translation_mm], ['core.cmd_y_mm', 'step y (mm)', L.max_step_translation_mm],
+    ['core.cmd_z_mm', 'step z (mm)', L.max_step_translation_mm], ['core.cmd_rx_deg', 'step rx (°)', L.max_step_rotation_deg],
+    ['core.cmd_ry_deg', 'step ry (°)', L.max_step_rotation_deg], ['core.cmd_rz_deg', 'step rz (°)', L.max_step_rotation_deg],
+    ['core.total_rotation_deg', 'total rotation (°)', L.max_total_rotation_deg],
+    ['core.total_translation_mm', 'total translation (mm)', L.max_total_translation_mm],
+  ].filter((r) => state.col.has(r[0])).map(([channel, lbl, limit]) => ({channel, label: lbl, limit}))));
+  plot(cmd, [{channel: 'core.cmd_rx_deg', label: 'rx °'}, {channel: 'core.cmd_ry_deg', label: 'ry °'}], {unit: '°'});
+}
+
+function layoutPanels(inst) {
+  const lay = inst.layout;
+  const title = (t) => (t || inst.plugin) + ' · ' + inst.name;
+  const short = (c) => c.slice(inst.name.length + 1);
+  if (!lay || !Array.isArray(lay.panels)) {
+    const chans = state.meta.columns.filter((c) => c.startsWith(inst.name + '.')).slice(0, 40);
+    if (chans.length) panel(title(inst.kind ? inst.kind + ' ' + inst.plugin : ''),
+                            valuesTable(chans.map((c) => ({channel: c, label: short(c)}))));
+    return;
+  }
+  for (const p of lay.panels) {
+    if (p.type === 'state') {
+      const channel = inst.name + '.' + p.channel;
+      const big = el('span', {class: 'state', 'data-channel': channel});
+      const s = panel(title(p.title), big);
+      state.panels.push({kind: 'state', el: big, channel, labels: p.labels || {}, classes: p.classes || {}});
+      const rows = [];
+      for (const d of p.details || [])
+        for (const c of resolve(inst.name, d.channel)) rows.push({channel: c, label: d.label, labels: d.labels});
+      s.append(valuesTable(rows));
+    } else if (p.type === 'values') {
+      const rows = [];
+      for (const pat of p.channels || [])
+        for (const c of resolve(inst.name, pat)) rows.push({channel: c, label: short(c), labels: (p.labels || {})[pat]});
+      if (rows.length) panel(title(p.title), valuesTable(rows));
+    } else if (p.type === 'plot') {
+      const series = [];
+      for (const pat of p.channels || [])
+        for (const c of resolve(inst.name, pat)) series.push({channel: c, label: short(c), band: p.minmax !== false});
+      if (!series.length) continue;
+      const lines = [];
+      if (p.band) {
+        const b = p.band.value !== undefined ? p.band.value : param(inst, p.band.param, p.band.index);
+        if (b !== null && b !== undefined) lines.push({label: '+' + fmt(b), value: b}, {label: '−' + fmt(b), value: -b});
+      }
+      plot(panel(title(p.title)), series, {unit: p.unit, lines});
+    }
+  }
+}
+
+let customChart = null;
+function addCustom(name) {
+  if (state.custom.includes(name) || !state.col.has(name)) return;
+  state.custom.push(name);
+  const c = COLORS[(state.custom.length - 1) % COLORS.length];
+  customChart.chart.data.datasets.push({label: name, data: [], borderColor: c, backgroundColor: c, borderWidth: 1.5,
+                                        pointRadius: 0, channel: name, which: 'v'});
+  state.dirty = true;
+}
+
+function channelList() {
+  const tb = document.querySelector('#channel-table tbody');
+  for (const c of state.meta.columns.slice(1)) {
+    const btn = el('button', {type: 'button', text: 'plot'});
+    btn.onclick = () => addCustom(c);
+    const tr = el('tr', {'data-name': c}, el('td', {text: c, title: c}), el('td', {class: 'value', 'data-channel': c}),
+                  el('td', {class: 'num'}), el('td', {class: 'num'}), el('td', {}, btn));
+    tb.append(tr);
+    state.panels.push({kind: 'row', tr, channel: c});
+  }
+  document.getElementById('filter').oninput = (e) => {
+    const q = e.target.value.trim();
+    const re = q.includes('*') ? globRe(q, '.*') : null;
+    for (const tr of tb.children) tr.hidden = q !== '' && !(re ? re.test(tr.dataset.name) : tr.dataset.name.includes(q));
+  };
+}
+
+// --- rendering
+
+function windowFrames() {
+  const now = current();
+  if (!now) return [];
+  const t1 = now.t, t0 = state.windowS > 0 ? t1 - state.windowS : -Infinity;
+  let i = state.frames.length - 1;
+  while (i >= 0 && state.frames[i].t > t1) --i;
+  let j = i;
+  while (j >= 0 && state.frames[j].t >= t0) --j;
+  return state.frames.slice(j + 1, i + 1);
+}
+
+function renderChart(p, frames) {
+  let points = 0;
+  const t0 = frames.length ? frames[0].t : 0, t1 = frames.length ? frames[frames.length - 1].t : 1;
+  for (const ds of p.chart.data.datasets) {
+    if (ds.constant !== undefined) { ds.data = [{x: t0, y: ds.constant}, {x: t1, y: ds.constant}]; continue; }
+    const i = state.col.get(ds.channel);
+    ds.data = frames.map((f) => ({x: f.t, y: f[ds.which][i] === null ? NaN : f[ds.which][i]}));
+    if (ds.which === 'v') points += ds.data.length;
+  }
+  p.chart.options.scales.x.min = t0;
+  p.chart.options.scales.x.max = t1;
+  p.chart.update('none');
+  p.canvas.dataset.points = String(points);
+}
+
+function render() {
+  if (!state.meta || !state.dirty || (state.paused && state.live)) return;
+  state.dirty = false;
+  const f = current();
+  document.getElementById('t-now').textContent = f ? f.t.toFixed(2) : '–';
+  document.getElementById('frame-count').textContent = String(state.frames.length);
+  const frames = windowFrames();
+  for (const p of state.panels) {
+    if (p.kind === 'plot') renderChart(p, frames);
+    else if (p.kind === 'value') p.td.textContent = label(p.labels, value(f, p.channel));
+    else if (p.kind === 'row') {
+      const c = p.tr.children;
+      c[1].textContent = fmt(value(f, p.channel));
+      c[2].textContent = fmt(value(f, p.channel, 'lo'));
+      c[3].textContent = fmt(value(f, p.channel, 'hi'));
+    } else if (p.kind === 'state') {
+      const v = value(f, p.channel);
+      p.el.textContent = label(p.labels, v);
+      p.el.className = 'state ' + (v === null ? '' : p.classes[String(Math.round(v))] || '');
+    } else if (p.kind === 'bar') {
+      const v = value(f, p.channel);
+      p.td.textContent = fmt(v);
+      const frac = p.limit > 0 && v !== null ? Math.min(1, Math.abs(v) / p.limit) : 0;
+      p.bar.firstChild.style.width = (100 * frac).toFixed(1) + '%';
+      p.bar.classList.toggle('hot', frac > 0.9);
+    }
+  }
+}
+
+function setStatus(text, cls) {
+  const s = document.getElementById('status');
+  s.textContent = text;
+  s.className = 'status ' + (cls || '');
+}
+
+function addFrame(f) {
+  state.frames.push(f);
+  const keep = state.meta.history_s || 60;
+  let cut = 0;
+  while (cut < state.frames.length && state.frames[cut].t < f.t - keep) ++cut;
+  if (cut > 256) state.frames.splice(0, cut);
+  state.dirty = true;
+}
+
+function summaryPanel() {
+  const s = state.meta.summary, m = state.meta.metrics;
+  if (!s && !m) return;
+  const rows = [];
+  const put = (k, v) => { if (['number', 'string', 'boolean'].includes(typeof v)) rows.push([k, v]); };
+  if (s) {
+    for (const k of ['cycles', 'stop_reason', 'overruns', 'rows_dropped', 'fault_ticks', 'limited_steps']) put(k, s[k]);
+    if (s.stages_us && s.stages_us.cycle) put('cycle p99 (µs)', s.stages_us.cycle.p99_us);
+    if (s.telemetry) put('live samples dropped', s.telemetry.dropped);
+  }
+  const flat = (o, prefix) => {
+    for (const [k, v] of Object.entries(o || {})) {
+      if (rows.length > 60) return;
+      if (v && typeof v === 'object' && !Array.isArray(v)) flat(v, prefix + k + '.'); else put(prefix + k, v);
+    }
+  };
+  if (m) flat(m, 'metrics.');
+  const tb = el('tbody');
+  for (const [k, v] of rows)
+    tb.append(el('tr', {}, el('td', {text: k}), el('td', {class: 'value', text: typeof v === 'number' ? fmt(v) : String(v)})));
+  panel('Run summary', el('table', {}, tb));
+}
+
+function controls() {
+  document.getElementById('pause').onclick = (e) => {
+    state.paused = !state.paused;
+    e.target.textContent = state.paused ? 'Resume' : 'Pause';
+    if (state.live && !state.ended) setStatus(state.paused ? 'paused' : 'live', state.paused ? 'paused' : 'live');
+    state.dirty = true;
+  };
+  document.getElementById('window').onchange = (e) => { state.windowS = Number(e.target.value); state.dirty = true; };
+  document.getElementById('clear-plot').onclick = () => {
+    state.custom = [];
+    customChart.chart.data.datasets = [];
+    state.dirty = true;
+  };
+}
+
+async function start() {
+  const meta = await (await fetch('/api/meta')).json();
+  state.meta = meta;
+  meta.columns.forEach((c, i) => state.col.set(c, i));
+  state.live = meta.mode === 'live';
+  document.getElementById('mode').textContent = state.live ? 'live view' : 'recorded run';
+  document.getElementById('config').textContent = meta.run_dir || meta.config || '';
+  corePanels();
+  for (const inst of meta.instances || []) layoutPanels(inst);
+  summaryPanel();
+  const cc = document.getElementById('custom-chart');
+  customChart = {kind: 'plot', canvas: cc, chart: new Chart(cc, {type: 'line', data: {datasets: []}, options: chartOptions('')})};
+  state.panels.push(customChart);
+  channelList();
+  controls();
+  setInterval(render, 200);
+  if (state.live) {
+    const es = new EventSource('/events');
+    es.onopen = () => { if (!state.paused) setStatus('live', 'live'); };
+    // ?frames=N: a snapshot, the stream closed N frames after the history (headless browsers
+    // wait for the network to be idle before they dump the page: the browser test uses it).
+    const snapshot = Number(new URLSearchParams(location.search).get('frames')) || 0;
+    let received = 0, caughtUp = false;
+    es.addEventListener('live', () => { caughtUp = true; });
+    es.onmessage = (e) => {
+      addFrame(JSON.parse(e.data));
+      if (snapshot && caughtUp && ++received >= snapshot) {
+        es.close();
+        state.ended = true;
+        setStatus('snapshot', 'ended');
+        render();
+      }
+    };
+    es.addEventListener('end', () => { state.ended = true; setStatus('run ended', 'ended'); es.close(); state.dirty = true; });
+    es.onerror = () => { if (!state.ended) setStatus('disconnected', 'error'); };
+  } else {
+    state.frames = await (await fetch('/api/frames')).json();
+    setStatus('recorded', 'ended');
+    const box = document.getElementById('slider-box'), sl = document.getElementById('slider');
+    box.hidden = false;
+    if (state.frames.length) {
+      const t0 = state.frames[0].t, t1 = state.frames[state.frames.length - 1].t;
+      sl.min = t0; sl.max = t1; sl.step = Math.max((t1 - t0) / 5000, 1e-3); sl.value = t1; state.sliderT = t1;
+      document.getElementById('slider-t').textContent = t1.toFixed(2) + ' s';
+    }
+    sl.oninput = () => {
+      state.sliderT = Number(sl.value);
+      document.getElementById('slider-t').textContent = state.sliderT.toFixed(2) + ' s';
+      state.dirty = true;
+    };
+    state.dirty = true;
+  }
+}
+
+start().catch((e) => setStatus('error: ' + e.message, 'error'));
