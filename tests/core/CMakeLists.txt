@@ -13,6 +13,11 @@ target_compile_definitions(mint_core_tests PRIVATE MINT_TEST_PLUGIN_DIR="${MINT_
                                                    MINT_PLUGIN_RELATIVE_DIR="../${MINT_PLUGIN_INSTALL_DIR}")
 add_dependencies(mint_core_tests ${MINT_TEST_PLUGIN_TARGETS})
 
+# The live view (core/src/telemetry*.cpp): frames, the ring, PlotJuggler datagrams, the threads'
+# scheduling, the `live:` block; the dashboard's server under hostile clients on loopback.
+mint_add_test(mint_telemetry_tests SOURCES telemetry_test.cpp telemetry_http_test.cpp
+              LIBRARIES mint_core mint_alloc_counter)
+
 # `mint rt-check`'s measurement, verdict and system checks (core/src/rt_check.cpp, rt_system*.cpp).
 mint_add_test(mint_rt_check_tests SOURCES rt_check_test.cpp LIBRARIES mint_core mint_alloc_counter)
 
