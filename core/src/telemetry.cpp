@@ -323,6 +323,7 @@ void Telemetry::emit(const Frame& f) {
 }
 
 void Telemetry::loop() {
+  pthread_setname_np(pthread_self(), "mint-telemetry");
   apply_normal_scheduling();
   const ThreadScheduling s = current_thread_scheduling();
   sched_policy_.store(s.policy, std::memory_order_release);

@@ -8,6 +8,8 @@
 
 #include <stdexcept>
 
+#include <pthread.h>
+
 namespace mint::core {
 
 namespace {
@@ -165,7 +167,8 @@ DashboardServer::DashboardServer(const std::string& host, int port, int max_clie
     throw std::runtime_error("live view: cannot listen on " + host + ":" + std::to_string(port) +
                              " (address in use, or not an address of this machine)");
   m.thread = std::thread([&m] {
-    apply_normal_scheduling();  // its workers are created from here and inherit this
+    pthread_setname_np(pthread_self(), "mint-live-http");  // its workers inherit the name
+    apply_normal_scheduling();                             // and this
     const ThreadScheduling s = current_thread_scheduling();
     m.sched_policy.store(s.policy);
     m.sched_priority.store(s.priority);

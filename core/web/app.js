@@ -138,8 +138,9 @@ function corePanels() {
     {channel: 'core.limited', label: 'limited', labels: {0: 'no', 1: 'yes'}},
     {channel: 'core.robot_valid', label: 'robot state', labels: {0: 'invalid', 1: 'valid'}},
   ].filter((r) => state.col.has(r.channel))));
-  plot(cyc, [{channel: 'core.cycle_us', label: 'cycle µs'}],
-       {unit: 'µs', lines: m.period_ms ? [{label: 'period', value: m.period_ms * 1000}] : []});
+  if (m.period_ms) cyc.querySelector('tbody').append(el('tr', {}, el('td', {text: 'period (µs)'}),
+                                                         el('td', {class: 'value', text: fmt(m.period_ms * 1000)})));
+  plot(cyc, [{channel: 'core.cycle_us', label: 'cycle µs'}], {unit: 'µs'});
   const cmd = panel('Command vs limits', bars([
     ['core.cmd_x_mm', 'step x (mm)', L.max_step_translation_mm], ['core.cmd_y_mm', 'step y (mm)', L.max_step_translation_mm],
     ['core.cmd_z_mm', 'step z (mm)', L.max_step_translation_mm], ['core.cmd_rx_deg', 'step rx (°)', L.max_step_rotation_deg],
@@ -175,6 +176,13 @@ function layoutPanels(inst) {
       for (const pat of p.channels || [])
         for (const c of resolve(inst.name, pat)) rows.push({channel: c, label: short(c), labels: (p.labels || {})[pat]});
       if (rows.length) panel(title(p.title), valuesTable(rows));
+    } else if (p.type === 'params') {  // settings from the configuration, as given there
+      const tb = el('tbody');
+      for (const k of p.params || []) {
+        const v = inst.params ? inst.params[k] : undefined;
+        if (v !== undefined) tb.append(el('tr', {}, el('td', {text: k}), el('td', {class: 'value', text: JSON.stringify(v)})));
+      }
+      if (tb.children.length) panel(title(p.title), el('table', {}, tb));
     } else if (p.type === 'plot') {
       const series = [];
       for (const pat of p.channels || [])

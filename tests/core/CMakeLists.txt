@@ -52,7 +52,7 @@ set_target_properties(mint_fault_test_chaos PROPERTIES PREFIX "" OUTPUT_NAME "mi
 
 # --- The whole runtime with in-tree plugins.
 mint_add_test(mint_runtime_tests SOURCES runtime_test.cpp LIBRARIES mint_core mint_alloc_counter mint_test_support)
-add_dependencies(mint_runtime_tests mint_robot_sim_kuka mint_world_sim_plane mint_module_perpendicularity mint_sensor_leuze_odsl8
+add_dependencies(mint_runtime_tests mint_robot_sim_kuka mint_robot_kuka_rsi mint_world_sim_plane mint_module_perpendicularity mint_sensor_leuze_odsl8
                  mint_sensor_banner_q50 mint_sensor_wenglor_cp08 mint_filter_kalman mint_estimator_vectorial
                  mint_estimator_tangent mint_estimator_plane_fit mint_compensator_unity_saturation
                  mint_compensator_deadbeat)
@@ -150,3 +150,13 @@ add_test(NAME core.sigterm_ends_a_run_like_ctrl_c
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sigterm_run.sh $<TARGET_FILE:mint> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/sigterm $<TARGET_FILE:mint-rsi-sim>)
 set_tests_properties(core.sigterm_ends_a_run_like_ctrl_c PROPERTIES TIMEOUT 120)
+
+# The live view in headless Chromium (docs/live.md): a real-time run's page read twice a second
+# apart (its time and a live value change, the module's state is shown, every plot has points),
+# and `mint view` of a finished run (time slider, plots). Skipped without chromium (exit 77).
+foreach(mode live view)
+  add_test(NAME core.live_view_in_a_browser_${mode}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/live_browser_test.sh $<TARGET_FILE:mint> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/live-browser-${mode} ${mode})
+  set_tests_properties(core.live_view_in_a_browser_${mode} PROPERTIES TIMEOUT 90 SKIP_RETURN_CODE 77)
+endforeach()

@@ -4,6 +4,7 @@
 #include <mint/core/recorder.hpp>
 #include <mint/core/run_status.hpp>
 #include <mint/core/runtime.hpp>
+#include <mint/core/telemetry.hpp>
 #include <mint/sdk/csv.hpp>
 
 #include <gtest/gtest.h>
@@ -14,7 +15,12 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
+#include <thread>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
 using namespace mint;
@@ -350,4 +356,131 @@ TEST(Runtime, AnOverrideWithAMapValueIsQuotedInTheErrorsPlace) {
   EXPECT_EQ(
       what.rfind("--set 'modules[0].params.sensors[1].params.source={kind: replay, file: nope.csv}': perp.S2: ", 0), 0u)
       << what;
+}
+
+// The live view on (docs/live.md): the dashboard on a free port and the PlotJuggler stream to a
+// loopback receiver. The cycle still does not allocate, and every datagram is strict JSON.
+namespace {
+struct UdpReceiver {
+  int fd = -1;
+  int port = 0;
+  UdpReceiver() {
+    fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
+    socklen_t len = sizeof a;
+    ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
+    port = ntohs(a.sin_port);
+    timeval tv{0, 200'000};
+    ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+    int big = 4 << 20;
+    ::setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &big, sizeof big);
+  }
+  ~UdpReceiver() { ::close(fd); }
+  // Everything that arrives until `done` and then 200 ms of silence (bounded: 20 000 datagrams).
+  std::vector<std::string> collect(const std::atomic<bool>& done) const {
+    std::vector<std::string> out;
+    char buf[65536];
+    while (out.size() < 20000) {
+      const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
+      if (n > 0) out.emplace_back(buf, static_cast<std::size_t>(n));
+      else if (done.load()) break;
+    }
+    return out;
+  }
+};
+}  // namespace
+
+TEST(Runtime, TheCycleDoesNotAllocateWithTheLiveViewOn) {
+  UdpReceiver rx;
+  core::RunOptions opt;
+  opt.stop_after.cycles = 3000;
+  opt.tick_hook = count_after_warmup;
+  const auto r = run(kConfigs + "prototype_sim.yaml",
+                     {{"live", "{ port: 0, plotjuggler: 127.0.0.1:" + std::to_string(rx.port) + " }"}}, "noalloc_live",
+                     opt);
+  ASSERT_EQ(r.cycles, 3000u);
+  EXPECT_EQ(mint::testing::AllocCounter::count(), 0u) << "allocations in 2800 cycles with the live view on";
+  EXPECT_TRUE(r.live);
+  // offline ticks are not paced: the ring fills and drops, counted, and the cycle never waits
+  EXPECT_EQ(r.telemetry_rows + r.telemetry_dropped, 3000u);
+  EXPECT_GT(r.telemetry_frames, 0u);
+  std::ifstream in(r.summary);
+  const auto summary = nlohmann::json::parse(in);
+  EXPECT_EQ(summary["telemetry"]["dropped"], r.telemetry_dropped);
+  EXPECT_EQ(summary["rows_dropped"], 0);  // run.csv is complete as before
+}
+
+TEST(Runtime, EveryPlotJugglerDatagramOfARunIsStrictJsonWithTAndOnlyNumbers) {
+  UdpReceiver rx;
+  std::atomic<bool> done{false};
+  std::vector<std::string> grams;
+  std::thread reader([&] { grams = rx.collect(done); });
+  core::RunOptions opt;
+  opt.stop_after.cycles = 100;  // 1.2 s on the real-time clock: 30 frames at 25 Hz
+  const auto r = run(kConfigs + "prototype_sim.yaml",
+                     {{"cycle.clock", "realtime"}, {"live.plotjuggler", "127.0.0.1:" + std::to_string(rx.port)}},
+                     "plotjuggler", opt);
+  done = true;
+  reader.join();
+  EXPECT_EQ(r.telemetry_dropped, 0u);
+  EXPECT_GE(r.telemetry_frames, 29u);
+  EXPECT_EQ(grams.size(), r.telemetry_datagrams);
+  ASSERT_GT(grams.size(), r.telemetry_frames);  // ~100 channels do not fit one datagram
+  std::set<double> times;
+  std::size_t values = 0;
+  for (const auto& g : grams) {
+    EXPECT_LE(g.size(), 1400u);
+    const auto j = nlohmann::json::parse(g);  // throws on anything but strict JSON
+    ASSERT_TRUE(j.contains("t") && j["t"].is_number());
+    times.insert(j["t"].get<double>());
+    for (const auto& [k, v] : j.items()) {
+      if (k == "t") continue;
+      ASSERT_TRUE(v.is_object()) << k;
+      for (const auto& [kk, vv] : v.items()) {
+        ASSERT_TRUE(vv.is_number()) << k << "/" << kk;
+        ++values;
+      }
+    }
+  }
+  EXPECT_EQ(times.size(), r.telemetry_frames);  // every frame sent, each split with its own t
+  EXPECT_GT(values, 50 * times.size());
+  std::printf("PlotJuggler: %zu datagrams, %zu frames, %zu values\n", grams.size(), times.size(), values);
+}
+
+TEST(Runtime, TheDashboardDescribesEachPluginWithTheLayoutItsPackageShips) {
+  const core::RunConfig cfg = core::load_config(kConfigs + "prototype_sim.yaml");
+  std::vector<std::string> warnings;
+  const nlohmann::json meta = core::dashboard_meta(cfg, loader(), &warnings);
+  EXPECT_TRUE(warnings.empty());
+  EXPECT_EQ(meta["period_ms"], 12);
+  EXPECT_EQ(meta["limits"]["max_step_rotation_deg"], 0.5);
+  std::map<std::string, nlohmann::json> by_name;
+  for (const auto& i : meta["instances"]) by_name[i["name"].get<std::string>()] = i;
+  ASSERT_EQ(by_name.size(), 3u);  // robot, perp, world
+  EXPECT_TRUE(by_name["robot"]["layout"].is_null());  // sim_kuka ships none: a table of its channels
+  const auto& perp = by_name["perp"];
+  EXPECT_EQ(perp["kind"], "module");
+  EXPECT_EQ(perp["params"]["square_tolerance_deg"], nlohmann::json::array({0.5, 1.5}));
+  ASSERT_TRUE(perp["layout"].is_object());
+  EXPECT_GE(perp["layout"]["panels"].size(), 4u);
+}
+
+TEST(Runtime, EveryShippedLiveLayoutIsJsonWithKnownPanelTypes) {
+  std::size_t files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(MINT_BUILD_PLUGIN_DIR)) {
+    const std::string name = e.path().filename().string();
+    if (name.size() < 10 || name.substr(name.size() - 10) != ".live.json") continue;
+    ++files;
+    std::ifstream in(e.path());
+    const auto j = nlohmann::json::parse(in);
+    ASSERT_TRUE(j["panels"].is_array()) << name;
+    for (const auto& p : j["panels"]) {
+      const std::string type = p.value("type", "");
+      EXPECT_TRUE(type == "state" || type == "values" || type == "plot" || type == "params") << name << ": " << type;
+    }
+  }
+  EXPECT_GE(files, 2u);  // perpendicularity, kuka_rsi
 }

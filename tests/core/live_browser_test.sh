@@ -1,0 +1,91 @@
+#!/usr/bin/env bash
+# The live view in a real browser (docs/live.md): `mint run ... --clock realtime --live
+# 127.0.0.1:0`, the page opened twice in headless Chromium a second apart; from the DOM: the run's
+# time and a live value changed, and every plot has points. With `view`: a short run, then
+# `mint view RUN_DIR`, the page with its time slider and plots. Skips (exit 77) without chromium.
+#   live_browser_test.sh MINT SOURCE_DIR WORK_DIR [live|view] [SCREENSHOT.png]
+set -uo pipefail
+mint=$1 src=$2 work=$3 mode=${4:-live} shot=${5:-}
+browser=$(command -v chromium || command -v chromium-browser || true)
+if [ -z "$browser" ]; then
+  echo "SKIP: no chromium on this machine (apt-get install chromium, scripts/install-deps.sh)"
+  exit 77
+fi
+rm -rf "$work" && mkdir -p "$work"
+export HOME=$work/home
+mkdir -p "$HOME"
+pids=()
+cleanup() { for p in "${pids[@]}"; do kill "$p" 2>/dev/null; wait "$p" 2>/dev/null; done; }
+trap cleanup EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+# The address the program prints on stderr ("live view: http://127.0.0.1:PORT/").
+wait_for_url() {
+  for _ in $(seq 1 100); do
+    url=$(grep -o 'http://127.0.0.1:[0-9]*/' "$1" | head -1)
+    [ -n "$url" ] && return 0
+    sleep 0.1
+  done
+  cat "$1"
+  fail "no address printed in 10 s"
+}
+
+# The page's DOM after Chromium ran it (virtual time: it waits for the network to be idle, which
+# the page's ?frames=N snapshot gives it on a live stream).
+dump() {
+  timeout 40 "$browser" --headless --no-sandbox --disable-gpu --no-first-run --user-data-dir="$work/profile" \
+    --window-size=1400,2200 --virtual-time-budget=2500 --dump-dom "$1" 2>"$work/chromium.log"
+}
+text_of() { grep -o "$2\"[^>]*>[^<]*" "$1" | head -1 | sed 's/.*>//'; }
+points() { grep -o 'data-points="[0-9]*"' "$1" | grep -o '[0-9]*'; }
+
+if [ "$mode" = live ]; then
+  "$mint" run "$src/configs/prototype_sim.yaml" --clock realtime --duration 40s --live 127.0.0.1:0 \
+    --out "$work/run" --quiet >"$work/mint.out" 2>"$work/mint.log" &
+  pids+=($!)
+  wait_for_url "$work/mint.log"
+  dump "${url}?frames=5" >"$work/dom1.html" || fail "chromium failed: $(tail -3 "$work/chromium.log")"
+  sleep 1
+  dump "${url}?frames=5" >"$work/dom2.html" || fail "chromium failed"
+  t1=$(text_of "$work/dom1.html" 'id="t-now') t2=$(text_of "$work/dom2.html" 'id="t-now')
+  v1=$(text_of "$work/dom1.html" 'data-channel="core.total_rotation_deg') v2=$(text_of "$work/dom2.html" 'data-channel="core.total_rotation_deg')
+  s1=$(text_of "$work/dom1.html" 'data-channel="world.flange_b_deg') s2=$(text_of "$work/dom2.html" 'data-channel="world.flange_b_deg')
+  echo "read 1: t = $t1 s, total rotation $v1 deg, flange B $s1; read 2: t = $t2 s, $v2 deg, $s2"
+  [[ $t1 =~ ^[0-9]+\.[0-9]+$ && $t2 =~ ^[0-9]+\.[0-9]+$ ]] || fail "no run time on the page"
+  awk -v a="$t1" -v b="$t2" 'BEGIN { exit !(b - a >= 0.9) }' || fail "the run time did not advance by a second ($t1 -> $t2)"
+  [ "$s1" != "$s2" ] || fail "a live value did not change ($s1)"
+  grep -q 'class="state' "$work/dom2.html" || fail "no module state on the page (its layout)"
+  state=$(grep -o 'class="state[^"]*" data-channel="[^"]*">[^<]*' "$work/dom2.html" | head -1 | sed 's/.*>//')
+  echo "module state shown: $state"
+  [ -n "$state" ] && [ "$state" != "–" ] || fail "the module state is empty"
+  dom=$work/dom2.html
+else
+  "$mint" run "$src/configs/prototype_sim.yaml" --cycles 1500 --out "$work/run" --quiet >"$work/run.log" 2>&1 \
+    || fail "the run failed: $(tail -3 "$work/run.log")"
+  "$mint" view "$work/run" --port 0 --serve-for 60s 2>"$work/mint.log" &
+  pids+=($!)
+  wait_for_url "$work/mint.log"
+  dump "$url" >"$work/dom1.html" || fail "chromium failed: $(tail -3 "$work/chromium.log")"
+  dom=$work/dom1.html
+  grep -q 'id="slider-box" hidden' "$dom" && fail "no time slider"
+  grep -q 'id="slider"' "$dom" || fail "no time slider"
+  grep -q '>recorded run<' "$dom" || fail "not shown as a recorded run"
+  t=$(text_of "$dom" 'id="t-now')
+  echo "recorded run: t = $t s at the slider's end"
+  awk -v a="$t" 'BEGIN { exit !(a > 17.9 && a < 18.1) }' || fail "the slider does not end at the run's end (18 s): $t"
+  grep -q 'Run summary' "$dom" || fail "no run summary panel"
+fi
+n=0 empty=0
+for p in $(points "$dom"); do
+  n=$((n + 1))
+  [ "$p" -gt 0 ] || empty=$((empty + 1))
+done
+echo "plots: $n, of them without points: $empty (the custom plot starts empty)"
+[ "$n" -ge 6 ] || fail "fewer than 6 plots on the page"
+[ "$empty" -le 1 ] || fail "$empty plots without points"
+if [ -n "$shot" ]; then
+  timeout 40 "$browser" --headless --no-sandbox --disable-gpu --no-first-run --user-data-dir="$work/profile" \
+    --window-size=1400,1500 --virtual-time-budget=2500 --screenshot="$shot" "${url}?frames=5" 2>>"$work/chromium.log"
+  echo "screenshot: $shot"
+fi
+echo "PASS"
