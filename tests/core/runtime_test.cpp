@@ -398,9 +398,9 @@ TEST(Runtime, TheCycleDoesNotAllocateWithTheLiveViewOn) {
   core::RunOptions opt;
   opt.stop_after.cycles = 3000;
   opt.tick_hook = count_after_warmup;
-  const auto r = run(kConfigs + "prototype_sim.yaml",
-                     {{"live", "{ port: 0, plotjuggler: 127.0.0.1:" + std::to_string(rx.port) + " }"}}, "noalloc_live",
-                     opt);
+  const auto r =
+      run(kConfigs + "prototype_sim.yaml",
+          {{"live", "{ port: 0, plotjuggler: 127.0.0.1:" + std::to_string(rx.port) + " }"}}, "noalloc_live", opt);
   ASSERT_EQ(r.cycles, 3000u);
   EXPECT_EQ(mint::testing::AllocCounter::count(), 0u) << "allocations in 2800 cycles with the live view on";
   EXPECT_TRUE(r.live);
@@ -459,7 +459,7 @@ TEST(Runtime, TheDashboardDescribesEachPluginWithTheLayoutItsPackageShips) {
   EXPECT_EQ(meta["limits"]["max_step_rotation_deg"], 0.5);
   std::map<std::string, nlohmann::json> by_name;
   for (const auto& i : meta["instances"]) by_name[i["name"].get<std::string>()] = i;
-  ASSERT_EQ(by_name.size(), 3u);  // robot, perp, world
+  ASSERT_EQ(by_name.size(), 3u);                      // robot, perp, world
   EXPECT_TRUE(by_name["robot"]["layout"].is_null());  // sim_kuka ships none: a table of its channels
   const auto& perp = by_name["perp"];
   EXPECT_EQ(perp["kind"], "module");

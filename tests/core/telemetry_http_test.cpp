@@ -89,7 +89,8 @@ struct Fixture {
       row[1] = 50;
       for (std::uint64_t k = 0; run.load(); ++k) {
         row[0] = static_cast<double>(k) * 0.012;
-        for (std::size_t c = 2; c < row.size(); ++c) row[c] = static_cast<double>(k % 100) / 7.0 + static_cast<double>(c);
+        for (std::size_t c = 2; c < row.size(); ++c)
+          row[c] = static_cast<double>(k % 100) / 7.0 + static_cast<double>(c);
         (t.push(row.data()) ? pushed : refused).fetch_add(1);
         std::this_thread::sleep_for(std::chrono::milliseconds(2));
       }
@@ -135,24 +136,29 @@ TEST(DashboardServer, ServesThePageItsAssetsAndTheRunsDescription) {
 
 TEST(DashboardServer, OnlyBuiltInPathsAreServedNothingFromTheFileSystem) {
   Fixture f;
-  for (const char* path : {"/../../../../etc/passwd", "/..%2f..%2f..%2fetc%2fpasswd", "/%2e%2e/%2e%2e/etc/passwd",
-                           "/etc/passwd", "//etc/passwd", "/app.js/../../etc/passwd", "/index.html%00.js",
-                           "/CMakeLists.txt", "/core/web/app.js"}) {
+  for (const char* path :
+       {"/../../../../etc/passwd", "/..%2f..%2f..%2fetc%2fpasswd", "/%2e%2e/%2e%2e/etc/passwd", "/etc/passwd",
+        "//etc/passwd", "/app.js/../../etc/passwd", "/index.html%00.js", "/CMakeLists.txt", "/core/web/app.js"}) {
     const std::string r = get(f.port(), path);
     EXPECT_NE(status_of(r), 200) << path;
     EXPECT_EQ(r.find("root:"), std::string::npos) << path;
   }
   // and nothing but GET
-  EXPECT_NE(status_of(talk(f.port(), "POST /api/meta HTTP/1.1\r\nHost: x\r\nContent-Length: 2\r\n"
-                                         "Connection: close\r\n\r\n{}")),
+  EXPECT_NE(status_of(talk(f.port(),
+                           "POST /api/meta HTTP/1.1\r\nHost: x\r\nContent-Length: 2\r\n"
+                           "Connection: close\r\n\r\n{}")),
             200);
   EXPECT_NE(status_of(talk(f.port(), "DELETE / HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n")), 200);
 }
 
 TEST(DashboardServer, SurvivesTenThousandMalformedRequestsAndAOneMegabyteHeader) {
   Fixture f;
-  const std::vector<std::string> junk{"\r\n\r\n", "GET\r\n\r\n", "GET / HTTP/9.9\r\n\r\n", "\x16\x03\x01\x02\x00\x01",
-                                      "GET / HTTP/1.1\r\nContent-Length: -5\r\n\r\n", std::string(300, '\0'),
+  const std::vector<std::string> junk{"\r\n\r\n",
+                                      "GET\r\n\r\n",
+                                      "GET / HTTP/9.9\r\n\r\n",
+                                      "\x16\x03\x01\x02\x00\x01",
+                                      "GET / HTTP/1.1\r\nContent-Length: -5\r\n\r\n",
+                                      std::string(300, '\0'),
                                       "GET /" + std::string(20000, 'a') + " HTTP/1.1\r\n\r\n",
                                       "GET / HTTP/1.1\r\nHost: x\r\nTransfer-Encoding: chunked\r\n\r\nzz\r\n"};
   // 10 000 requests over 250 connections (pipelined junk: the server must close or answer each)
@@ -181,7 +187,8 @@ TEST(DashboardServer, FiftyClientsAtOnceAndTheFifthStreamIsRefusedWith503) {
     send_all(fd, "GET /events HTTP/1.1\r\nHost: x\r\n\r\n");
     streams.push_back(fd);
   }
-  for (int i = 0; i < 200 && f.t.server()->streams() < 4; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  for (int i = 0; i < 200 && f.t.server()->streams() < 4; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   EXPECT_EQ(f.t.server()->streams(), 4);
   const std::string fifth = get(f.port(), "/events");
   EXPECT_EQ(status_of(fifth), 503);
@@ -202,7 +209,8 @@ TEST(DashboardServer, FiftyClientsAtOnceAndTheFifthStreamIsRefusedWith503) {
   ASSERT_GT(n, 0);
   EXPECT_NE(std::string(buf, static_cast<std::size_t>(n)).find("text/event-stream"), std::string::npos);
   for (int fd : streams) ::close(fd);
-  for (int i = 0; i < 300 && f.t.server()->streams() > 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  for (int i = 0; i < 300 && f.t.server()->streams() > 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   EXPECT_EQ(f.t.server()->streams(), 0) << "closed streams are given back";
   EXPECT_GE(f.t.server()->refused(), 2u);
   EXPECT_EQ(f.refused.load(), 0u);
