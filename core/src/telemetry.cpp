@@ -383,8 +383,13 @@ void Telemetry::stop() {
   accepting_.store(false, std::memory_order_relaxed);
   paused_.store(false, std::memory_order_release);
   stopping_.store(true, std::memory_order_release);
-  if (thread_.joinable()) thread_.join();
-  if (server_) server_->stop();
+  if (thread_.joinable()) thread_.join();  // the last frames are published and the store ended
+  if (server_) {
+    // Let the streams deliver them and the end event (a client that does not read is cut off by
+    // its write timeout anyway), then stop.
+    for (int i = 0; i < 100 && server_->streams() > 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    server_->stop();
+  }
   if (udp_fd_ >= 0) ::close(udp_fd_);
   udp_fd_ = -1;
 }
