@@ -46,3 +46,30 @@ echo -n "4 dashboard clients:      "; figures "$work/live"
 hz=$(getconf CLK_TCK)
 python3 -c "print(f'live view threads: {$ticks/$hz:.2f} s of CPU in {$secs - 2} s = {100*$ticks/$hz/($secs-2):.2f} % of one core')"
 for i in 1 2 3 4; do echo "client $i received $(grep -c '^data: ' "$work/client$i.txt") frames"; done
+
+# Third run: the same 4 clients, and hostile traffic the whole time (malformed requests, a 1 MB
+# header, path traversal, clients that connect and never read), over bash's /dev/tcp.
+"$mint" run "$cfg" --clock realtime --duration "${secs}s" --out "$work/hostile" --quiet \
+  --live 127.0.0.1:0 >/dev/null 2>"$work/hostile.log" &
+pid=$!
+for _ in $(seq 1 100); do url=$(grep -o 'http://127.0.0.1:[0-9]*/' "$work/hostile.log" | head -1 || true); [ -n "$url" ] && break; sleep 0.1; done
+port=${url#http://127.0.0.1:}; port=${port%/}
+for i in 1 2 3 4; do curl -s -N "${url}events" >/dev/null 2>&1 & done
+big=$(head -c 1048576 /dev/zero | tr '\0' b)
+(
+  n=0
+  while kill -0 $pid 2>/dev/null; do
+    for junk in $'GET\r\n\r\n' $'GET / HTTP/9.9\r\n\r\n' $'GET /../../etc/passwd HTTP/1.1\r\n\r\n' \
+                $'\x16\x03\x01' "GET / HTTP/1.1"$'\r\n'"X: $big"$'\r\n\r\n'; do
+      { exec 3<>"/dev/tcp/127.0.0.1/$port" && printf '%s' "$junk" >&3 && exec 3>&-; } 2>/dev/null || true
+      n=$((n + 1))
+    done
+    { exec 4<>"/dev/tcp/127.0.0.1/$port" && printf 'GET /events HTTP/1.1\r\n\r\n' >&4; } 2>/dev/null || true  # never read
+    sleep 0.05
+  done
+  echo "$n" >"$work/hostile.count"
+) &
+wait $pid || true
+sleep 0.5
+echo -n "4 clients + hostile HTTP: "; figures "$work/hostile"
+echo "hostile requests sent: $(cat "$work/hostile.count" 2>/dev/null || echo '?')"
