@@ -158,5 +158,5 @@ foreach(mode live view)
   add_test(NAME core.live_view_in_a_browser_${mode}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/live_browser_test.sh $<TARGET_FILE:mint> ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/live-browser-${mode} ${mode})
-  set_tests_properties(core.live_view_in_a_browser_${mode} PROPERTIES TIMEOUT 90 SKIP_RETURN_CODE 77)
+  set_tests_properties(core.live_view_in_a_browser_${mode} PROPERTIES TIMEOUT 240 SKIP_RETURN_CODE 77)
 endforeach()

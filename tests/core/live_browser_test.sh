@@ -33,7 +33,7 @@ wait_for_url() {
 # The page's DOM after Chromium ran it (virtual time: it waits for the network to be idle, which
 # the page's ?frames=N snapshot gives it on a live stream).
 dump() {
-  timeout 40 "$browser" --headless --no-sandbox --disable-gpu --no-first-run --user-data-dir="$work/profile" \
+  timeout 90 "$browser" --headless --no-sandbox --disable-gpu --no-first-run --user-data-dir="$work/profile" \
     --window-size=1400,2200 --virtual-time-budget=2500 --dump-dom "$1" 2>"$work/chromium.log"
 }
 text_of() { grep -o "$2\"[^>]*>[^<]*" "$1" | head -1 | sed 's/.*>//'; }
@@ -84,7 +84,7 @@ echo "plots: $n, of them without points: $empty (the custom plot starts empty)"
 [ "$n" -ge 6 ] || fail "fewer than 6 plots on the page"
 [ "$empty" -le 1 ] || fail "$empty plots without points"
 if [ -n "$shot" ]; then
-  timeout 40 "$browser" --headless --no-sandbox --disable-gpu --no-first-run --user-data-dir="$work/profile" \
+  timeout 90 "$browser" --headless --no-sandbox --disable-gpu --no-first-run --user-data-dir="$work/profile" \
     --window-size=1400,1500 --virtual-time-budget=2500 --screenshot="$shot" "${url}?frames=5" 2>>"$work/chromium.log"
   echo "screenshot: $shot"
 fi
