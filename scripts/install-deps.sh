@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Debian packages mint needs to build, test and plot, and to make and check its
 # Debian packages (scripts/package.sh: dpkg-dev for dpkg-shlibdeps, lintian; systemd for
-# systemd-analyze verify), and GNU parallel for the test of `mint compare --plan`. Safe to run again.
+# systemd-analyze verify), GNU parallel for the test of `mint compare --plan`, and for the live
+# view (docs/live.md) cpp-httplib and Chart.js to build, headless Chromium for its browser test.
+# Safe to run again.
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
@@ -10,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
   parallel
+  libcpp-httplib-dev libjs-chart.js chromium
   clang-format
   dpkg-dev lintian systemd
 )

@@ -13,6 +13,11 @@ target_compile_definitions(mint_core_tests PRIVATE MINT_TEST_PLUGIN_DIR="${MINT_
                                                    MINT_PLUGIN_RELATIVE_DIR="../${MINT_PLUGIN_INSTALL_DIR}")
 add_dependencies(mint_core_tests ${MINT_TEST_PLUGIN_TARGETS})
 
+# The live view (core/src/telemetry*.cpp): frames, the ring, PlotJuggler datagrams, the threads'
+# scheduling, the `live:` block; the dashboard's server under hostile clients on loopback.
+mint_add_test(mint_telemetry_tests SOURCES telemetry_test.cpp telemetry_http_test.cpp
+              LIBRARIES mint_core mint_alloc_counter)
+
 # `mint rt-check`'s measurement, verdict and system checks (core/src/rt_check.cpp, rt_system*.cpp).
 mint_add_test(mint_rt_check_tests SOURCES rt_check_test.cpp LIBRARIES mint_core mint_alloc_counter)
 
@@ -47,7 +52,7 @@ set_target_properties(mint_fault_test_chaos PROPERTIES PREFIX "" OUTPUT_NAME "mi
 
 # --- The whole runtime with in-tree plugins.
 mint_add_test(mint_runtime_tests SOURCES runtime_test.cpp LIBRARIES mint_core mint_alloc_counter mint_test_support)
-add_dependencies(mint_runtime_tests mint_robot_sim_kuka mint_world_sim_plane mint_module_perpendicularity mint_sensor_leuze_odsl8
+add_dependencies(mint_runtime_tests mint_robot_sim_kuka mint_robot_kuka_rsi mint_world_sim_plane mint_module_perpendicularity mint_sensor_leuze_odsl8
                  mint_sensor_banner_q50 mint_sensor_wenglor_cp08 mint_filter_kalman mint_estimator_vectorial
                  mint_estimator_tangent mint_estimator_plane_fit mint_compensator_unity_saturation
                  mint_compensator_deadbeat)
@@ -145,3 +150,13 @@ add_test(NAME core.sigterm_ends_a_run_like_ctrl_c
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sigterm_run.sh $<TARGET_FILE:mint> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/sigterm $<TARGET_FILE:mint-rsi-sim>)
 set_tests_properties(core.sigterm_ends_a_run_like_ctrl_c PROPERTIES TIMEOUT 120)
+
+# The live view in headless Chromium (docs/live.md): a real-time run's page read twice a second
+# apart (its time and a live value change, the module's state is shown, every plot has points),
+# and `mint view` of a finished run (time slider, plots). Skipped without chromium (exit 77).
+foreach(mode live view)
+  add_test(NAME core.live_view_in_a_browser_${mode}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/live_browser_test.sh $<TARGET_FILE:mint> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/live-browser-${mode} ${mode})
+  set_tests_properties(core.live_view_in_a_browser_${mode} PROPERTIES TIMEOUT 240 SKIP_RETURN_CODE 77)
+endforeach()

@@ -38,6 +38,7 @@ struct RunOptions {
   // names (time_s first); with write_csv = false no run.csv is written (summary.json still is).
   std::function<void(const std::vector<std::string>& columns, const double* row)> on_row;
   bool write_csv = true;
+  std::string live;  // `mint run --live [HOST:]PORT`: the live view's dashboard there (docs/live.md)
   // Test hook, called on the cycle thread at the start of every tick and once more with
   // kAfterLastTick when the loop has ended (before shutdown). Must not allocate.
   void (*tick_hook)(std::uint64_t tick, void* user) = nullptr;
@@ -117,6 +118,10 @@ struct RunResult {
   double sim_time_s = 0;
   double jitter_p50_us = 0, jitter_p99_us = 0, jitter_max_us = 0;
   std::vector<StageTiming> stages;
+  // The live view (docs/live.md), when on: rows handed to it, rows dropped (its ring was full),
+  // frames sent.
+  bool live = false;
+  std::uint64_t telemetry_rows = 0, telemetry_dropped = 0, telemetry_frames = 0, telemetry_datagrams = 0;
   std::string stop_reason;
   std::filesystem::path csv, summary;
 };
