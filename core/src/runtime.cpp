@@ -13,7 +13,6 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
-#include <exception>
 
 #include <unistd.h>
 
@@ -47,37 +46,6 @@ sdk::Owned<sdk::World> create_world(PluginHost& host, const RunConfig& cfg) {
   return sdk::owned_cast<sdk::World>(
       host.create(sdk::World::kKind, w.plugin, w.instance, w.params, cfg.robot.instance));
 }
-
-namespace {
-// Failures of independent plugin creations, kept to be thrown together: the one error as it was,
-// or a LoadError with one line per error.
-class CreationErrors {
- public:
-  template <class F>
-  void collect(F&& create) {
-    try {
-      create();
-    } catch (const sdk::ConfigError& e) {
-      keep(e.what());
-    } catch (const LoadError& e) {
-      keep(e.what());
-    }
-  }
-  void throw_if_any() const {
-    if (count_ == 1) std::rethrow_exception(first_);
-    if (count_ > 1) throw LoadError(text_);
-  }
-
- private:
-  void keep(const char* what) {
-    if (count_++ == 0) first_ = std::current_exception();
-    text_ += (text_.empty() ? "" : "\n") + std::string(what);
-  }
-  std::exception_ptr first_;
-  std::size_t count_ = 0;
-  std::string text_;
-};
-}  // namespace
 
 struct Runtime::Impl {
   RunConfig cfg;
@@ -113,7 +81,7 @@ struct Runtime::Impl {
     world = create_world(host, cfg);  // first: the others may use its services
     // The robot and each module are created even when one before them failed, so that one pass
     // (`mint check`) reports every plugin's errors.
-    CreationErrors errors;
+    sdk::ConfigErrorCollector errors;  // host.create() throws ConfigErrors only
     errors.collect([&] { robot = create<sdk::RobotInterface>(cfg.robot); });
     for (const auto& m : cfg.modules) {
       errors.collect([&] { modules.push_back(create<sdk::Module>(m)); });

@@ -49,23 +49,10 @@ int reporting_errors(const std::function<int()>& body) {
 
 namespace {
 // The configuration has errors: its plugins are still created (those whose entries could be
-// read), so that one pass reports their errors too; then all are thrown together.
-[[noreturn]] void throw_with_the_plugins_errors(core::RunConfig cfg, core::PluginLoader& loader,
-                                                const sdk::ConfigErrorCollector& config_errors) {
-  std::string text;
-  for (const auto& e : config_errors.errors()) text += (text.empty() ? "" : "\n") + std::string(e.what());
+// read), so that one pass reports their errors too, kept beside the file's.
+void collect_the_plugins_errors(core::RunConfig cfg, core::PluginLoader& loader, sdk::ConfigErrorCollector& errors) {
   const bool entries_read = !cfg.robot.plugin.empty() && (!cfg.root.has("world") || cfg.world);
-  if (entries_read) {
-    try {
-      const core::Runtime plugins_only(std::move(cfg), loader);
-    } catch (const sdk::ConfigError& e) {
-      text += "\n" + std::string(e.what());
-    } catch (const core::LoadError& e) {
-      text += "\n" + std::string(e.what());
-    }
-  }
-  if (text.find('\n') == std::string::npos) config_errors.throw_if_any();  // the one error, as it was
-  throw core::LoadError(text);
+  if (entries_read) errors.collect([&] { const core::Runtime plugins_only(std::move(cfg), loader); });
 }
 }  // namespace
 
@@ -79,7 +66,10 @@ int with_runtime(const ConfigOptions& o, const SessionTweaks& tweaks, const std:
     std::vector<std::filesystem::path> extra = cfg.plugin_path;
     extra.insert(extra.end(), o.plugin_dirs.begin(), o.plugin_dirs.end());
     core::PluginLoader loader(core::PluginLoader::default_search_path(extra));
-    if (!config_errors.empty()) throw_with_the_plugins_errors(std::move(cfg), loader, config_errors);
+    if (!config_errors.empty()) {
+      collect_the_plugins_errors(std::move(cfg), loader, config_errors);
+      config_errors.throw_if_any();
+    }
     core::Runtime runtime(std::move(cfg), loader);
     return body(runtime);
   });
