@@ -66,6 +66,7 @@ std::vector<std::string> dry_run_warnings(core::Runtime& runtime, std::uint64_t 
   core::RunOptions options;
   options.out_dir = scratch.path();
   options.stop_after.cycles = cycles;
+  options.no_live = true;  // the file's live view is for its runs: no page, no PlotJuggler stream
   const core::RunResult result = runtime.run(options);
   if (log) log->set_level(level);
 

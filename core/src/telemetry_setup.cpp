@@ -6,6 +6,7 @@
 namespace mint::core {
 
 std::optional<LiveConfig> live_config_of(const RunConfig& cfg, const RunOptions& opt) {
+  if (opt.no_live) return std::nullopt;
   std::optional<LiveConfig> live = cfg.live;
   if (!opt.live.empty()) {
     if (!live) live = LiveConfig{};

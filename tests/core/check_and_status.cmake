@@ -27,6 +27,17 @@ if(NOT at EQUAL -1)
   message(FATAL_ERROR "check as configured warns:\n${err}")
 endif()
 
+expect_in("${out}" "live:    off (mint run --live [HOST:]PORT serves the dashboard)" "check as configured")
+
+# A live view in the file: check names it, and its dry run serves no page (nothing is printed,
+# the port stays free).
+mint(0 check configs/prototype_sim.yaml --set "live={port: 18127, plotjuggler: '127.0.0.1:9870'}")
+expect_in("${out}" "live:    dashboard http://127.0.0.1:18127/ (at most 4 clients), PlotJuggler udp://127.0.0.1:9870, 25 frames/s" "check live")
+string(FIND "${err}" "live view: http" at)
+if(NOT at EQUAL -1)
+  message(FATAL_ERROR "check's dry run served the live view:\n${err}")
+endif()
+
 # The sensors mounted 100 mm from the flange: the plane is beyond their range on every tick.
 mint(0 check configs/prototype_sim.yaml --set "modules[0].params.mount.xyz_mm=[0, 0, 100]")
 expect_in("${err}" "mint: warning: configs/prototype_sim.yaml: a dry run of 50 offline cycles: module 'perp' was in fault on 50 of its 50 ticks" "check far")

@@ -38,7 +38,8 @@ struct RunOptions {
   // names (time_s first); with write_csv = false no run.csv is written (summary.json still is).
   std::function<void(const std::vector<std::string>& columns, const double* row)> on_row;
   bool write_csv = true;
-  std::string live;  // `mint run --live [HOST:]PORT`: the live view's dashboard there (docs/live.md)
+  std::string live;      // `mint run --live [HOST:]PORT`: the live view's dashboard there (docs/live.md)
+  bool no_live = false;  // the file's `live:` is ignored (mint check's dry run serves no page)
   // Test hook, called on the cycle thread at the start of every tick and once more with
   // kAfterLastTick when the loop has ended (before shutdown). Must not allocate.
   void (*tick_hook)(std::uint64_t tick, void* user) = nullptr;
