@@ -1,6 +1,7 @@
 #include "run_setup.hpp"
 
 #include <mint/core/realtime.hpp>
+#include <mint/core/telemetry.hpp>
 
 #include <chrono>
 #include <cstdio>
@@ -52,11 +53,12 @@ Recorder::Limits recorder_limits(const RunConfig& cfg, const std::filesystem::pa
   return l;
 }
 
-Housekeeping::Housekeeping(EventQueue& events, spdlog::logger& log, StatusWriter* status)
-    : events_(events), log_(log), status_(status) {
+Housekeeping::Housekeeping(EventQueue& events, spdlog::logger& log, StatusWriter* status, LogLines* live_log)
+    : events_(events), log_(log), status_(status), live_log_(live_log) {
   thread_ = std::thread([this] {
     const auto seen = [this](const sdk::Event& e) {
       if (status_) status_->observe(e);
+      if (live_log_) live_log_->add(e);
     };
     while (run_.load(std::memory_order_acquire)) {
       events_.drain(log_, seen);

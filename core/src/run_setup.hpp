@@ -30,7 +30,8 @@ Recorder::Limits recorder_limits(const RunConfig& cfg, const std::filesystem::pa
 // With a status writer it also keeps status.json current (about once a second).
 class Housekeeping {
  public:
-  Housekeeping(EventQueue& events, spdlog::logger& log, StatusWriter* status = nullptr);
+  // `live_log`: the live view's log, handed every event too (null: no live view).
+  Housekeeping(EventQueue& events, spdlog::logger& log, StatusWriter* status = nullptr, LogLines* live_log = nullptr);
   ~Housekeeping() { stop(); }
   Housekeeping(const Housekeeping&) = delete;
   Housekeeping& operator=(const Housekeeping&) = delete;
@@ -40,6 +41,7 @@ class Housekeeping {
   EventQueue& events_;
   spdlog::logger& log_;
   StatusWriter* status_;
+  LogLines* live_log_;
   std::atomic<bool> run_{true};
   std::thread thread_;
 };

@@ -133,6 +133,19 @@ std::vector<std::string> Runtime::describe() const {
     out.push_back(fmt::format("claims:  {}: {}{}", impl_->module_names[i], to_string(impl_->claims[i]),
                               c.modules[i].claims ? " (claims: in the file)" : ""));
   out.push_back(fmt::format("record:  {} channels", impl_->channels.size()));
+  if (!c.live || !c.live->enabled()) {
+    out.push_back("live:    off (mint run --live [HOST:]PORT serves the dashboard)");
+  } else {
+    const LiveConfig& l = *c.live;
+    std::string line = "live:    ";
+    if (l.dashboard)
+      line += l.port ? fmt::format("dashboard http://{}:{}/", l.host, l.port)
+                     : fmt::format("dashboard on {}, any free port (the run prints it)", l.host);
+    if (l.dashboard) line += fmt::format(" (at most {} clients)", l.max_clients);
+    if (l.plotjuggler_port > 0)
+      line += fmt::format("{}PlotJuggler udp://{}:{}", l.dashboard ? ", " : "", l.plotjuggler_host, l.plotjuggler_port);
+    out.push_back(line + fmt::format(", {} frames/s", l.rate_hz));
+  }
   return out;
 }
 
@@ -185,7 +198,7 @@ RunResult Runtime::run(const RunOptions& options) {
   LiveCounters live;
   StatusWriter status(opt.status_file.empty() ? opt.out_dir / "status.json" : opt.status_file,
                       status_base(m.cfg, opt.out_dir), live);
-  Housekeeping housekeeping(m.events, *m.log, &status);
+  Housekeeping housekeeping(m.events, *m.log, &status, telemetry ? &telemetry->log_lines() : nullptr);
   Watchdog watchdog(watchdog_poll_ns(m.cfg), 1'000'000'000, watchdog_trip(parts, res), watchdog_no_return(*m.log));
   activate_plugins(parts);
   apply_cycle_realtime(parts);

@@ -287,6 +287,7 @@ Telemetry::Telemetry(std::vector<std::string> columns, TelemetrySetup setup)
       content.meta["rate_hz"] = setup_.live.rate_hz;
       content.meta["history_s"] = setup_.history_s;
       content.live = &store_;
+      content.log = &log_;
       server_ = std::make_unique<DashboardServer>(setup_.live.host, setup_.live.port, setup_.live.max_clients,
                                                   std::move(content));
     }

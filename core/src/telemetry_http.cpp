@@ -6,6 +6,7 @@
 
 #include <httplib.h>
 
+#include <charconv>
 #include <stdexcept>
 
 #include <pthread.h>
@@ -122,6 +123,16 @@ struct DashboardServer::Impl {
       res.set_header("Cache-Control", "no-cache");
       if (content.live) return res.set_content("[]", "application/json");  // live: /events sends the history
       res.set_content(content.frames_json, "application/json");
+    });
+    server.Get("/api/log", [this](const httplib::Request& req, httplib::Response& res) {
+      res.set_header("Cache-Control", "no-cache");
+      std::uint64_t after = 0;  // ?after=N: the lines after the N-th; anything else reads as 0
+      if (req.has_param("after")) {
+        const std::string a = req.get_param_value("after");
+        std::from_chars(a.data(), a.data() + a.size(), after);
+      }
+      res.set_content(content.log ? content.log->json_after(after) : std::string(R"({"next":0,"lines":[]})"),
+                      "application/json");
     });
     server.Get("/events", [this](const httplib::Request&, httplib::Response& res) {
       if (!content.live) {

@@ -7,6 +7,9 @@
 const state = {
   meta: null, col: new Map(), frames: [], paused: false, ended: false, windowS: 10,
   custom: [], panels: [], live: true, sliderT: null, dirty: true,
+  zoom: null,        // {t0, t1}: the time range a drag on a plot chose (every plot shows it)
+  lastFrameMs: 0,    // the browser's clock when the last frame came (a silence shows on the page)
+  logAfter: 0,
 };
 const COLORS = ['#2563eb', '#e8590c', '#2f9e44', '#9c36b5', '#c92a2a', '#0b7285', '#5f3dc4', '#e67700'];
 
@@ -104,7 +107,8 @@ function chartOptions(unit) {
 // A plot of channels: each its last value per frame and, shaded, its min..max over the frame.
 function plot(container, series, opts) {
   const canvas = el('canvas', {'data-points': '0'});
-  container.append(el('div', {class: 'chart'}, canvas));
+  const box = el('div', {class: 'chart'}, canvas);
+  container.append(box);
   const datasets = [];
   series.forEach((s, k) => {
     const c = COLORS[k % COLORS.length];
@@ -122,8 +126,57 @@ function plot(container, series, opts) {
                    pointRadius: 0, constant: line.value, backgroundColor: '#8882', fill: k === 1 ? '-1' : false});
   const chart = new Chart(canvas, {type: 'line', data: {datasets}, options: chartOptions(opts && opts.unit)});
   const p = {kind: 'plot', chart, canvas};
+  dragZoom(p, box);
   state.panels.push(p);
   return p;
+}
+
+// Drag across a plot to zoom every plot to that time range (a live view pauses); double-click or
+// "Reset zoom" to go back.
+function dragZoom(p, box) {
+  const sel = el('div', {class: 'zoom-select', hidden: ''});
+  box.append(sel);
+  let x0 = null;
+  const xOf = (e) => e.clientX - p.canvas.getBoundingClientRect().left;
+  p.canvas.addEventListener('mousedown', (e) => { x0 = xOf(e); });
+  p.canvas.addEventListener('mousemove', (e) => {
+    if (x0 === null) return;
+    const x = xOf(e);
+    sel.hidden = false;
+    sel.style.left = Math.min(x0, x) + 'px';
+    sel.style.width = Math.abs(x - x0) + 'px';
+  });
+  window.addEventListener('mouseup', (e) => {
+    if (x0 === null) return;
+    const x = xOf(e), scale = p.chart.scales.x;
+    sel.hidden = true;
+    if (Math.abs(x - x0) > 5) zoomTo(scale.getValueForPixel(Math.min(x0, x)), scale.getValueForPixel(Math.max(x0, x)));
+    x0 = null;
+  });
+  p.canvas.addEventListener('dblclick', () => zoomTo(null));
+}
+
+// ?drag=F0,F1: mouse events across the first plot from F0 to F1 of its width, as a user's drag
+// (the browser test checks the zoom they give).
+function simulateDrag(f0, f1) {
+  const p = state.panels.find((q) => q.kind === 'plot' && q.canvas.id !== 'custom-chart');
+  if (!p) return;
+  const r = p.canvas.getBoundingClientRect(), y = r.top + r.height / 2;
+  const at = (type, f, target) => (target || p.canvas).dispatchEvent(
+      new MouseEvent(type, {clientX: r.left + f * r.width, clientY: y, bubbles: true}));
+  at('mousedown', f0);
+  at('mousemove', (f0 + f1) / 2);
+  at('mousemove', f1);
+  at('mouseup', f1, window);
+}
+
+function zoomTo(t0, t1) {
+  state.zoom = t0 === null || !(t1 > t0) ? null : {t0, t1};
+  if (state.zoom && state.live && !state.paused) setPaused(true);
+  document.getElementById('reset-zoom').hidden = !state.zoom;
+  document.getElementById('zoom-range').textContent = state.zoom ? state.zoom.t0.toFixed(2) + '–' + state.zoom.t1.toFixed(2) + ' s' : '';
+  state.dirty = true;
+  render(true);
 }
 
 function corePanels() {
@@ -228,6 +281,7 @@ function channelList() {
 // --- rendering
 
 function windowFrames() {
+  if (state.zoom) return state.frames.filter((f) => f.t >= state.zoom.t0 && f.t <= state.zoom.t1);
   const now = current();
   if (!now) return [];
   const t1 = now.t, t0 = state.windowS > 0 ? t1 - state.windowS : -Infinity;
@@ -240,7 +294,8 @@ function windowFrames() {
 
 function renderChart(p, frames) {
   let points = 0;
-  const t0 = frames.length ? frames[0].t : 0, t1 = frames.length ? frames[frames.length - 1].t : 1;
+  let t0 = frames.length ? frames[0].t : 0, t1 = frames.length ? frames[frames.length - 1].t : 1;
+  if (state.zoom) ({t0, t1} = state.zoom);
   for (const ds of p.chart.data.datasets) {
     if (ds.constant !== undefined) { ds.data = [{x: t0, y: ds.constant}, {x: t1, y: ds.constant}]; continue; }
     const i = state.col.get(ds.channel);
@@ -251,10 +306,14 @@ function renderChart(p, frames) {
   p.chart.options.scales.x.max = t1;
   p.chart.update('none');
   p.canvas.dataset.points = String(points);
+  p.canvas.dataset.xMin = t0.toFixed(3);
+  p.canvas.dataset.xMax = t1.toFixed(3);
 }
 
-function render() {
-  if (!state.meta || !state.dirty || (state.paused && state.live)) return;
+function render(force) {
+  if (state.live && !state.ended && !state.paused && state.lastFrameMs && Date.now() - state.lastFrameMs > 1500)
+    setStatus('no tick for ' + ((Date.now() - state.lastFrameMs) / 1000).toFixed(0) + ' s: the robot link is silent or the run is waiting (log below)', 'error');
+  if (!state.meta || !state.dirty || (state.paused && state.live && !force)) return;
   state.dirty = false;
   const f = current();
   document.getElementById('t-now').textContent = f ? f.t.toFixed(2) : '–';
@@ -290,6 +349,8 @@ function setStatus(text, cls) {
 
 function addFrame(f) {
   state.frames.push(f);
+  if (state.live && state.lastFrameMs && Date.now() - state.lastFrameMs > 1500 && !state.paused) setStatus('live', 'live');
+  state.lastFrameMs = Date.now();
   const keep = state.meta.history_s || 60;
   let cut = 0;
   while (cut < state.frames.length && state.frames[cut].t < f.t - keep) ++cut;
@@ -320,13 +381,34 @@ function summaryPanel() {
   panel('Run summary', el('table', {}, tb));
 }
 
+function setPaused(paused) {
+  state.paused = paused;
+  document.getElementById('pause').textContent = paused ? 'Resume' : 'Pause';
+  if (state.live && !state.ended) setStatus(paused ? 'paused' : 'live', paused ? 'paused' : 'live');
+  state.dirty = true;
+}
+
+// The run's events (a link that went silent, a new session and its peer, faults), newest first.
+async function pollLog() {
+  try {
+    const r = await (await fetch('/api/log?after=' + state.logAfter)).json();
+    const list = document.getElementById('log-lines');
+    for (const l of r.lines) {
+      list.prepend(el('li', {class: 'log-' + l.level}, el('span', {class: 'dim', text: fmt(l.t) + ' s '}),
+                      el('span', {class: 'log-level', text: l.level + ' '}), el('span', {text: l.text})));
+      state.logAfter = Math.max(state.logAfter, l.seq);
+    }
+    while (list.children.length > 200) list.lastChild.remove();
+    document.getElementById('log-count').textContent = String(state.logAfter);
+  } catch (e) { /* the run ended or the server went away: the stream's status says so */ }
+}
+
 function controls() {
-  document.getElementById('pause').onclick = (e) => {
-    state.paused = !state.paused;
-    e.target.textContent = state.paused ? 'Resume' : 'Pause';
-    if (state.live && !state.ended) setStatus(state.paused ? 'paused' : 'live', state.paused ? 'paused' : 'live');
-    state.dirty = true;
+  document.getElementById('pause').onclick = () => {
+    setPaused(!state.paused);
+    if (!state.paused && state.zoom) zoomTo(null);  // resuming a live view shows the newest again
   };
+  document.getElementById('reset-zoom').onclick = () => zoomTo(null);
   document.getElementById('window').onchange = (e) => { state.windowS = Number(e.target.value); state.dirty = true; };
   document.getElementById('clear-plot').onclick = () => {
     state.custom = [];
@@ -351,12 +433,18 @@ async function start() {
   channelList();
   controls();
   setInterval(render, 200);
+  const query = new URLSearchParams(location.search);
+  // ?zoom=T0,T1: the plots zoomed to that range, as a drag does (the browser test uses it).
+  const zq = (query.get('zoom') || '').split(',').map(Number);
   if (state.live) {
+    document.getElementById('log').hidden = false;
+    pollLog();
+    setInterval(pollLog, 1000);
     const es = new EventSource('/events');
     es.onopen = () => { if (!state.paused) setStatus('live', 'live'); };
     // ?frames=N: a snapshot, the stream closed N frames after the history (headless browsers
     // wait for the network to be idle before they dump the page: the browser test uses it).
-    const snapshot = Number(new URLSearchParams(location.search).get('frames')) || 0;
+    const snapshot = Number(query.get('frames')) || 0;
     let received = 0, caughtUp = false;
     es.addEventListener('live', () => { caughtUp = true; });
     es.onmessage = (e) => {
@@ -365,7 +453,8 @@ async function start() {
         es.close();
         state.ended = true;
         setStatus('snapshot', 'ended');
-        render();
+        if (zq.length === 2) zoomTo(zq[0], zq[1]);
+        pollLog().then(() => render(true));
       }
     };
     es.addEventListener('end', () => { state.ended = true; setStatus('run ended', 'ended'); es.close(); state.dirty = true; });
@@ -380,6 +469,9 @@ async function start() {
       sl.min = t0; sl.max = t1; sl.step = Math.max((t1 - t0) / 5000, 1e-3); sl.value = t1; state.sliderT = t1;
       document.getElementById('slider-t').textContent = t1.toFixed(2) + ' s';
     }
+    if (zq.length === 2) zoomTo(zq[0], zq[1]);
+    const drag = (query.get('drag') || '').split(',').map(Number);
+    if (drag.length === 2) { render(true); simulateDrag(drag[0], drag[1]); }
     sl.oninput = () => {
       state.sliderT = Number(sl.value);
       document.getElementById('slider-t').textContent = state.sliderT.toFixed(2) + ' s';

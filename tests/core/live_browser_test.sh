@@ -58,6 +58,7 @@ if [ "$mode" = live ]; then
   state=$(grep -o 'class="state[^"]*" data-channel="[^"]*">[^<]*' "$work/dom2.html" | head -1 | sed 's/.*>//')
   echo "module state shown: $state"
   [ -n "$state" ] && [ "$state" != "–" ] || fail "the module state is empty"
+  grep -q '<section class="panel wide" id="log">' "$work/dom2.html" || fail "no Log panel on a live page"
   dom=$work/dom2.html
 else
   "$mint" run "$src/configs/prototype_sim.yaml" --cycles 1500 --out "$work/run" --quiet >"$work/run.log" 2>&1 \
@@ -74,6 +75,26 @@ else
   echo "recorded run: t = $t s at the slider's end"
   awk -v a="$t" 'BEGIN { exit !(a > 17.9 && a < 18.1) }' || fail "the slider does not end at the run's end (18 s): $t"
   grep -q 'Run summary' "$dom" || fail "no run summary panel"
+  # Zoom (a drag on a plot, or ?zoom=T0,T1): every plot shows 2..4 s, with fewer points.
+  dump "${url}?zoom=2,4" >"$work/dom_zoom.html" || fail "chromium failed"
+  grep -q 'id="reset-zoom" type="button"' "$work/dom_zoom.html" || fail "no Reset zoom button"
+  grep -q 'id="reset-zoom" type="button" hidden' "$work/dom_zoom.html" && fail "Reset zoom hidden while zoomed"
+  ranges=$(grep -o '<canvas[^>]*>' "$work/dom_zoom.html" | grep -v 'data-points="0"' \
+    | grep -o 'data-x-min="[^"]*" data-x-max="[^"]*"' | sort | uniq -c)
+  echo "zoomed plots (count, range): $ranges"
+  [ "$(echo "$ranges" | wc -l)" -eq 1 ] && echo "$ranges" | grep -q 'data-x-min="2.000" data-x-max="4.000"' \
+    || fail "the plots are not all zoomed to 2..4 s"
+  sum() { local n=0; for p in $(points "$1"); do n=$((n + p)); done; echo $n; }
+  whole=$(sum "$dom") zoomed=$(sum "$work/dom_zoom.html")
+  echo "points: $whole in the last 10 s, $zoomed zoomed to 2 s"
+  [ "$zoomed" -gt 0 ] && [ $((zoomed * 3)) -lt "$whole" ] || fail "zooming did not reduce the points ($whole -> $zoomed)"
+  # A drag with the mouse (events dispatched on the first plot, ?drag=F0,F1 of its width).
+  dump "${url}?drag=0.25,0.75" >"$work/dom_drag.html" || fail "chromium failed"
+  range=$(text_of "$work/dom_drag.html" 'id="zoom-range')
+  echo "a drag over the middle half of the first plot zoomed to: $range"
+  [[ $range =~ ^([0-9.]+)–([0-9.]+)\ s$ ]] || fail "a drag did not zoom (zoom range '$range')"
+  awk -v a="${BASH_REMATCH[1]}" -v b="${BASH_REMATCH[2]}" 'BEGIN { exit !(a > 8 && b < 18 && b - a > 2 && b - a < 8) }' \
+    || fail "the drag's range $range is not the middle of the last 10 s (8..18 s)"
 fi
 n=0 empty=0
 for p in $(points "$dom"); do

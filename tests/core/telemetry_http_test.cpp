@@ -255,3 +255,62 @@ TEST(DashboardServer, ARecordedRunIsServedWithoutAStream) {
   EXPECT_EQ(frames[1]["v"][1], 2);
   EXPECT_EQ(status_of(get(s.port(), "/events")), 404);
 }
+
+namespace {
+sdk::Event event_at(double t_s, sdk::EventLevel level, const char* message, const char* text = "") {
+  sdk::Event e;
+  e.stamp_ns = static_cast<sdk::TimeNs>(t_s * 1e9);
+  e.level = level;
+  e.source = "robot";
+  e.message = message;
+  e.a = 1000000;
+  e.set_text(text);
+  return e;
+}
+nlohmann::json body_of(const std::string& response) {
+  return nlohmann::json::parse(response.substr(response.find("\r\n\r\n") + 4));
+}
+}  // namespace
+
+TEST(LogLines, KeepsTheNewestEventsAtInfoAndAboveWithTheirSequenceAndRunTime) {
+  core::LogLines log(3);
+  log.add(event_at(0.5, sdk::EventLevel::debug, "left out"));
+  log.add(
+      event_at(1.25, sdk::EventLevel::info, "link connected: session 1 from {text}, first IPOC {}", "10.0.0.2:6008"));
+  for (int i = 0; i < 3; ++i) log.add(event_at(2.0 + i, sdk::EventLevel::warn, "link silent after IPOC {}"));
+  auto all = nlohmann::json::parse(log.json_after(0));
+  EXPECT_EQ(all["next"], 4);
+  ASSERT_EQ(all["lines"].size(), 3u);  // capacity 3: the first info line went
+  EXPECT_EQ(all["lines"][0]["seq"], 2);
+  EXPECT_EQ(all["lines"][0]["level"], "warn");
+  EXPECT_DOUBLE_EQ(all["lines"][2]["t"].get<double>(), 4.0);
+  EXPECT_EQ(all["lines"][2]["text"], "robot: link silent after IPOC 1000000");
+  EXPECT_EQ(nlohmann::json::parse(log.json_after(3))["lines"].size(), 1u);
+  EXPECT_EQ(nlohmann::json::parse(log.json_after(4))["lines"].size(), 0u);
+  core::LogLines one(4);
+  one.add(event_at(1.25, sdk::EventLevel::info, "connected from {text}", "10.0.0.2:6008\xff"));  // not UTF-8
+  const auto line = nlohmann::json::parse(one.json_after(0))["lines"][0];
+  EXPECT_EQ(line["t"], 1.25);
+  EXPECT_EQ(line["text"], "robot: connected from 10.0.0.2:6008\xef\xbf\xbd");  // replaced, not thrown
+}
+
+TEST(DashboardServer, ServesTheRunsLogAfterASequenceNumber) {
+  Fixture f;
+  EXPECT_EQ(body_of(get(f.port(), "/api/log"))["lines"].size(), 0u);
+  f.t.log_lines().add(event_at(1, sdk::EventLevel::info, "link connected: session 1 from {text}", "127.0.0.1:6008"));
+  f.t.log_lines().add(event_at(2, sdk::EventLevel::error, "link ended"));
+  const auto all = body_of(get(f.port(), "/api/log"));
+  ASSERT_EQ(all["lines"].size(), 2u);
+  EXPECT_EQ(all["lines"][0]["text"], "robot: link connected: session 1 from 127.0.0.1:6008");
+  EXPECT_EQ(all["next"], 2);
+  const auto after = body_of(get(f.port(), "/api/log?after=1"));
+  ASSERT_EQ(after["lines"].size(), 1u);
+  EXPECT_EQ(after["lines"][0]["level"], "error");
+  EXPECT_EQ(body_of(get(f.port(), "/api/log?after=x%00y"))["lines"].size(), 2u);  // garbage reads as 0
+  EXPECT_EQ(body_of(get(f.port(), "/api/log?after=99999999999999999999999"))["lines"].size(), 2u);
+  // A recorded run has no log.
+  core::DashboardContent c;
+  c.meta = {{"mode", "view"}, {"columns", {"time_s"}}};
+  core::DashboardServer s("127.0.0.1", 0, 4, std::move(c));
+  EXPECT_EQ(body_of(get(s.port(), "/api/log"))["lines"].size(), 0u);
+}

@@ -53,6 +53,7 @@ class KukaRsi final : public sdk::RobotInterface {
     ch_late_ = channels_.add(prefix + ".late_replies");
     ch_rejected_ = channels_.add(prefix + ".rejected_packets");
     ch_latency_ = channels_.add(prefix + ".reply_latency_us");
+    ch_sessions_ = channels_.add(prefix + ".link_sessions");  // a step: the controller restarted
     for (std::size_t i = 1; i < rsi::kRejectReasonCount; ++i)
       reject_text_[i] = std::string(rsi::to_string(static_cast<rsi::RejectReason>(i)));
     ctx.log.info("{}: listening on {} for the RSI controller ({}), Sen Type \"{}\"; a silence of {} ms {}", prefix,
@@ -365,6 +366,7 @@ class KukaRsi final : public sdk::RobotInterface {
     out.valid = true;
     channels_.set(ch_ipoc_, static_cast<double>(state_.ipoc));
     channels_.set(ch_late_, static_cast<double>(stats_.controller_late));
+    channels_.set(ch_sessions_, static_cast<double>(link_.sessions()));
   }
 
   RsiSettings settings_;
@@ -377,7 +379,7 @@ class KukaRsi final : public sdk::RobotInterface {
   std::int64_t period_ns_;
   std::int64_t start_ns_;
   sdk::ChannelId ch_ipoc_ = sdk::kNoChannel, ch_late_ = sdk::kNoChannel;
-  sdk::ChannelId ch_rejected_ = sdk::kNoChannel, ch_latency_ = sdk::kNoChannel;
+  sdk::ChannelId ch_rejected_ = sdk::kNoChannel, ch_latency_ = sdk::kNoChannel, ch_sessions_ = sdk::kNoChannel;
 
   std::array<char, rsi::kMaxPacketBytes + 1> rx_{};  // +1: a cut datagram is seen as too large
   std::array<char, rsi::kMaxPacketBytes> tx_{};

@@ -13,6 +13,7 @@
 #include <mint/core/config.hpp>
 #include <mint/core/spsc_ring.hpp>
 
+#include <mint/sdk/events.hpp>
 #include <nlohmann/json.hpp>
 
 #include <atomic>
@@ -86,6 +87,31 @@ class FrameStore {
   bool ended_ = false;
 };
 
+// The run's events as the dashboard shows them (/api/log): the last `capacity` at info and above,
+// each with a sequence number, so the page sees a controller's silence, a restart and its peer
+// while no tick (no frame) arrives. Fed by the housekeeping thread as it logs the cycle's events
+// (never by the cycle thread); read by the server's threads.
+class LogLines {
+ public:
+  explicit LogLines(std::size_t capacity = 200);
+  void add(const sdk::Event& e);  // debug events are left out
+  // {"next": N, "lines": [{"seq": .., "t": run seconds, "level": "warn", "text": "robot: link silent ..."}]}:
+  // the lines after sequence number `after` (oldest first), N the newest's number.
+  std::string json_after(std::uint64_t after) const;
+
+ private:
+  struct Line {
+    std::uint64_t seq;
+    double t;
+    const char* level;
+    std::string text;
+  };
+  const std::size_t capacity_;
+  mutable std::mutex mutex_;
+  std::deque<Line> lines_;
+  std::uint64_t latest_ = 0;
+};
+
 // What one of the live view's threads runs with (tests: normal priority, every CPU).
 struct ThreadScheduling {
   int policy = -1;  // SCHED_OTHER = 0
@@ -101,6 +127,7 @@ ThreadScheduling current_thread_scheduling() noexcept;
 struct DashboardContent {
   nlohmann::json meta;               // the run: columns, instances and their layouts, limits, mode
   const FrameStore* live = nullptr;  // live: /events streams from it
+  const LogLines* log = nullptr;     // live: /api/log serves the run's log from it
   std::string frames_json;           // a recorded run (mint view): /api/frames
 };
 
@@ -162,6 +189,8 @@ class Telemetry {
   std::uint64_t datagrams() const noexcept { return datagrams_.load(std::memory_order_relaxed); }
   const std::vector<std::string>& frame_columns() const noexcept { return frame_columns_; }
   const DashboardServer* server() const noexcept { return server_.get(); }
+  // The dashboard's log (/api/log): Runtime::run's housekeeping thread adds the cycle's events.
+  LogLines& log_lines() noexcept { return log_; }
   ThreadScheduling telemetry_thread() const noexcept;
   // Tests only: while paused the telemetry thread takes nothing from the ring.
   void pause_for_testing(bool paused) noexcept { paused_.store(paused, std::memory_order_release); }
@@ -175,6 +204,7 @@ class Telemetry {
   SpscRing ring_;
   std::size_t cycle_col_;  // core.cycle_us in the row, or npos
   FrameStore store_;
+  LogLines log_;
   std::unique_ptr<DashboardServer> server_;
   int udp_fd_ = -1;
   std::atomic<bool> accepting_{true}, stopping_{false}, paused_{false};
