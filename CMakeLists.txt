@@ -44,6 +44,11 @@ target_compile_options(mint_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL
 
 if(MINT_SANITIZE)
   add_compile_options(-fsanitize=${MINT_SANITIZE} -fno-omit-frame-pointer)
+  # GCC 12 with -fsanitize reports maybe-uninitialized inside libstdc++'s std::function/std::regex
+  # (core/cli/src/run_dir.cpp); the normal build keeps the warning.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
   add_link_options(-fsanitize=${MINT_SANITIZE})
 endif()
 
