@@ -1,6 +1,7 @@
 # The SDK: public headers and libmint_sdk (shared, one copy for the host and every plugin).
 add_library(mint_sdk SHARED
   src/params.cpp
+  src/error_place.cpp
   src/channels.cpp
   src/plugin.cpp
   src/sources.cpp

@@ -368,30 +368,8 @@ const sdk::PluginInfo& PluginLoader::find(sdk::PluginKind kind, std::string_view
   throw LoadError(message);
 }
 
-namespace {
-// Length of the leading "FILE:LINE:COL: " or "--set key=value: ", or 0 when there is none.
-std::size_t location_end(const std::string& text) {
-  if (text.rfind("--set '", 0) == 0) {  // a quoted override (its value holds ": ")
-    const std::size_t end = text.find("': ", 7);
-    return end == std::string::npos ? 0 : end + 3;
-  }
-  if (text.rfind("--set ", 0) == 0) {
-    const std::size_t colon = text.find(": ");
-    return colon == std::string::npos ? 0 : colon + 2;
-  }
-  std::size_t i = text.find(':');
-  if (i == std::string::npos || i == 0) return 0;
-  for (int field = 0; field < 2; ++field) {
-    const std::size_t start = ++i;
-    while (i < text.size() && text[i] >= '0' && text[i] <= '9') ++i;
-    if (i == start || i >= text.size() || text[i] != ':') return 0;
-  }
-  return i + 1 < text.size() && text[i + 1] == ' ' ? i + 2 : i + 1;
-}
-}  // namespace
-
 std::string with_instance(const std::string& located, std::string_view instance) {
-  const std::size_t cut = location_end(located);
+  const std::size_t cut = sdk::place_length(located);
   const std::string rest = located.substr(cut);
   const std::string name(instance);
   const bool named = rest.rfind(name + ":", 0) == 0 || rest.rfind(name + ".", 0) == 0;
@@ -429,7 +407,7 @@ class Attribution {
       std::size_t end = text.find('\n', start);
       if (end == std::string::npos) end = text.size();
       const std::string line = text.substr(start, end - start);
-      if (!line.empty()) out += (out.empty() ? "" : "\n") + (location_end(line) ? located(line) : unlocated(line));
+      if (!line.empty()) out += (out.empty() ? "" : "\n") + (sdk::place_length(line) ? located(line) : unlocated(line));
       start = end + 1;
     }
     return out.empty() ? unlocated("no message") : out;

@@ -139,14 +139,6 @@ namespace {
 // the file (its value has no place in the file: yaml-cpp marks it 1:1).
 // "--set key=value" as the place of an error; quoted as a shell would ('--set key={a: 1}') when
 // the value holds ": ", so that the place ends at the first ": " after it.
-std::string override_place(const std::string& path, const std::string& value) {
-  const std::string arg = path + "=" + value;
-  if (value.find(": ") == std::string::npos && value.find('\'') == std::string::npos) return "--set " + arg;
-  std::string quoted = "'";
-  for (char c : arg) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return "--set " + quoted + "'";
-}
-
 [[noreturn]] void throw_at(const detail::ParamsNode& n, int line, int col, const std::string& path,
                            const std::string& problem) {
   if (n.overrides) {

@@ -163,3 +163,25 @@ TEST(Params, ChoiceGivesTheIndexOrALocatedError) {
             "c.yaml:2:8: model: expected constant_velocity, constant_position or none, got 'fast'");
   EXPECT_EQ(Params::parse("{}").with_schema(kWithDefaults).choice("mode", {"host", "internal"}), 0u);
 }
+
+TEST(ErrorPlace, AnOverridesPlaceIsReadBackWhateverItsValueHolds) {
+  using mint::sdk::override_place;
+  using mint::sdk::place_length;
+  EXPECT_EQ(override_place("cycle.seed", "3"), "--set cycle.seed=3");
+  EXPECT_EQ(override_place("cycle.realtime", "{ priority: 200 }"), "--set 'cycle.realtime={ priority: 200 }'");
+  EXPECT_EQ(override_place("a", "it's"), "--set 'a=it'\\''s'");
+  // Round trip: the place ends right where it was written, even when the value holds "': ".
+  for (const char* value : {"3", "{ priority: 200 }", "it's", "x': y", "'': ''", "a=b: c", "{k: 'v: w'}"}) {
+    const std::string place = override_place("modules[0].params.k", value);
+    EXPECT_EQ(place_length(place + ": perp: bad value"), place.size() + 2) << value;
+  }
+  EXPECT_EQ(place_length("cell.yaml:31:113: perp.S1: unknown key"), std::string("cell.yaml:31:113: ").size());
+  EXPECT_EQ(place_length("cell.yaml:31:113:"), std::string("cell.yaml:31:113:").size());
+  // Not a place: a message that merely holds colons.
+  EXPECT_EQ(place_length("cannot open /dev/ttyMINT9: No such file"), 0u);
+  EXPECT_EQ(place_length("10.0.0.2:6008: connection refused"), 0u);
+  EXPECT_EQ(place_length("cell.yaml:31: one field"), 0u);
+  EXPECT_EQ(place_length("--set 'unterminated: x"), 0u);
+  EXPECT_EQ(place_length("--set novalue"), 0u);
+  EXPECT_EQ(place_length(""), 0u);
+}

@@ -37,6 +37,14 @@ class ConfigError : public std::runtime_error {
   int line_, column_;
 };
 
+// The place an error line starts with, written and read in one place so that hosts can insert
+// an instance's name after it. override_place: `--set PATH=VALUE`, shell-quoted as a whole
+// (`--set 'PATH=VALUE'`, a quote inside as '\'') when VALUE holds ": " or a quote.
+// place_length: the length of a line's leading "FILE:LINE:COL: " or override_place() and ": ";
+// 0 when the line starts with neither.
+std::string override_place(std::string_view path, std::string_view value);
+std::size_t place_length(std::string_view line) noexcept;
+
 // Several configuration errors found in one pass (`mint check` reports them all): what() is one
 // located line per error, in the order found; file(), line() ... are the first one's.
 class ConfigErrorList : public ConfigError {
