@@ -20,6 +20,7 @@ add_test(NAME sdk_install_example
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work
                  -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
                  -DGENERATOR=${CMAKE_GENERATOR}
+                 -DSANITIZE=${MINT_SANITIZE}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_build_example.cmake)
 set_tests_properties(sdk_install_example PROPERTIES TIMEOUT 240 LABELS "sdk;install")
 
@@ -31,5 +32,6 @@ add_test(NAME sdk_new_plugin_kinds
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/new-plugin-kinds
                  -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
                  -DGENERATOR=${CMAKE_GENERATOR}
+                 -DSANITIZE=${MINT_SANITIZE}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/new_plugin_kinds.cmake)
 set_tests_properties(sdk_new_plugin_kinds PROPERTIES TIMEOUT 600 LABELS "sdk;install")

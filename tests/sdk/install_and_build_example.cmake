@@ -18,7 +18,7 @@ file(COPY "${prefix}/share/mint/examples/" DESTINATION "${WORK_DIR}/examples")
 step("configure the example against the installed package"
      COMMAND ${CMAKE_COMMAND} -S "${WORK_DIR}/examples" -B "${example_build}" -G "${GENERATOR}"
              -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DCMAKE_BUILD_TYPE=Release
-             -DACME_BUILD_TESTS=OFF)
+             -DACME_BUILD_TESTS=OFF ${sanitize_args})
 step("build the example" COMMAND ${CMAKE_COMMAND} --build "${example_build}" -j2)
 
 set(mint "${prefix}/bin/mint")
@@ -47,7 +47,7 @@ expect_files("${WORK_DIR}/acme_probe" CMakeLists.txt acme_probe.cpp README.md te
 # the example's configuration in place of acme_laser.
 unset(ENV{MINT_PLUGIN_PATH})
 step("configure the new sensor" COMMAND ${CMAKE_COMMAND} -S "${WORK_DIR}/acme_probe" -B "${WORK_DIR}/acme_probe/build"
-     -G "${GENERATOR}" -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_CXX_COMPILER=${CXX_COMPILER})
+     -G "${GENERATOR}" -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_CXX_COMPILER=${CXX_COMPILER} ${sanitize_args})
 step("build the new sensor" COMMAND ${CMAKE_COMMAND} --build "${WORK_DIR}/acme_probe/build" -j2)
 step("mint plugin-check the new sensor" COMMAND "${mint}" plugin-check
      "${WORK_DIR}/acme_probe/build/mint_sensor_acme_probe.so" EXPECT "13 passed, 0 failed, 0 not checked")

@@ -8,6 +8,16 @@ set(mint "${prefix}/bin/mint")
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 
+# A sanitizer build's installed static libraries (sensor_model, alloc_counter) need the sanitizer's
+# runtime where they are linked: `cmake -S ... ${sanitize_args}` (empty in the normal build; the
+# author's own code is compiled as usual).
+set(sanitize_args "")
+if(SANITIZE)
+  foreach(kind EXE_LINKER_FLAGS SHARED_LINKER_FLAGS MODULE_LINKER_FLAGS)
+    list(APPEND sanitize_args "-DCMAKE_${kind}_INIT=-fsanitize=${SANITIZE}")
+  endforeach()
+endif()
+
 # step(NAME COMMAND cmd args... [EXPECT text...]): the output is in step_output afterwards.
 function(step name)
   cmake_parse_arguments(ARG "" "" "COMMAND;EXPECT" ${ARGN})

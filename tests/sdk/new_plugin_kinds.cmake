@@ -24,7 +24,7 @@ file(WRITE "${skeletons}/CMakeLists.txt" "${parent}")
 step("configure the seven skeletons against the installed package"
      COMMAND ${CMAKE_COMMAND} -S "${skeletons}" -B "${build}" -G "${GENERATOR}" -DCMAKE_PREFIX_PATH=${prefix}
              -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DCMAKE_BUILD_TYPE=Release
-             "-DCMAKE_CXX_FLAGS=-Wall -Wextra -Wpedantic -Werror")
+             "-DCMAKE_CXX_FLAGS=-Wall -Wextra -Wpedantic -Werror" ${sanitize_args})
 step("build them" COMMAND ${CMAKE_COMMAND} --build "${build}" -j2)
 step("each skeleton's own contract test" COMMAND ${CMAKE_CTEST_COMMAND} --test-dir "${build}" --output-on-failure
      EXPECT "100% tests passed, 0 tests failed out of 7")
