@@ -1,7 +1,9 @@
 // Delay-aware compensator: commands a fraction `gain` of the error that remains once every
 // increment in flight has arrived (gain 1 = deadbeat: the whole error in one increment), limited
 // per cycle in rotation and optionally in acceleration with a braking profile, so that a step is
-// reached without overshoot despite the transport delay.
+// reached without overshoot despite the transport delay. With `fine_band_deg` the gain applies to
+// the first fine_band of the error only and the error beyond it is commanded whole: a large step
+// goes at the robot's rate limit, a small error (sensor noise) is averaged by the gain.
 #include <mint/plane_math/rotation_step.hpp>
 #include <mint/sdk/compensator.hpp>
 #include <mint/sdk/geometry.hpp>
@@ -39,6 +41,11 @@ class Deadbeat final : public sdk::Compensator {
        "(a Smith predictor, independent of how the host counts in-flight increments)"},
       {"deadband_deg", sdk::ParamType::number_list, false, "deg", "[0, 0]",
        "[x, y] tolerance zone on the measured error per axis"},
+      {"fine_band_deg", sdk::ParamType::number, false, "deg", "0",
+       "gain acts on the first fine_band_deg of the predicted error; the error beyond it is commanded "
+       "whole (gain 1), so a large step goes at the step limit and noise is averaged; 0 = off "
+       "(gain on the whole error)",
+       0.0, 180.0},
   };
 
   explicit Deadbeat(const sdk::CreateContext& ctx)
@@ -46,7 +53,8 @@ class Deadbeat final : public sdk::Compensator {
         gain_(ctx.params.number("gain")),
         max_accel_rad_per_s2_(sdk::deg2rad(ctx.params.number("max_accel_deg_per_s2"))),
         internal_prediction_(ctx.params.choice("prediction", {"host", "internal"}) == 1),
-        deadband_rad_(pm::read_deadband_rad(ctx.params)) {
+        deadband_rad_(pm::read_deadband_rad(ctx.params)),
+        fine_band_rad_(sdk::deg2rad(ctx.params.number("fine_band_deg"))) {
     if (!(gain_ > 0.0)) ctx.params.fail("gain", "must be greater than 0");
   }
 
@@ -71,7 +79,11 @@ class Deadbeat final : public sdk::Compensator {
     const double remaining = e.norm();
     if (remaining > 0.0) {
       const sdk::Vec3 direction = e / remaining;
-      double step = std::min(gain_ * remaining, pm::effective_step_limit(max_step_rad_, in.max_step_rad));
+      // gain on the fine band, the excess whole: continuous in |e|, g|e| inside the band.
+      const double wanted = fine_band_rad_ > 0.0 && remaining > fine_band_rad_
+                                ? remaining - (1.0 - gain_) * fine_band_rad_
+                                : gain_ * remaining;
+      double step = std::min(wanted, pm::effective_step_limit(max_step_rad_, in.max_step_rad));
       if (max_accel_rad_per_s2_ > 0.0) {
         const double a = max_accel_rad_per_s2_ * in.period_s * in.period_s;  // rad per cycle^2
         const double rate_now = std::max(0.0, last_.dot(direction));
@@ -110,11 +122,12 @@ class Deadbeat final : public sdk::Compensator {
   double max_accel_rad_per_s2_;
   bool internal_prediction_;
   std::array<double, 2> deadband_rad_;
+  double fine_band_rad_;
   sdk::History<sdk::Vec3, kMaxDelayCycles> history_{sdk::Vec3::Zero()};
   sdk::Vec3 last_ = sdk::Vec3::Zero();
 };
 
 }  // namespace
 
-MINT_PLUGIN(Deadbeat, "deadbeat", "1.0.0",
+MINT_PLUGIN(Deadbeat, "deadbeat", "1.1.0",
             "delay-aware deadbeat: a fraction of the predicted error, rate- and acceleration-limited")

@@ -3,7 +3,7 @@
 #   experiment/    the paper's experiment outside the loop: metrics, plots, report, error budget
 #   calibration/   sensor offsets and gains, sensor poses from a flat plate
 #   tools/         the package's commands: mint experiment, compare, budget, estimate, calibrate,
-#                  replay (programs mint-<name>, which `mint <name>` runs)
+#                  replay, tune (programs mint-<name>, which `mint <name>` runs)
 # The layout reader, correction law and sensor-fault detectors are a static library of their own,
 # shared with the commands and tested directly.
 add_library(mint_perpendicularity_core STATIC layout.cpp correction_law.cpp fault_detector.cpp)

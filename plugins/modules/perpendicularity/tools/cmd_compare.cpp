@@ -6,23 +6,16 @@
 // (`--collect DIR`). docs/experiment.md "Comparing runs".
 #include "perp_commands.hpp"
 #include "perp_tools.hpp"
+#include "run_pool.hpp"
 
 #include <mint/experiment/grid.hpp>
 #include <mint/experiment/grid_comparison.hpp>
-#include <mint/experiment/progress.hpp>
 
 #include <fmt/core.h>
 #include <fmt/ostream.h>
 #include <nlohmann/json.hpp>
 
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <atomic>
-#include <chrono>
-#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -54,44 +47,6 @@ struct CompareArgs {
   bool no_progress = false;
 };
 
-// One process to run: a variant on one seed.
-struct Job {
-  std::size_t variant = 0;
-  std::uint64_t seed = 0;
-  fs::path dir;
-  std::vector<std::string> argv;  // argv[0]: mint-experiment
-  std::string identity;           // what command.txt holds once it has finished
-};
-
-std::string shell_quote(const std::string& s) {
-  if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-+=./:,@") ==
-                        std::string::npos)
-    return s;
-  std::string out = "'";
-  for (const char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-bool finished(const Job& j) {
-  return fs::exists(j.dir / "metrics.json") && fs::exists(j.dir / "command.txt") &&
-         read_text(j.dir / "command.txt") == j.identity;
-}
-
-std::string experiment_program() {
-  std::error_code ec;
-  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-  const fs::path p = self.parent_path() / "mint-experiment";
-  if (ec || !fs::exists(p)) throw std::runtime_error("cannot find mint-experiment beside " + self.string());
-  return p.string();
-}
-
 // The seed a variant's configuration runs with when --seeds is not given (validates it too).
 std::uint64_t config_seed(const Variant& v) {
   std::vector<core::Override> overrides;
@@ -112,17 +67,8 @@ std::vector<Job> jobs_of(const std::vector<Variant>& variants, const std::vector
       const std::string config = fs::absolute(variants[i].config).lexically_normal().string();
       std::vector<std::string> sets = variants[i].sets;
       if (use_seed_sets) sets.push_back("cycle.seed=" + std::to_string(seed));
-      j.argv = {program, config, "--out", j.dir.string(), "--quiet", "--no-progress"};
-      if (!a.run_plots) j.argv.push_back("--metrics-only");
-      if (a.keep_runs && !a.run_plots) j.argv.push_back("--keep-csv");
-      for (const auto& s : sets) {
-        j.argv.push_back("--set");
-        j.argv.push_back(s);
-      }
-      if (!a.duration.empty()) {
-        j.argv.push_back("--duration");
-        j.argv.push_back(a.duration);
-      }
+      j.label = variants[i].name;
+      j.argv = experiment_argv(program, config, j.dir, sets, a.duration, !a.run_plots, a.keep_runs);
       j.identity = run_identity(config, sets, a.duration);
       jobs.push_back(std::move(j));
     }
@@ -153,118 +99,6 @@ void write_plan(const fs::path& out, const std::vector<Variant>& variants, const
   }
   fs::create_directories(out);
   std::ofstream(out / "plan.json") << j.dump(2) << "\n";
-}
-
-std::atomic<bool> g_interrupted{false};
-extern "C" void on_interrupt(int) { g_interrupted.store(true); }
-
-void install_interrupt_handler() {
-  struct sigaction sa {};
-  sa.sa_handler = on_interrupt;
-  sigemptyset(&sa.sa_mask);
-  sa.sa_flags = 0;  // no SA_RESTART: waitpid() returns EINTR
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-}
-
-pid_t start_job(const Job& j) {
-  fs::create_directories(j.dir);
-  const std::string log_file = (j.dir / "log.txt").string();
-  const pid_t pid = fork();
-  if (pid == 0) {
-    std::signal(SIGINT, SIG_DFL);
-    std::signal(SIGTERM, SIG_DFL);
-    std::vector<std::string> args = j.argv;
-    std::vector<char*> argv;
-    for (auto& s : args) argv.push_back(s.data());
-    argv.push_back(nullptr);
-    if (FILE* f = std::freopen(log_file.c_str(), "w", stdout)) (void)f;
-    dup2(fileno(stdout), fileno(stderr));
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-
-std::string clock_text(double s) {
-  if (!std::isfinite(s) || s < 0) return "?";
-  const auto t = static_cast<long>(s + 0.5);
-  return t >= 3600 ? fmt::format("{}:{:02}:{:02}", t / 3600, t / 60 % 60, t % 60)
-                   : fmt::format("{}:{:02}", t / 60, t % 60);
-}
-
-struct PoolResult {
-  std::size_t ran = 0, failed = 0;
-  bool interrupted = false;
-  double wall_s = 0;
-};
-
-// Runs the jobs not finished yet, `jobs` at a time, with a progress line (terminal only) and an
-// ETA; Ctrl-C (SIGINT, SIGTERM) stops the running ones (their runs are discarded) and starts no more.
-PoolResult run_pool(const std::vector<Job>& all, const std::vector<Variant>& variants, int jobs, bool progress) {
-  PoolResult res;
-  std::vector<const Job*> todo;
-  for (const auto& j : all)
-    if (!finished(j)) todo.push_back(&j);
-  const std::size_t skipped = all.size() - todo.size();
-  if (skipped > 0) fmt::print("{} of {} runs already finished in this --out: not run again\n", skipped, all.size());
-  install_interrupt_handler();
-  // Tests: behave as if Ctrl-C came once this many runs have finished (an interrupted sweep).
-  const char* stop_env = std::getenv("MINT_COMPARE_STOP_AFTER");
-  const std::size_t stop_after = stop_env ? std::strtoull(stop_env, nullptr, 10) : 0;
-  const bool bar_on = progress && experiment::is_terminal(stderr);
-  experiment::ProgressBar bar(std::cerr, static_cast<double>(todo.size()), "runs", bar_on,
-                              std::chrono::milliseconds(200));
-  const auto start = std::chrono::steady_clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  std::vector<std::pair<pid_t, const Job*>> running;
-  std::size_t next = 0, done = 0;
-  auto detail = [&] {
-    const double eta = done > 0 ? elapsed() / static_cast<double>(done) * static_cast<double>(todo.size() - done)
-                                : std::numeric_limits<double>::quiet_NaN();
-    return fmt::format("{} running, {} failed, elapsed {}, ETA {}", running.size(), res.failed, clock_text(elapsed()),
-                       clock_text(eta));
-  };
-  bool stopping = false;
-  while ((next < todo.size() && !stopping) || !running.empty()) {
-    if (g_interrupted.load() && !stopping) {
-      stopping = true;
-      for (const auto& r : running) kill(r.first, SIGINT);
-    }
-    while (!stopping && next < todo.size() && static_cast<int>(running.size()) < std::max(1, jobs)) {
-      const pid_t pid = start_job(*todo[next]);
-      if (pid < 0) throw std::runtime_error("fork failed");
-      running.emplace_back(pid, todo[next++]);
-    }
-    bar.update(static_cast<double>(done), detail());
-    int st = 0;
-    const pid_t pid = waitpid(-1, &st, 0);
-    if (pid < 0) {
-      if (errno == EINTR) continue;
-      break;
-    }
-    const auto it = std::find_if(running.begin(), running.end(), [&](const auto& r) { return r.first == pid; });
-    if (it == running.end()) continue;
-    const Job& j = *it->second;
-    running.erase(it);
-    const int code = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-    if (stopping) continue;  // stopped by us: not counted, discarded
-    ++done;
-    ++res.ran;
-    if (code != 0) {
-      ++res.failed;
-      if (bar_on) std::cerr << "\n";
-      fmt::print(std::cerr, "mint: run {} seed {} failed (exit code {}), see {}\n", variants[j.variant].name, j.seed,
-                 code, (j.dir / "log.txt").string());
-    }
-    bar.update(static_cast<double>(done), detail());
-    if (done == stop_after) g_interrupted.store(true);
-  }
-  if (!stopping) bar.finish(detail());
-  else if (bar_on) std::cerr << "\n";
-  res.interrupted = stopping;
-  res.wall_s = elapsed();
-  return res;
 }
 
 experiment::FlatMetrics read_metrics(const fs::path& dir) {
@@ -329,6 +163,7 @@ void read_plan(const fs::path& dir, std::vector<Variant>& variants, std::vector<
     const auto it = std::find_if(variants.begin(), variants.end(), [&](const Variant& v) { return v.name == name; });
     if (it == variants.end()) throw std::runtime_error((dir / "plan.json").string() + ": unknown variant " + name);
     job.variant = static_cast<std::size_t>(it - variants.begin());
+    job.label = name;
     job.seed = r.at("seed");
     job.dir = r.at("dir").get<std::string>();
     job.identity = r.at("identity");
@@ -441,7 +276,7 @@ int run_compare(const CompareArgs& a) {
   for (const auto& v : variants)
     seeds.push_back(a.seeds > 0 ? experiment::replicate_seeds(a.seed_base, a.seeds)
                                 : std::vector<std::uint64_t>{config_seed(v)});
-  const std::vector<Job> jobs = jobs_of(variants, seeds, a, experiment_program(), a.seeds > 0);
+  const std::vector<Job> jobs = jobs_of(variants, seeds, a, sibling_program("mint-experiment"), a.seeds > 0);
   write_plan(a.out, variants, jobs);
 
   const std::string seed_note =
@@ -466,7 +301,7 @@ int run_compare(const CompareArgs& a) {
     return kExitOk;
   }
   const int jobs_at_once = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const PoolResult pool = run_pool(jobs, variants, jobs_at_once, !a.no_progress);
+  const PoolResult pool = run_pool(jobs, {jobs_at_once, !a.no_progress, true});
   std::size_t missing = 0;
   const auto runs = gather(variants, jobs, missing);
   fmt::print("{} runs in {:.2f} s wall ({} at a time){}\n", pool.ran, pool.wall_s, jobs_at_once,

@@ -12,6 +12,6 @@ using namespace mint::cli;  // exit codes, ConfigOptions, with_runtime ... share
 // Each registers its subcommand on a `mint` app (the signature of cli::RegisterCommand).
 using AddCommand = void(CLI::App& app, Action& action);
 AddCommand add_experiment_command, add_compare_command, add_budget_command;
-AddCommand add_estimate_command, add_calibrate_command, add_replay_command;
+AddCommand add_estimate_command, add_calibrate_command, add_replay_command, add_tune_command;
 
 }  // namespace mint::perp_tools

@@ -20,3 +20,11 @@ add_test(NAME perpendicularity.compare_commands
                  "-DPARALLEL=$<$<BOOL:${MINT_GNU_PARALLEL}>:${MINT_GNU_PARALLEL}>"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_commands.cmake)
 set_tests_properties(perpendicularity.compare_commands PROPERTIES TIMEOUT 300)
+
+# `mint tune`: files written, the best configuration checked, reproducible for a --seed, an
+# interrupted search resumed, an objective that cannot be met, wrong input.
+add_test(NAME perpendicularity.tune_commands
+         COMMAND ${CMAKE_COMMAND} -DMINT=$<TARGET_FILE:mint> -DMINT_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/tune_commands
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tune_commands.cmake)
+set_tests_properties(perpendicularity.tune_commands PROPERTIES TIMEOUT 300)

@@ -35,7 +35,7 @@ void write_value(std::ostream& out, double v) {
 fs::path install_scripts(const fs::path& plot_dir) {
   fs::path dir = plot_dir / "scripts";  // not const: returned by move
   fs::create_directories(dir);
-  for (const char* name : {"common.gp", "fig9.gp", "fig10.gp", "fig11.gp", "overlay.gp", "intervals.gp"}) {
+  for (const char* name : {"common.gp", "fig9.gp", "fig10.gp", "fig11.gp", "overlay.gp", "intervals.gp", "convergence.gp"}) {
     std::ofstream(dir / name, std::ios::binary) << embedded_script(name);
   }
   return dir;
@@ -313,6 +313,45 @@ PlotResult plot_intervals(const std::vector<IntervalRow>& rows, const std::strin
                            "; n=" + std::to_string(rows.size()) + "; ylab=" + gnuplot_quote(label) +
                            "; run_title=" + gnuplot_quote(title);
   render(program, scripts, "intervals.gp", vars, plot_dir, options, figure, result);
+  result.figures.push_back(figure);
+  return result;
+}
+
+PlotResult plot_convergence(const std::vector<ConvergencePoint>& evaluations, const std::string& title,
+                            const std::string& figure_name, const fs::path& plot_dir, const PlotOptions& options) {
+  PlotResult result;
+  const std::string program = gnuplot_program(options);
+  result.gnuplot_found = program_available(program);
+  fs::create_directories(plot_dir);
+  const fs::path data = plot_dir / (figure_name + ".dat");
+  bool positive = !evaluations.empty();
+  {
+    std::ofstream d(data);
+    std::size_t best = evaluations.size();
+    for (std::size_t i = 0; i < evaluations.size(); ++i) {
+      const auto& e = evaluations[i];
+      if (std::isfinite(e.value) &&
+          (best == evaluations.size() || (e.feasible && !evaluations[best].feasible) ||
+           (e.feasible == evaluations[best].feasible && e.value < evaluations[best].value)))
+        best = i;
+      positive = positive && (!std::isfinite(e.value) || e.value > 0.0);
+      d << i + 1 << ' ';
+      write_value(d, e.value);
+      d << ' ' << (e.feasible ? 1 : 0) << ' ';
+      write_value(d, best < evaluations.size() ? evaluations[best].value : kNaN);
+      d << '\n';
+    }
+  }
+  Figure figure{figure_name, "objective value of each evaluation and the best so far", {}};
+  if (!result.gnuplot_found) {
+    result.messages.push_back(std::string(kGnuplotInstallHint) + " [looked for '" + program + "']");
+    result.figures.push_back(figure);
+    return result;
+  }
+  const fs::path scripts = install_scripts(plot_dir);
+  const std::string vars = "data=" + gnuplot_quote(data.string()) + "; run_title=" + gnuplot_quote(title) +
+                           "; logy=" + flag(positive);
+  render(program, scripts, "convergence.gp", vars, plot_dir, options, figure, result);
   result.figures.push_back(figure);
   return result;
 }

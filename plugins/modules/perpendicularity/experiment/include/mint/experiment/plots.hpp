@@ -53,6 +53,16 @@ PlotResult plot_intervals(const std::vector<IntervalRow>& rows, const std::strin
                           const std::string& figure_name, const std::filesystem::path& plot_dir,
                           const PlotOptions& options = {});
 
+// A search's convergence (mint tune): each evaluation's objective value, whether it met the
+// constraints, and the best so far (a feasible one first, then the lower value).
+struct ConvergencePoint {
+  double value = kNaN;
+  bool feasible = false;
+};
+PlotResult plot_convergence(const std::vector<ConvergencePoint>& evaluations, const std::string& title,
+                            const std::string& figure_name, const std::filesystem::path& plot_dir,
+                            const PlotOptions& options = {});
+
 // The program that will be used, and whether it can be executed.
 std::string gnuplot_program(const PlotOptions& options);
 bool program_available(const std::string& program);
