@@ -213,6 +213,30 @@ TEST_F(Compensators, DeadbeatReachesA1DegStepWithoutOvershootDespiteTheDelay) {
   EXPECT_NEAR(loop.trace[3], step, 1e-15);
 }
 
+// fine_band_deg: the gain acts on the first band of the error, the excess is commanded whole: a
+// 1 deg step goes at the step limit (0.5, then 0.5 - (1 - g) b), the rest decays by (1 - g).
+TEST_F(Compensators, DeadbeatFineBandGoesAtTheLimitThenAveragesWithTheGain) {
+  auto c = make("deadbeat", "{max_step_deg: 0.5, gain: 0.3, fine_band_deg: 0.05}");
+  Loop loop;
+  loop.run(*c, Vec3(kDeg, 0, 0), 80);
+  report("deadbeat gain 0.3, fine band 0.05 deg, max 0.5 deg/cycle", loop, kDeg);
+  EXPECT_EQ(loop.first_motion(), 3);
+  EXPECT_NEAR(loop.trace[3], 0.5 * kDeg, 1e-12);
+  EXPECT_NEAR(loop.trace[4], (1.0 - 0.7 * 0.05) * kDeg, 1e-12);
+  EXPECT_NEAR(loop.trace[5], (1.0 - 0.7 * 0.05 * 0.7) * kDeg, 1e-12);  // inside the band: gain 0.3
+  EXPECT_LE(loop.overshoot_pct(kDeg), 1e-9);
+  EXPECT_NEAR(loop.final_error(kDeg), 0.0, 1e-9 * kDeg);
+  // inside the band the gain alone acts (noise averaged as without the band)
+  auto banded = make("deadbeat", "{max_step_deg: 0.5, gain: 0.3, fine_band_deg: 0.05}");
+  auto plain = make("deadbeat", "{max_step_deg: 0.5, gain: 0.3}");
+  Vec3 u1, u2;
+  const Vec3 small(0.02 * kDeg, 0, 0);
+  ASSERT_EQ(banded->compensate(input(small, small), u1), sdk::Result::ok);
+  ASSERT_EQ(plain->compensate(input(small, small), u2), sdk::Result::ok);
+  EXPECT_NEAR(u1.x(), 0.3 * 0.02 * kDeg, 1e-15);
+  EXPECT_EQ(u1, u2);
+}
+
 TEST_F(Compensators, AccelerationLimitedDeadbeatRampsAndBrakes) {
   auto c = make("deadbeat", "{max_step_deg: 0.1, max_accel_deg_per_s2: 100}");
   Loop loop;

@@ -84,8 +84,7 @@ Param parse_param(const std::string& text) {
   if (p.key == "cycle.seed") param_error(text, 0, "cycle.seed is set by --seeds and --seed-base, not searched");
   const std::string range = text.substr(eq + 1);
   const auto dots = range.find("..");
-  if (dots == std::string::npos)
-    param_error(text, eq + 1, "expected a range LO..HI after '=', got '" + range + "'");
+  if (dots == std::string::npos) param_error(text, eq + 1, "expected a range LO..HI after '=', got '" + range + "'");
   const std::string lo = range.substr(0, dots), hi = range.substr(dots + 2);
   auto number = [&](const std::string& s, std::size_t pos, const char* which) {
     char* end = nullptr;
@@ -97,8 +96,7 @@ Param parse_param(const std::string& text) {
   };
   p.lo = number(lo, eq + 1, "LO");
   p.hi = number(hi, eq + 1 + dots + 2, "HI");
-  if (!(p.lo < p.hi))
-    param_error(text, eq + 1, fmt::format("empty range: LO ({}) must be below HI ({})", lo, hi));
+  if (!(p.lo < p.hi)) param_error(text, eq + 1, fmt::format("empty range: LO ({}) must be below HI ({})", lo, hi));
   p.integer = integer_literal(lo) && integer_literal(hi);
   return p;
 }
@@ -250,9 +248,11 @@ class Tuner {
         std::string first;
         std::ifstream in(log);
         for (std::string line; std::getline(in, line);)
-          if (line.rfind("mint: error", 0) == 0 || line.rfind("error", 0) == 0 || line.find(": error") != std::string::npos)
+          if (line.rfind("mint: error", 0) == 0 || line.rfind("error", 0) == 0 ||
+              line.find(": error") != std::string::npos)
             fmt::print(std::cerr, "{}\n", line);
-        fmt::print(std::cerr, "mint: error: tune: the configuration with every --param at its {} end fails `mint check` "
+        fmt::print(std::cerr,
+                   "mint: error: tune: the configuration with every --param at its {} end fails `mint check` "
                    "(exit code {}); see {}\n",
                    high ? "high" : "low", rc, log.string());
         return kExitConfigError;
@@ -332,8 +332,8 @@ class Tuner {
       for (const auto& j : jobs) {
         if (j.variant != index[i]) continue;
         if (finished(j)) {
-          e.runs.push_back(experiment::flatten_metrics_json(read_text(j.dir / "metrics.json"),
-                                                            (j.dir / "metrics.json").string()));
+          e.runs.push_back(
+              experiment::flatten_metrics_json(read_text(j.dir / "metrics.json"), (j.dir / "metrics.json").string()));
         } else {
           ++e.failed;
         }
@@ -438,8 +438,8 @@ class Tuner {
     std::ofstream f(out_ / "best.yaml.tmp");
     f << "# Written by mint tune: " << config_ << " with the best values of " << out_.string()
       << "/history.csv (evaluation " << e.number << ").\n# objective: " << objective_.text << " ("
-      << (e.result.feasible ? "met" : "NOT met") << fmt::format(", {} over seeds {}..{})\n", a_.fold,
-                                                                seeds_.front(), seeds_.back());
+      << (e.result.feasible ? "met" : "NOT met")
+      << fmt::format(", {} over seeds {}..{})\n", a_.fold, seeds_.front(), seeds_.back());
     for (std::size_t i = 0; i < params_.size(); ++i) f << "# " << params_[i].key << " = " << e.values[i] << "\n";
     for (std::size_t i = 0; i < objective_.constraints.size(); ++i)
       f << "#   " << objective_.constraints[i].text << ": " << number(e.result.constraints[i].value) << " ("
@@ -456,8 +456,8 @@ class Tuner {
     const auto plot = experiment::plot_convergence(points, "mint tune: " + fs::path(config_).filename().string(),
                                                    "convergence", out_, {});
     const std::size_t n = evaluations_.size();
-    fmt::print("\n{} evaluations ({} runs{}; {} seed{} each, {} at a time) in {} wall ({:.1f} s), {} restart{}{}\n",
-               n, runs_, reused_ > 0 ? fmt::format(", {} already finished in this --out", reused_) : std::string(),
+    fmt::print("\n{} evaluations ({} runs{}; {} seed{} each, {} at a time) in {} wall ({:.1f} s), {} restart{}{}\n", n,
+               runs_, reused_ > 0 ? fmt::format(", {} already finished in this --out", reused_) : std::string(),
                seeds_.size(), seeds_.size() == 1 ? "" : "s", jobs_, clock_text(wall_s_), wall_s_, restarts_,
                restarts_ == 1 ? "" : "s", was_interrupted ? ", interrupted" : "");
     nlohmann::json j;
@@ -491,19 +491,20 @@ class Tuner {
         std::size_t worst = 0;
         for (std::size_t i = 1; i < e.result.constraints.size(); ++i)
           if (e.result.constraints[i].violation > e.result.constraints[worst].violation) worst = i;
-        fmt::print("the objective \"{}\" was NOT met in {} evaluations within these ranges.\n"
-                   "closest: evaluation {}; it misses {} most{}:\n",
-                   objective_.text, n, e.number, objective_.constraints[worst].text,
-                   std::isfinite(e.result.constraints[worst].value)
-                       ? fmt::format(" ({} = {})", e.result.constraints[worst].key,
-                                     number(e.result.constraints[worst].value))
-                       : std::string(" (no value: no step rose on some seed)"));
+        fmt::print(
+            "the objective \"{}\" was NOT met in {} evaluations within these ranges.\n"
+            "closest: evaluation {}; it misses {} most{}:\n",
+            objective_.text, n, e.number, objective_.constraints[worst].text,
+            std::isfinite(e.result.constraints[worst].value)
+                ? fmt::format(" ({} = {})", e.result.constraints[worst].key, number(e.result.constraints[worst].value))
+                : std::string(" (no value: no step rose on some seed)"));
         rc = kExitFailure;
       }
       for (std::size_t i = 0; i < params_.size(); ++i) fmt::print("  {} = {}\n", params_[i].key, e.values[i]);
       for (std::size_t i = 0; i < objective_.constraints.size(); ++i) {
         const auto& c = e.result.constraints[i];
-        fmt::print("  {:<34} {:>10}  {:<26} {}\n", objective_.constraints[i].text, number(c.value), c.key,
+        fmt::print("  {:<34} {:>10}  {:<26} {}\n", objective_.constraints[i].text,
+                   std::isfinite(c.value) ? number(c.value) : std::string("no value"), c.key,
                    c.satisfied ? "ok" : "NOT met");
         j["best"]["constraints"].push_back({{"constraint", objective_.constraints[i].text},
                                             {"key", c.key},
@@ -595,9 +596,7 @@ void add_tune_command(CLI::App& app, Action& action) {
   cmd->add_option("--duration", a->duration, "stop each run early")->check(duration_validator());
   cmd->add_option("--jobs", a->jobs, "runs at once (default: the number of cores)");
   cmd->add_flag("--no-progress", a->no_progress, "no progress line");
-  cmd->callback([&action, a] {
-    action = [a] { return reporting_errors([&] { return run_tune(*a); }); };
-  });
+  cmd->callback([&action, a] { action = [a] { return reporting_errors([&] { return run_tune(*a); }); }; });
 }
 
 }  // namespace mint::perp_tools

@@ -102,8 +102,7 @@ Objective parse_objective(const std::string& text, const std::vector<std::string
     const std::size_t item_start = pos;
     if (pos >= n && obj.constraints.empty())
       fail(text, 0, "empty objective: expected METRIC<=NUMBER or METRIC>=NUMBER, separated by ','");
-    if (pos >= n || text[pos] == ',')
-      fail(text, pos, "empty constraint: expected METRIC<=NUMBER or METRIC>=NUMBER");
+    if (pos >= n || text[pos] == ',') fail(text, pos, "empty constraint: expected METRIC<=NUMBER or METRIC>=NUMBER");
     Constraint c;
     c.column = pos + 1;
     while (pos < n && is_name_char(text[pos])) ++pos;
@@ -130,10 +129,10 @@ Objective parse_objective(const std::string& text, const std::vector<std::string
     if (pos + 1 < n && text[pos] == '<' && text[pos + 1] == '=') c.bound = Bound::at_most;
     else if (pos + 1 < n && text[pos] == '>' && text[pos + 1] == '=') c.bound = Bound::at_least;
     else if (pos < n && (text[pos] == '<' || text[pos] == '>'))
-      fail(text, pos, std::string("'") + text[pos] + "' is not an operator: use '" + text[pos] +
-                          "=' (a bound holds with equality)");
-    else if (pos < n && text[pos] == '=')
-      fail(text, pos, "'=' is not an operator: use '<=' or '>='");
+      fail(text, pos,
+           std::string("'") + text[pos] + "' is not an operator: use '" + text[pos] +
+               "=' (a bound holds with equality)");
+    else if (pos < n && text[pos] == '=') fail(text, pos, "'=' is not an operator: use '<=' or '>='");
     else
       fail(text, pos,
            "expected '<=' or '>=' after '" + c.metric + "'" +
@@ -142,8 +141,7 @@ Objective parse_objective(const std::string& text, const std::vector<std::string
     skip_spaces();
     const std::size_t num_pos = pos;
     std::size_t num_end = pos;
-    while (num_end < n && text[num_end] != ',' && !std::isspace(static_cast<unsigned char>(text[num_end])))
-      ++num_end;
+    while (num_end < n && text[num_end] != ',' && !std::isspace(static_cast<unsigned char>(text[num_end]))) ++num_end;
     const std::string number = text.substr(num_pos, num_end - num_pos);
     if (number.empty())
       fail(text, num_pos, std::string("expected a number after '") + (c.bound == Bound::at_most ? "<=" : ">=") + "'");

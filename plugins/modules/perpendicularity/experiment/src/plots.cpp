@@ -35,7 +35,8 @@ void write_value(std::ostream& out, double v) {
 fs::path install_scripts(const fs::path& plot_dir) {
   fs::path dir = plot_dir / "scripts";  // not const: returned by move
   fs::create_directories(dir);
-  for (const char* name : {"common.gp", "fig9.gp", "fig10.gp", "fig11.gp", "overlay.gp", "intervals.gp", "convergence.gp"}) {
+  for (const char* name :
+       {"common.gp", "fig9.gp", "fig10.gp", "fig11.gp", "overlay.gp", "intervals.gp", "convergence.gp"}) {
     std::ofstream(dir / name, std::ios::binary) << embedded_script(name);
   }
   return dir;
@@ -330,9 +331,8 @@ PlotResult plot_convergence(const std::vector<ConvergencePoint>& evaluations, co
     std::size_t best = evaluations.size();
     for (std::size_t i = 0; i < evaluations.size(); ++i) {
       const auto& e = evaluations[i];
-      if (std::isfinite(e.value) &&
-          (best == evaluations.size() || (e.feasible && !evaluations[best].feasible) ||
-           (e.feasible == evaluations[best].feasible && e.value < evaluations[best].value)))
+      if (std::isfinite(e.value) && (best == evaluations.size() || (e.feasible && !evaluations[best].feasible) ||
+                                     (e.feasible == evaluations[best].feasible && e.value < evaluations[best].value)))
         best = i;
       positive = positive && (!std::isfinite(e.value) || e.value > 0.0);
       d << i + 1 << ' ';
@@ -349,8 +349,8 @@ PlotResult plot_convergence(const std::vector<ConvergencePoint>& evaluations, co
     return result;
   }
   const fs::path scripts = install_scripts(plot_dir);
-  const std::string vars = "data=" + gnuplot_quote(data.string()) + "; run_title=" + gnuplot_quote(title) +
-                           "; logy=" + flag(positive);
+  const std::string vars =
+      "data=" + gnuplot_quote(data.string()) + "; run_title=" + gnuplot_quote(title) + "; logy=" + flag(positive);
   render(program, scripts, "convergence.gp", vars, plot_dir, options, figure, result);
   result.figures.push_back(figure);
   return result;

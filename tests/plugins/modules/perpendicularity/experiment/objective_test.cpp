@@ -38,8 +38,7 @@ TEST(Objective, ParsesTheIssuesObjective) {
   EXPECT_EQ(o.constraints[0].column, 1u);
   EXPECT_EQ(o.constraints[1].text, "overshoot_pct<=1");
   EXPECT_EQ(o.constraints[1].column, 19u);
-  EXPECT_EQ(o.constraints[2].keys,
-            (std::vector<std::string>{"static_error_deg.rx.max", "static_error_deg.ry.max"}));
+  EXPECT_EQ(o.constraints[2].keys, (std::vector<std::string>{"static_error_deg.rx.max", "static_error_deg.ry.max"}));
   EXPECT_EQ(o.constraints[2].limit, 0.03);
 }
 
@@ -69,8 +68,7 @@ TEST(Objective, ErrorsNameTheColumnAndWhy) {
             "--objective \"overshoot_pct=1\": column 14: '=' is not an operator: use '<=' or '>='");
   EXPECT_EQ(error_of("overshoot_pct"),
             "--objective \"overshoot_pct\": column 14: expected '<=' or '>=' after 'overshoot_pct', got the end");
-  EXPECT_EQ(error_of("overshoot_pct<="),
-            "--objective \"overshoot_pct<=\": column 16: expected a number after '<='");
+  EXPECT_EQ(error_of("overshoot_pct<="), "--objective \"overshoot_pct<=\": column 16: expected a number after '<='");
   EXPECT_EQ(error_of("overshoot_pct<=1%"), "--objective \"overshoot_pct<=1%\": column 16: '1%' is not a number");
   EXPECT_EQ(error_of("overshoot_pct<=1 2"),
             "--objective \"overshoot_pct<=1 2\": column 18: expected ',' or the end, got '2'");
@@ -90,7 +88,9 @@ TEST(Objective, ErrorsNameTheColumnAndWhy) {
 }
 
 FlatMetrics run(double rise_rx, double rise_ry, double overshoot) {
-  return {{"rise_time_ms.rx", rise_rx}, {"rise_time_ms.ry", rise_ry}, {"overshoot_pct.rx", overshoot},
+  return {{"rise_time_ms.rx", rise_rx},
+          {"rise_time_ms.ry", rise_ry},
+          {"overshoot_pct.rx", overshoot},
           {"overshoot_pct.ry", 0.0}};
 }
 

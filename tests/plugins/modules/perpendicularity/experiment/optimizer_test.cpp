@@ -77,7 +77,7 @@ TEST(NelderMead, IsReproducibleForASeedAndRestartsWithinTheBudget) {
   EXPECT_EQ(first, again);
   EXPECT_EQ(r1.best, r2.best);
   EXPECT_GE(r1.restarts, 1u);
-  EXPECT_EQ(r1.evaluations, 120u);  // the whole budget, over several starts
+  EXPECT_EQ(r1.evaluations, 120u);     // the whole budget, over several starts
   EXPECT_NEAR(r1.best[0], 0.8, 1e-2);  // a restart found the deeper well
   EXPECT_NEAR(r1.best[1], 0.7, 1e-2);
   o.seed = 8;

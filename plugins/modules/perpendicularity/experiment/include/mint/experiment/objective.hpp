@@ -44,9 +44,9 @@ Objective parse_objective(const std::string& text, const std::vector<std::string
 enum class SeedFold { worst, mean };
 
 struct ConstraintResult {
-  double value = kNaN;       // the constraint's metric over the seeds and its keys (the worst key)
-  std::string key;           // which key gave it (rise_time_ms.ry)
-  double violation = 0.0;    // normalised: (value - limit) / scale for <=, 0 when it holds
+  double value = kNaN;     // the constraint's metric over the seeds and its keys (the worst key)
+  std::string key;         // which key gave it (rise_time_ms.ry)
+  double violation = 0.0;  // normalised: (value - limit) / scale for <=, 0 when it holds
   bool satisfied = false;
 };
 

@@ -26,11 +26,11 @@ struct NelderMeadOptions {
 };
 
 struct NelderMeadResult {
-  Point best;                    // unit-box coordinates
-  double best_value = 0.0;       // +infinity when nothing had a value
-  std::size_t evaluations = 0;   // distinct points evaluated
-  std::size_t restarts = 0;      // starts after the first
-  bool stopped = false;          // the objective stopped the search
+  Point best;                   // unit-box coordinates
+  double best_value = 0.0;      // +infinity when nothing had a value
+  std::size_t evaluations = 0;  // distinct points evaluated
+  std::size_t restarts = 0;     // starts after the first
+  bool stopped = false;         // the objective stopped the search
 };
 
 // Reflection 1, expansion 2, contraction 0.5, shrink 0.5 (Lagarias et al. 1998). The first
