@@ -90,8 +90,9 @@ TEST(CompensatorContract, Pi) {
 
 TEST(CompensatorContract, Deadbeat) {
   mint::testing::PluginHost host;
-  for (const char* params : {"{max_step_deg: 0.1}", "{max_step_deg: 0.1, gain: 0.4, max_accel_deg_per_s2: 50}",
-                             "{max_step_deg: 0.1, prediction: internal}"}) {
+  for (const char* params :
+       {"{max_step_deg: 0.1}", "{max_step_deg: 0.1, gain: 0.4, max_accel_deg_per_s2: 50}",
+        "{max_step_deg: 0.1, prediction: internal}", "{max_step_deg: 0.1, gain: 0.3, fine_band_deg: 0.05}"}) {
     SCOPED_TRACE(params);
     auto c = host.make<sdk::Compensator>("deadbeat", params);
     testkit::expect_compensator_contract(*c, sdk::deg2rad(0.1), 0.05, count_allocations);
