@@ -35,7 +35,7 @@ modules:
       shadow_estimators: [ { plugin: tangent }, { plugin: plane_fit } ]
       # Steps go at the robot's limit of 0.5 deg a cycle; the last 0.097 deg of a step and the
       # sensor noise (about 0.02 deg, always inside the band) are averaged by the gain.
-      compensator: { plugin: deadbeat, params: { max_step_deg: 0.5, gain: 0.02, fine_band_deg: 0.09669 } }
+      compensator: { plugin: deadbeat, params: { max_step_deg: 0.5, gain: 0.02, fine_band_deg: 0.096536 } }
       inflight: all
       square_tolerance_deg: [0.1, 0.1]
 # The simulated world (plugins/worlds/sim_plane): created before the robot, the sensors and the

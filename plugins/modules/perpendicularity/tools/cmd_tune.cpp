@@ -227,7 +227,7 @@ class Tuner {
     if (bar_->enabled()) bar_->finish(progress_detail());
     bar_.reset();
     restarts_ = nm.restarts;
-    return finish(nm.stopped || interrupted());
+    return finish(!broken_ && (nm.stopped || interrupted()));
   }
 
  private:
@@ -321,6 +321,16 @@ class Tuner {
     for (const auto& j : jobs) reused_ += finished(j) ? 1 : 0;
     const PoolResult pool = run_pool(jobs, {jobs_, false, false});
     runs_ += pool.ran;
+    if (!jobs.empty() && pool.ran > 0 && pool.failed == pool.ran && !pool.interrupted) {
+      // Every run of the batch failed: the program or the configuration is broken, not the
+      // candidate; searching on would only fill the history with failures.
+      fmt::print(std::cerr, "mint: error: tune: every run of this step failed (see {}); stopping\n",
+                 (jobs.front().dir / "log.txt").string());
+      broken_ = true;
+      for (const auto k : fresh) by_values_.erase(evaluations_[k].values);
+      evaluations_.resize(fresh.empty() ? evaluations_.size() : fresh.front());
+      return {};
+    }
     std::vector<double> out;
     bool stop = false;
     for (std::size_t i = 0; i < points.size() && !stop; ++i) {
@@ -519,6 +529,7 @@ class Tuner {
     }
     for (const auto& m : plot.messages) fmt::print(std::cerr, "mint: {}\n", m);
     std::ofstream(out_ / "result.json") << j.dump(2) << "\n";
+    if (broken_) return kExitFailure;
     if (was_interrupted) {
       fmt::print(std::cerr,
                  "mint: interrupted after {} evaluations (kept); the same command resumes: finished runs are not run "
@@ -541,6 +552,7 @@ class Tuner {
   std::vector<Evaluation> evaluations_;
   std::map<std::vector<std::string>, std::size_t> by_values_;
   std::size_t best_ = kNone, runs_ = 0, reused_ = 0, restarts_ = 0;
+  bool broken_ = false;  // every run of a step failed
   double wall_s_ = 0;
   std::ofstream history_;
   std::unique_ptr<experiment::ProgressBar> bar_;
