@@ -2,6 +2,7 @@
 add_library(mint_sdk SHARED
   src/params.cpp
   src/error_place.cpp
+  src/names.cpp
   src/channels.cpp
   src/plugin.cpp
   src/sources.cpp

@@ -1,5 +1,6 @@
 // Plugin loader: Boost.DLL underneath, every failure turned into a sentence that names the file.
 #include <mint/core/loader.hpp>
+#include <mint/sdk/names.hpp>
 
 #include <boost/dll/shared_library.hpp>
 
@@ -119,21 +120,6 @@ std::string undefined_symbol_hint(const std::string& dlopen_text) {
         "plugin (target_link_libraries) or rebuild the plugin against this mint";
   }
   return hint;
-}
-
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
 }
 
 // Checks the plain info record; returns the problem or an empty string.
@@ -352,7 +338,7 @@ const sdk::PluginInfo& PluginLoader::find(sdk::PluginKind kind, std::string_view
     message += "; no " + std::string(sdk::to_string(kind)) + " plugins were found there";
   } else {
     std::stable_sort(others.begin(), others.end(), [&](const std::string& a, const std::string& b) {
-      return edit_distance(a, name) < edit_distance(b, name);
+      return sdk::edit_distance(a, name) < sdk::edit_distance(b, name);
     });
     constexpr std::size_t kMaxSuggestions = 8;
     if (others.size() > kMaxSuggestions) others.resize(kMaxSuggestions);

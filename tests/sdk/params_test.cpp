@@ -1,3 +1,4 @@
+#include <mint/sdk/names.hpp>
 #include <mint/sdk/params.hpp>
 
 #include <gtest/gtest.h>
@@ -184,4 +185,19 @@ TEST(ErrorPlace, AnOverridesPlaceIsReadBackWhateverItsValueHolds) {
   EXPECT_EQ(place_length("--set 'unterminated: x"), 0u);
   EXPECT_EQ(place_length("--set novalue"), 0u);
   EXPECT_EQ(place_length(""), 0u);
+}
+
+TEST(Names, EditDistanceAndTheNameMostLikelyMeant) {
+  using mint::sdk::edit_distance;
+  using mint::sdk::nearest_name;
+  EXPECT_EQ(edit_distance("rise_tme_ms", "rise_time_ms"), 1u);
+  EXPECT_EQ(edit_distance("", "abc"), 3u);
+  EXPECT_EQ(edit_distance("kitten", "sitting"), 3u);
+  EXPECT_EQ(edit_distance("same", "same"), 0u);
+  const std::vector<std::string> metrics{"rise_time_ms", "overshoot_pct", "settling_time_ms"};
+  EXPECT_EQ(nearest_name("rise_tme_ms", metrics), "rise_time_ms");
+  EXPECT_EQ(nearest_name("overshot_pct", metrics), "overshoot_pct");
+  EXPECT_EQ(nearest_name("noise", metrics), std::nullopt);  // too far from any: no guess
+  EXPECT_EQ(nearest_name("x", {}), std::nullopt);
+  EXPECT_EQ(nearest_name("ab", {"xy", "ay"}), "ay");  // 1 edit; "xy" needs 2
 }

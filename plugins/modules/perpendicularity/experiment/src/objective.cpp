@@ -2,12 +2,14 @@
 
 #include <mint/experiment/grid_comparison.hpp>
 #include <mint/experiment/run_metrics.hpp>
+#include <mint/sdk/names.hpp>
 
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -73,21 +75,6 @@ std::vector<std::string> objective_metric_names(const std::vector<std::string>& 
   return names;
 }
 
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
 Objective parse_objective(const std::string& text, const std::vector<std::string>& keys) {
   Objective obj;
   obj.text = text;
@@ -112,16 +99,10 @@ Objective parse_objective(const std::string& text, const std::vector<std::string
       fail(text, item_start,
            "'" + c.metric + "' describes the machine or the run's length, not the loop: not an objective");
     if (std::find(names.begin(), names.end(), c.metric) == names.end()) {
-      std::string best;
-      std::size_t best_d = std::string::npos;
-      for (const auto& name : names) {
-        const std::size_t d = edit_distance(c.metric, name);
-        if (d < best_d) best_d = d, best = name;
-      }
-      const bool close = best_d <= std::max<std::size_t>(2, c.metric.size() / 3);
+      const std::optional<std::string> best = sdk::nearest_name(c.metric, names);
       fail(text, item_start,
            "unknown metric '" + c.metric + "'" +
-               (close ? " (did you mean " + best + "?)" : " (the metrics of metrics.json: docs/metrics.md)"));
+               (best ? " (did you mean " + *best + "?)" : " (the metrics of metrics.json: docs/metrics.md)"));
     }
     for (const auto& k : keys)
       if (!is_bookkeeping_key(k) && (k == c.metric || without_axis(k) == c.metric)) c.keys.push_back(k);

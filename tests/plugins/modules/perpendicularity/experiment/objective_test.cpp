@@ -135,10 +135,4 @@ TEST(Objective, AtLeastPushesTheMetricUp) {
   EXPECT_DOUBLE_EQ(low.value, kPenaltyWeight * 0.1 - 81.0 / 90.0);
 }
 
-TEST(Objective, EditDistance) {
-  EXPECT_EQ(edit_distance("rise_tme_ms", "rise_time_ms"), 1u);
-  EXPECT_EQ(edit_distance("", "abc"), 3u);
-  EXPECT_EQ(edit_distance("kitten", "sitting"), 3u);
-}
-
 }  // namespace

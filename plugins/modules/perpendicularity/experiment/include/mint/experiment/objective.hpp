@@ -74,7 +74,4 @@ ObjectiveResult evaluate_objective(const Objective& objective, const std::vector
 // Lexicographic: a feasible result beats an infeasible one; then the lower value.
 bool better(const ObjectiveResult& a, const ObjectiveResult& b);
 
-// Levenshtein distance (the "did you mean" of the parser).
-std::size_t edit_distance(const std::string& a, const std::string& b);
-
 }  // namespace mint::experiment
