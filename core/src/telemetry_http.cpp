@@ -146,7 +146,7 @@ struct DashboardServer::Impl {
       if (res.body.empty())
         res.set_content(std::to_string(res.status) + (res.status == 404 ? ": no such page\n" : "\n"), "text/plain");
     });
-    server.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr) {
+    server.set_exception_handler([](const httplib::Request&, httplib::Response& res, const std::exception_ptr&) {
       res.status = 500;
       res.set_content("500: internal error\n", "text/plain");
     });
@@ -169,7 +169,7 @@ DashboardServer::DashboardServer(const std::string& host, int port, int max_clie
   m.server.set_keep_alive_timeout(1);
   m.server.set_keep_alive_max_count(20);
   m.server.set_payload_max_length(4096);
-  const std::size_t workers = static_cast<std::size_t>(2 * m.max_clients + 6);
+  const std::size_t workers = 2 * static_cast<std::size_t>(m.max_clients) + 6;
   m.server.new_task_queue = [workers] { return new httplib::ThreadPool(workers); };
   m.routes();
   const bool bound = port == 0 ? (m.port = m.server.bind_to_any_port(host)) > 0 : m.server.bind_to_port(host, port);

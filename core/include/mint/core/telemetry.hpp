@@ -124,7 +124,8 @@ ThreadScheduling current_thread_scheduling() noexcept;
 // description), /api/frames (the frames so far, or the whole recorded run) and /events (the live
 // stream, Server-Sent Events). Read-only: only GET of these paths; nothing from a request reaches
 // the file system. At most `max_clients` streams; the next page or stream is refused with 503.
-struct DashboardContent {
+// nlohmann::json's noexcept move calls assert_invariant(), which the check counts as throwing.
+struct DashboardContent {            // NOLINT(bugprone-exception-escape)
   nlohmann::json meta;               // the run: columns, instances and their layouts, limits, mode
   const FrameStore* live = nullptr;  // live: /events streams from it
   const LogLines* log = nullptr;     // live: /api/log serves the run's log from it

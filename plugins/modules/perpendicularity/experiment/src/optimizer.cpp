@@ -70,7 +70,7 @@ class Search {
       const std::vector<double> v = f_(todo);
       if (v.size() < todo.size()) stopped_ = true;
       for (std::size_t i = 0; i < v.size(); ++i) {
-        const double x = std::isnan(v[i]) ? kInf : v[i];
+        const double x = std::isnan(v[i]) ? kInf : double{v[i]};
         seen_[todo[i]] = x;
         if (x < result_.best_value || result_.best.empty()) {
           result_.best_value = x;
