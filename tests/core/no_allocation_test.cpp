@@ -54,12 +54,18 @@ TEST(AllocCounter, CountsEveryKindOfAllocationOfThisThreadOnly) {
 TEST(AllocCounter, CountsOnlyWhileStartedAndOnlyTheCallingThread) {
   AllocCounter::start();
   std::thread other([] {
-    for (int i = 0; i < 10; ++i) sink = new int(i);  // another thread: not counted here
+    for (int i = 0; i < 10; ++i) {  // another thread: not counted here
+      int* p = new int(i);
+      sink = p;
+      delete p;
+    }
   });
   other.join();  // (creating the thread itself allocates in this thread)
   const auto with_thread = AllocCounter::count();
   AllocCounter::stop();
-  sink = ::operator new(8);  // after stop: not counted
+  void* after = ::operator new(8);  // after stop: not counted
+  sink = after;
+  ::operator delete(after);
   EXPECT_EQ(AllocCounter::count(), with_thread);
   EXPECT_LT(with_thread, 10u);
   EXPECT_FALSE(AllocCounter::active());
