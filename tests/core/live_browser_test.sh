@@ -53,7 +53,10 @@ if [ "$mode" = live ]; then
   echo "read 1: t = $t1 s, total rotation $v1 deg, flange B $s1; read 2: t = $t2 s, $v2 deg, $s2"
   [[ $t1 =~ ^[0-9]+\.[0-9]+$ && $t2 =~ ^[0-9]+\.[0-9]+$ ]] || fail "no run time on the page"
   awk -v a="$t1" -v b="$t2" 'BEGIN { exit !(b - a >= 0.9) }' || fail "the run time did not advance by a second ($t1 -> $t2)"
-  [ "$s1" != "$s2" ] || fail "a live value did not change ($s1)"
+  # The flange stays put until the pattern's first step; the cycle time changes every tick.
+  c1=$(text_of "$work/dom1.html" 'data-channel="core.cycle_us') c2=$(text_of "$work/dom2.html" 'data-channel="core.cycle_us')
+  echo "cycle time: $c1 us, then $c2 us"
+  [ "$s1" != "$s2" ] || [ "$c1" != "$c2" ] || fail "no live value changed (flange B $s1, cycle $c1 us)"
   grep -q 'class="state' "$work/dom2.html" || fail "no module state on the page (its layout)"
   state=$(grep -o 'class="state[^"]*" data-channel="[^"]*">[^<]*' "$work/dom2.html" | head -1 | sed 's/.*>//')
   echo "module state shown: $state"
