@@ -41,6 +41,10 @@ std::vector<std::string> prepare_output(const std::filesystem::path& out_dir, co
   return columns;
 }
 
+std::size_t recorder_ring_rows(const RunConfig& cfg) noexcept {
+  return cfg.cycle.clock == sdk::ClockKind::offline ? 2048 : 16384;
+}
+
 Recorder::Limits recorder_limits(const RunConfig& cfg, const std::filesystem::path& out_dir, spdlog::logger& log) {
   Recorder::Limits l = Recorder::default_limits(out_dir);
   if (cfg.record_max_bytes) l.max_bytes = *cfg.record_max_bytes;

@@ -23,6 +23,10 @@ std::vector<std::string> prepare_output(const std::filesystem::path& out_dir, co
 
 // The recorder's limits: record.max_bytes or half the free space, and the free space kept; the
 // stop is logged once, as an error, from the writer thread.
+// Rows the recorder's ring holds: 16 384 (196 s at 12 ms) on a paced clock, where a full ring
+// drops a row; offline the cycle waits for room instead (push_wait), so 2 048 do, and a short run
+// does not first page in the ~10 MB of the large ring (a third of a comparison run's start-up).
+std::size_t recorder_ring_rows(const RunConfig& cfg) noexcept;
 Recorder::Limits recorder_limits(const RunConfig& cfg, const std::filesystem::path& out_dir, spdlog::logger& log);
 
 // Turns cycle events into log lines every 20 ms, off the real-time path; drains once more and
