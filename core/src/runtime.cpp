@@ -194,7 +194,8 @@ RunResult Runtime::run(const RunOptions& options) {
   RowSink sink;
   sink.write_file = opt.write_csv;
   if (opt.on_row) sink.on_row = [&opt, names = columns](const double* row) { opt.on_row(names, row); };
-  Recorder recorder(res.csv, std::move(columns), recorder_ring_rows(m.cfg), recorder_limits(m.cfg, opt.out_dir, *m.log), std::move(sink));
+  Recorder recorder(res.csv, std::move(columns), recorder_ring_rows(m.cfg), recorder_limits(m.cfg, opt.out_dir, *m.log),
+                    std::move(sink));
   LiveCounters live;
   StatusWriter status(opt.status_file.empty() ? opt.out_dir / "status.json" : opt.status_file,
                       status_base(m.cfg, opt.out_dir), live);
