@@ -13,6 +13,7 @@ packages=(
   gnuplot-nox
   parallel
   libcpp-httplib-dev libjs-chart.js chromium
+  libassimp-dev libembree-dev
   clang-format
   dpkg-dev lintian systemd
 )

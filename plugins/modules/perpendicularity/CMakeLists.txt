@@ -8,7 +8,7 @@
 # shared with the commands and tested directly.
 add_library(mint_perpendicularity_core STATIC layout.cpp correction_law.cpp fault_detector.cpp)
 target_include_directories(mint_perpendicularity_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mint_perpendicularity_core PUBLIC mint::sdk PRIVATE mint_warnings)
+target_link_libraries(mint_perpendicularity_core PUBLIC mint::sdk PRIVATE mint_warnings fmt::fmt)
 set_target_properties(mint_perpendicularity_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 mint_add_plugin(perpendicularity KIND module SOURCES perpendicularity.cpp

@@ -1,6 +1,7 @@
 // The perpendicularity module of the paper: distance sensors → filter → plane estimator (plus
 // shadow estimators, recorded side by side) → correction law (Eq. 7, 8) → compensator → a
-// flange-frame increment that tilts the module square to the surface about the spot A.
+// flange-frame increment that tilts the module square to the surface about the drilling point
+// (the spot A of S1 unless `drill_point_mm` puts the tool axis elsewhere).
 #include "correction_law.hpp"
 #include "fault_detector.hpp"
 #include "layout.hpp"
@@ -13,6 +14,7 @@
 #include <mint/sdk/module.hpp>
 #include <mint/sdk/sensor.hpp>
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <array>
@@ -43,18 +45,28 @@ SubPlugin read_sub(const sdk::Params& e, const std::string& default_prefix) {
   return s;
 }
 
-// Channels of one estimator's output.
+// Channels of one estimator's output; with_std: also the tilt's standard deviation from the
+// sensors' noise (NaN when the estimator does not compute it).
 struct EstimateChannels {
   ChannelId rx = sdk::kNoChannel, ry = sdk::kNoChannel, quality = sdk::kNoChannel;
-  void add(sdk::Channels& ch, const std::string& prefix) {
+  ChannelId rx_std = sdk::kNoChannel, ry_std = sdk::kNoChannel;
+  void add(sdk::Channels& ch, const std::string& prefix, bool with_std = false) {
     rx = ch.add(prefix + "theta_rx_deg");
     ry = ch.add(prefix + "theta_ry_deg");
     quality = ch.add(prefix + "quality");
+    if (with_std) {
+      rx_std = ch.add(prefix + "theta_rx_std_deg");
+      ry_std = ch.add(prefix + "theta_ry_std_deg");
+    }
   }
   void write(sdk::Channels& ch, const sdk::PlaneEstimate& e, bool ok) const {
     ch.set(rx, ok ? sdk::rad2deg(e.theta_rx_rad) : sdk::kNaN);
     ch.set(ry, ok ? sdk::rad2deg(e.theta_ry_rad) : sdk::kNaN);
     ch.set(quality, ok ? e.quality : sdk::kNaN);
+    if (rx_std != sdk::kNoChannel) {
+      ch.set(rx_std, ok ? sdk::rad2deg(e.theta_rx_std_rad) : sdk::kNaN);
+      ch.set(ry_std, ok ? sdk::rad2deg(e.theta_ry_std_rad) : sdk::kNaN);
+    }
   }
 };
 
@@ -71,7 +83,13 @@ class Perpendicularity final : public sdk::Module {
       {"shadow_estimators", ParamType::list, false, "", nullptr, "estimators run on the same distances, recorded only"},
       {"compensator", ParamType::map, true, "", nullptr, "compensator G_C {plugin, params}"},
       {"inflight", ParamType::string, false, "", "all", "in-flight increments Eq. 8 compensates: all | last | none"},
-      {"pivot", ParamType::string, false, "", "spot", "turn about: spot (A) | flange (flange origin)"},
+      {"pivot", ParamType::string, false, "", "spot",
+       "turn about: spot (the drilling point on the surface; S1's spot without drill_point_mm) | flange (flange "
+       "origin)"},
+      {"drill_point_mm", ParamType::number_list, false, "mm", nullptr,
+       "[x, y] in the module frame: where the tool axis (z) crosses the sensors' plane, inside the sensors' "
+       "layout; the estimators report the normal where that axis meets the surface. Default: S1's beam origin "
+       "(S1's spot is the pivot)"},
       {"square_tolerance_deg", ParamType::number_list, true, "deg", nullptr,
        "[rx, ry]: |theta| within these for square_cycles cycles = square", 0.0, 45.0},
       {"square_cycles", ParamType::integer, false, "cycles", "10", "cycles within tolerance before `square`", 1, 1e6},
@@ -89,26 +107,7 @@ class Perpendicularity final : public sdk::Module {
     const sdk::Params& p = ctx.params;
     layout_ = read_layout(p);
     const std::string prefix(ctx.instance_name);
-
-    // Sensors, mounted where the config says; every sensor is tried, so that one pass reports
-    // each one's errors.
-    sdk::ConfigErrorCollector sensor_errors;
-    for (const auto& s : layout_.sensors) {
-      const std::string inst = prefix + "." + s.name;
-      sensor_errors.collect([&] {
-        auto sensor = ctx.factory.create<sdk::DistanceSensor>(s.plugin, inst, s.params);
-        if (!sensor) s.entry.fail("plugin", inst + ": '" + s.plugin + "' is not a sensor plugin");
-        const sdk::SensorMount mount{s.name, layout_.flange_T_module * s.module_T_sensor, s.module_T_sensor};
-        if (const auto r = sensor->mount(mount); sdk::failed(r))
-          s.entry.fail("plugin", inst + ": refused its mount (" + std::string(sdk::to_string(r)) + ")");
-        sensors_.push_back(std::move(sensor));
-        sensor_instances_.push_back(inst);  // stable: the source of the sensor's fault events
-      });
-    }
-    sensor_errors.throw_if_any();
-    sample_threw_.assign(sensors_.size(), 0);
-    const auto beams = layout_.beams();
-
+    create_sensors(ctx, prefix);
     if (p.has("filter")) {
       const auto f = read_sub(p.child("filter"), prefix + ".filter");
       filter_ = ctx.factory.create<sdk::Filter>(f.plugin, f.instance, f.params);
@@ -116,86 +115,28 @@ class Perpendicularity final : public sdk::Module {
       if (const auto r = filter_->prepare(sensors_.size(), period_s); sdk::failed(r))
         p.child("filter").fail("", "filter refused " + std::to_string(sensors_.size()) + " channels");
     }
-
-    auto make_estimator = [&](const sdk::Params& e, const std::string& inst_prefix) {
-      const auto s = read_sub(e, inst_prefix);
-      auto est = ctx.factory.create<sdk::Estimator>(s.plugin, s.instance, s.params);
-      std::string why;
-      if (const auto r = est->set_geometry(beams, &why); sdk::failed(r))
-        e.fail("plugin", "estimator '" + s.plugin + "' cannot use this sensor layout: " +
-                             (why.empty() ? std::string(sdk::to_string(r)) : why));
-      return std::make_pair(std::move(est), s.plugin);
-    };
-    estimator_ = make_estimator(p.child("estimator"), prefix + ".estimator").first;
-    if (p.has("shadow_estimators")) {
-      for (const auto& e : p.list("shadow_estimators")) {
-        auto [est, plugin] = make_estimator(e, prefix + ".shadow");
-        shadows_.push_back(std::move(est));
-        shadow_names_.push_back(e.string_or("name", plugin));
-      }
-    }
+    create_estimators(ctx, prefix);
     {
       const auto c = read_sub(p.child("compensator"), prefix + ".compensator");
       compensator_ = ctx.factory.create<sdk::Compensator>(c.plugin, c.instance, c.params);
     }
-
     constexpr InflightPolicy kInflight[] = {InflightPolicy::all, InflightPolicy::last, InflightPolicy::none};
     inflight_ = kInflight[p.choice("inflight", {"all", "last", "none"})];
     pivot_about_spot_ = p.choice("pivot", {"spot", "flange"}) == 0;
     const auto tol = p.numbers<2>("square_tolerance_deg");
     square_tol_rad_ = {sdk::deg2rad(tol[0]), sdk::deg2rad(tol[1])};
     square_cycles_ = p.integer("square_cycles");
-
-    // Eq. 7 wants FIST "at the time of the measurement": a sensor with a response time reports
-    // the surface as it was about that long ago, so the distances are paired with the flange
-    // pose of then. Without this the loop acts on stale geometry and overshoots.
-    double slowest_ms = 0;
-    for (const auto& s : sensors_) slowest_ms = std::max(slowest_ms, s->spec().response_time_ms);
-    const double delay_ms = p.number_or("measurement_delay_ms", slowest_ms);
-    const double period_ms = static_cast<double>(ctx.cycle.period_ns) * 1e-6;
-    measurement_delay_cycles_ = static_cast<std::size_t>(std::lround(delay_ms / period_ms));
-    if (measurement_delay_cycles_ >= kHistory)
-      p.fail("measurement_delay_ms", "at most " + std::to_string(kHistory - 1) + " cycles (" +
-                                         std::to_string((kHistory - 1) * period_ms) + " ms) are kept");
-
+    read_measurement_delay(p, ctx.cycle.period_ns);
     read_fault_detection(p, ctx.cycle.period_ns);
-
-    // Channels (module frame S unless the name says BASE).
-    auto& ch = ctx.channels;
-    est_ch_.add(ch, prefix + ".");
-    raw_ch_.add(ch, prefix + ".raw_");
-    for (const auto& n : shadow_names_) shadow_ch_.emplace_back().add(ch, prefix + ".shadow." + n + ".");
-    ch_valid_ = ch.add(prefix + ".valid");
-    ch_square_ = ch.add(prefix + ".square");
-    ch_state_ = ch.add(prefix + ".state");
-    ch_fault_ = ch.add(prefix + ".fault");
-    ch_fault_sensor_ = ch.add(prefix + ".fault_sensor");
-    {  // summary.json channel_codes: the names behind <module>.fault, .fault_sensor and .state
-      std::vector<sdk::Channels::CodeName> causes;
-      for (int c = 0; c <= static_cast<int>(FaultCode::compensator); ++c)
-        causes.push_back({c, to_string(static_cast<FaultCode>(c))});
-      ch.name_codes(ch_fault_, std::move(causes));
-      std::vector<sdk::Channels::CodeName> sensors{{0, "none"}};
-      for (std::size_t k = 0; k < layout_.sensors.size(); ++k)
-        sensors.push_back({static_cast<int>(k + 1), layout_.sensors[k].name});
-      ch.name_codes(ch_fault_sensor_, std::move(sensors));
-      std::vector<sdk::Channels::CodeName> states;
-      for (int st = 0; st <= static_cast<int>(sdk::ModuleState::fault); ++st)
-        states.push_back({st, sdk::to_string(static_cast<sdk::ModuleState>(st))});
-      ch.name_codes(ch_state_, std::move(states));
-    }
-    ch_err_rx_ = ch.add(prefix + ".err_rx_deg");
-    ch_err_ry_ = ch.add(prefix + ".err_ry_deg");
-    ch_inc_rx_ = ch.add(prefix + ".inc_rx_deg");
-    ch_inc_ry_ = ch.add(prefix + ".inc_ry_deg");
-    for (int k = 0; k < 3; ++k) ch_spot_[k] = ch.add(prefix + ".spot_" + "xyz"[k] + "_mm");
-    for (std::size_t i = 0; i < sensors_.size(); ++i)
-      ch_filtered_.push_back(ch.add(prefix + "." + layout_.sensors[i].name + ".filtered_mm"));
+    add_channels(ctx.channels, prefix);
     ctx.log.info(
-        "{}: {} sensors, estimator + {} shadow(s), {} filter, pivot about {}, in-flight policy {}, "
+        "{}: {} sensors, estimator + {} shadow(s), {} filter, pivot about {}{}, in-flight policy {}, "
         "measurement delay {} cycles",
-        name_, sensors_.size(), shadows_.size(), filter_ ? "a" : "no", p.string("pivot"), p.string("inflight"),
-        measurement_delay_cycles_);
+        name_, sensors_.size(), shadows_.size(), filter_ ? "a" : "no", p.string("pivot"),
+        layout_.drill_point_mm
+            ? fmt::format(" (drilling point {}, {} mm)", layout_.drill_point_mm->x(), layout_.drill_point_mm->y())
+            : std::string(),
+        p.string("inflight"), measurement_delay_cycles_);
   }
 
   void report(sdk::ReportSink& sink) const override {
@@ -428,6 +369,106 @@ class Perpendicularity final : public sdk::Module {
     channels_.set(ch_err_ry_, sdk::rad2deg(t.err.y()));
     channels_.set(ch_inc_rx_, sdk::rad2deg(t.increment.x()));
     channels_.set(ch_inc_ry_, sdk::rad2deg(t.increment.y()));
+  }
+
+  // Sensors, mounted where the config says; every sensor is tried, so that one pass reports
+  // each one's errors.
+  void create_sensors(const sdk::CreateContext& ctx, const std::string& prefix) {
+    sdk::ConfigErrorCollector sensor_errors;
+    for (const auto& s : layout_.sensors) {
+      const std::string inst = prefix + "." + s.name;
+      sensor_errors.collect([&] {
+        auto sensor = ctx.factory.create<sdk::DistanceSensor>(s.plugin, inst, s.params);
+        if (!sensor) s.entry.fail("plugin", inst + ": '" + s.plugin + "' is not a sensor plugin");
+        const sdk::SensorMount mount{s.name, layout_.flange_T_module * s.module_T_sensor, s.module_T_sensor};
+        if (const auto r = sensor->mount(mount); sdk::failed(r))
+          s.entry.fail("plugin", inst + ": refused its mount (" + std::string(sdk::to_string(r)) + ")");
+        sensors_.push_back(std::move(sensor));
+        sensor_instances_.push_back(inst);  // stable: the source of the sensor's fault events
+      });
+    }
+    sensor_errors.throw_if_any();
+    sample_threw_.assign(sensors_.size(), 0);
+  }
+
+  // The primary estimator and the shadows, each told the layout, the drilling point and the
+  // sensors' repeatability; a layout one cannot use is an error at its `plugin:` key.
+  void create_estimators(const sdk::CreateContext& ctx, const std::string& prefix) {
+    const sdk::Params& p = ctx.params;
+    const auto beams = layout_.beams();
+    std::vector<double> noise_std_mm;
+    for (const auto& s : sensors_) noise_std_mm.push_back(s->spec().noise_std_mm);
+    auto make_estimator = [&](const sdk::Params& e, const std::string& inst_prefix) {
+      const auto s = read_sub(e, inst_prefix);
+      auto est = ctx.factory.create<sdk::Estimator>(s.plugin, s.instance, s.params);
+      std::string why;
+      if (const auto r = est->set_geometry(beams, &why); sdk::failed(r))
+        e.fail("plugin", "estimator '" + s.plugin + "' cannot use this sensor layout: " +
+                             (why.empty() ? std::string(sdk::to_string(r)) : why));
+      if (layout_.drill_point_mm)
+        if (const auto r = est->set_drill_point(*layout_.drill_point_mm, &why); sdk::failed(r))
+          e.fail("plugin", "estimator '" + s.plugin + "' cannot give the normal at drill_point_mm: " +
+                               (why.empty() ? std::string(sdk::to_string(r)) : why));
+      if (const auto r = est->set_noise(noise_std_mm); sdk::failed(r))
+        e.fail("plugin",
+               "estimator '" + s.plugin + "' refused the sensors' noise (" + std::string(sdk::to_string(r)) + ")");
+      return std::make_pair(std::move(est), s.plugin);
+    };
+    estimator_ = make_estimator(p.child("estimator"), prefix + ".estimator").first;
+    if (p.has("shadow_estimators")) {
+      for (const auto& e : p.list("shadow_estimators")) {
+        auto [est, plugin] = make_estimator(e, prefix + ".shadow");
+        shadows_.push_back(std::move(est));
+        shadow_names_.push_back(e.string_or("name", plugin));
+      }
+    }
+  }
+
+  // Eq. 7 wants FIST "at the time of the measurement": a sensor with a response time reports
+  // the surface as it was about that long ago, so the distances are paired with the flange
+  // pose of then. Without this the loop acts on stale geometry and overshoots.
+  void read_measurement_delay(const sdk::Params& p, std::int64_t period_ns) {
+    double slowest_ms = 0;
+    for (const auto& s : sensors_) slowest_ms = std::max(slowest_ms, s->spec().response_time_ms);
+    const double delay_ms = p.number_or("measurement_delay_ms", slowest_ms);
+    const double period_ms = static_cast<double>(period_ns) * 1e-6;
+    measurement_delay_cycles_ = static_cast<std::size_t>(std::lround(delay_ms / period_ms));
+    if (measurement_delay_cycles_ >= kHistory)
+      p.fail("measurement_delay_ms", "at most " + std::to_string(kHistory - 1) + " cycles (" +
+                                         std::to_string((kHistory - 1) * period_ms) + " ms) are kept");
+  }
+
+  // Channels (module frame S unless the name says BASE).
+  void add_channels(sdk::Channels& ch, const std::string& prefix) {
+    est_ch_.add(ch, prefix + ".", true);
+    raw_ch_.add(ch, prefix + ".raw_");
+    for (const auto& n : shadow_names_) shadow_ch_.emplace_back().add(ch, prefix + ".shadow." + n + ".");
+    ch_valid_ = ch.add(prefix + ".valid");
+    ch_square_ = ch.add(prefix + ".square");
+    ch_state_ = ch.add(prefix + ".state");
+    ch_fault_ = ch.add(prefix + ".fault");
+    ch_fault_sensor_ = ch.add(prefix + ".fault_sensor");
+    {  // summary.json channel_codes: the names behind <module>.fault, .fault_sensor and .state
+      std::vector<sdk::Channels::CodeName> causes;
+      for (int c = 0; c <= static_cast<int>(FaultCode::compensator); ++c)
+        causes.push_back({c, to_string(static_cast<FaultCode>(c))});
+      ch.name_codes(ch_fault_, std::move(causes));
+      std::vector<sdk::Channels::CodeName> sensors{{0, "none"}};
+      for (std::size_t k = 0; k < layout_.sensors.size(); ++k)
+        sensors.push_back({static_cast<int>(k + 1), layout_.sensors[k].name});
+      ch.name_codes(ch_fault_sensor_, std::move(sensors));
+      std::vector<sdk::Channels::CodeName> states;
+      for (int st = 0; st <= static_cast<int>(sdk::ModuleState::fault); ++st)
+        states.push_back({st, sdk::to_string(static_cast<sdk::ModuleState>(st))});
+      ch.name_codes(ch_state_, std::move(states));
+    }
+    ch_err_rx_ = ch.add(prefix + ".err_rx_deg");
+    ch_err_ry_ = ch.add(prefix + ".err_ry_deg");
+    ch_inc_rx_ = ch.add(prefix + ".inc_rx_deg");
+    ch_inc_ry_ = ch.add(prefix + ".inc_ry_deg");
+    for (int k = 0; k < 3; ++k) ch_spot_[k] = ch.add(prefix + ".spot_" + "xyz"[k] + "_mm");
+    for (std::size_t i = 0; i < sensors_.size(); ++i)
+      ch_filtered_.push_back(ch.add(prefix + "." + layout_.sensors[i].name + ".filtered_mm"));
   }
 
   static bool estimate(sdk::Estimator& e, std::span<const double> d, sdk::PlaneEstimate& out) {

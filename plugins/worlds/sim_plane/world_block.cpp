@@ -9,10 +9,35 @@
 
 namespace mint::sim {
 
-WorldBlock read_world_block(const sdk::Params& world, std::uint64_t seed) {
-  world.reject_unknown_keys(
-      {"plane", "pattern", "actuation_noise_deg", "stop_at_pattern_end", "time", "ipoc_unit_ms", "report_frames"});
-  const sdk::Pose origin = sdk::pose_from_params(world.child("plane"));
+namespace {
+
+// `NAME: { xyz_mm, abc_deg }` (F_H_frame), or `NAME: { frame: { xyz_mm, abc_deg }, drill_point_mm: [x, y] }`
+// (the frame through a YAML alias of a module's mount, and that module's drilling point).
+ReportFrame read_report_frame(const sdk::Params& frames, const std::string& name) {
+  for (char c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'))
+      frames.fail(name, "frame names may use letters, digits, '_' and '-' only (got '" + name + "')");
+  const sdk::Params f = frames.child(name);
+  if (!f.is_map()) frames.fail(name, "expected { xyz_mm, abc_deg } or { frame: { xyz_mm, abc_deg }, drill_point_mm }");
+  if (!f.has("frame") && !f.has("drill_point_mm")) return {name, sdk::pose_from_params(f)};
+  f.reject_unknown_keys({"frame", "drill_point_mm"});
+  ReportFrame r{name, sdk::pose_from_params(f.child("frame"))};
+  if (f.has("drill_point_mm")) {
+    const auto d = f.numbers<2>("drill_point_mm");
+    r.drill_point_mm = sdk::Vec3(d[0], d[1], 0.0);
+  }
+  return r;
+}
+
+}  // namespace
+
+WorldBlock read_world_block(const sdk::Params& world, std::uint64_t seed, std::string_view pose_key,
+                            const std::vector<std::string_view>& more_keys) {
+  std::vector<std::string_view> keys{pose_key, "pattern",      "actuation_noise_deg", "stop_at_pattern_end",
+                                     "time",   "ipoc_unit_ms", "report_frames"};
+  keys.insert(keys.end(), more_keys.begin(), more_keys.end());
+  world.reject_unknown_keys(keys);
+  const sdk::Pose origin = sdk::pose_from_params(world.child(pose_key));
   std::optional<PlanePattern> pattern;
   if (world.has("pattern")) pattern = PlanePattern::load(world.file_path("pattern"));
   const double noise_deg = world.number_in("actuation_noise_deg", 0.0, 10.0);
@@ -27,12 +52,7 @@ WorldBlock read_world_block(const sdk::Params& world, std::uint64_t seed) {
   if (world.has("report_frames")) {
     const sdk::Params frames = world.child("report_frames");
     if (!frames.is_map()) frames.fail("", "expected a map { NAME: { xyz_mm, abc_deg } } (F_H_frame)");
-    for (const std::string& name : frames.keys()) {
-      for (char c : name)
-        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'))
-          frames.fail(name, "frame names may use letters, digits, '_' and '-' only (got '" + name + "')");
-      b.report_frames.push_back({name, sdk::pose_from_params(frames.child(name))});
-    }
+    for (const std::string& name : frames.keys()) b.report_frames.push_back(read_report_frame(frames, name));
   }
   b.motion.emplace(origin, std::move(pattern), sdk::deg2rad(noise_deg), seed);
   return b;
@@ -67,6 +87,15 @@ FrameTruth frame_truth(const sdk::Pose& fist, const sdk::Pose& flange_T_frame, c
   const sdk::Vec3 n = frame.linear().transpose() * plane.linear().col(2);
   const auto tilt = plane_math::tilt_from_normal(n.normalized());
   const sdk::KukaPose k = sdk::kuka_from_pose(frame);
+  return {sdk::rad2deg(tilt.rx_rad), sdk::rad2deg(tilt.ry_rad), k.a_deg, k.b_deg, k.c_deg};
+}
+
+FrameTruth frame_truth_on_surface(const sdk::Pose& fist, const ReportFrame& frame,
+                                  const sdk::Vec3& hit_normal_in_base) noexcept {
+  const sdk::Pose f = fist * frame.flange_T_frame;
+  const sdk::KukaPose k = sdk::kuka_from_pose(f);
+  if (!hit_normal_in_base.allFinite()) return {sdk::kNaN, sdk::kNaN, k.a_deg, k.b_deg, k.c_deg};
+  const auto tilt = plane_math::tilt_from_normal((f.linear().transpose() * hit_normal_in_base).normalized());
   return {sdk::rad2deg(tilt.rx_rad), sdk::rad2deg(tilt.ry_rad), k.a_deg, k.b_deg, k.c_deg};
 }
 
@@ -120,14 +149,14 @@ void WorldChannels::publish(const PlaneMotion& motion, sdk::TimeNs now_ns, const
   channels_.set(fsoll_b_, s.b_deg);
   channels_.set(fsoll_c_, s.c_deg);
   channels_.set(time_s_, static_cast<double>(now_ns) * 1e-9);
-  for (std::size_t i = 0; i < frames_.size(); ++i) {
-    const FrameTruth t = frame_truth(fist, frames_[i].flange_T_frame, plane);
-    channels_.set(frame_ids_[i].true_rx, t.true_rx_deg);
-    channels_.set(frame_ids_[i].true_ry, t.true_ry_deg);
-    channels_.set(frame_ids_[i].a, t.a_deg);
-    channels_.set(frame_ids_[i].b, t.b_deg);
-    channels_.set(frame_ids_[i].c, t.c_deg);
-  }
+}
+
+void WorldChannels::publish_truth(std::size_t i, const FrameTruth& t) noexcept {
+  channels_.set(frame_ids_[i].true_rx, t.true_rx_deg);
+  channels_.set(frame_ids_[i].true_ry, t.true_ry_deg);
+  channels_.set(frame_ids_[i].a, t.a_deg);
+  channels_.set(frame_ids_[i].b, t.b_deg);
+  channels_.set(frame_ids_[i].c, t.c_deg);
 }
 
 }  // namespace mint::sim

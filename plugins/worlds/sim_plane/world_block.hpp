@@ -23,10 +23,13 @@
 
 namespace mint::sim {
 
-// A frame the world writes the truth in: F_H_frame, fixed to the flange (e.g. a module's mount).
+// A frame the world writes the truth in: F_H_frame, fixed to the flange (e.g. a module's mount),
+// and the tool axis in it: the line through (drill_point_mm.x, .y, 0) along the frame's z. On a
+// curved surface the truth is the normal where that axis meets the surface.
 struct ReportFrame {
   std::string name;
   sdk::Pose flange_T_frame = sdk::Pose::Identity();
+  sdk::Vec3 drill_point_mm = sdk::Vec3::Zero();
 };
 
 // Where the world's time comes from (docs/simulation.md, "The world's clock").
@@ -41,8 +44,10 @@ struct WorldBlock {
 };
 
 // Reads and validates the block (ConfigError located there on any problem). `seed` draws the
-// actuation noise.
-WorldBlock read_world_block(const sdk::Params& world, std::uint64_t seed);
+// actuation noise. `pose_key` names the origin pose ("plane" for sim_plane, "origin" for
+// sim_surface); `more_keys` are the plugin's own keys beyond the common ones.
+WorldBlock read_world_block(const sdk::Params& world, std::uint64_t seed, std::string_view pose_key = "plane",
+                            const std::vector<std::string_view>& more_keys = {});
 
 // The world's time from the robot states it is advanced with, in the cycle (no allocation).
 //   stamp: t = stamp_ns - stamp_ns of the first state (sim_kuka: tick x period).
@@ -76,15 +81,23 @@ struct FrameTruth {
 };
 FrameTruth frame_truth(const sdk::Pose& fist, const sdk::Pose& flange_T_frame, const sdk::Pose& plane) noexcept;
 
+// The truth in one report frame on a surface, in the surface's own frame: the normal where the
+// frame's tool axis meets the surface (NaN tilt when it misses), and the frame's A, B, C in BASE.
+// `hit_normal_in_base` is that normal in BASE, or NaN.
+FrameTruth frame_truth_on_surface(const sdk::Pose& fist, const ReportFrame& frame,
+                                  const sdk::Vec3& hit_normal_in_base) noexcept;
+
 // The world's channels: <instance>.plane_{a,b,c}_deg, pattern_{a,b,c}_deg, pattern_segment,
 // flange_{x,y,z}_mm, flange_{a,b,c}_deg (FIST), fsoll_{a,b,c}_deg, time_s, then per report
 // frame F: F.true_rx_deg, F.true_ry_deg, F.a_deg, F.b_deg, F.c_deg. Added in this order.
+// publish() writes all but the truth, publish_truth() one frame's truth.
 class WorldChannels {
  public:
   WorldChannels(sdk::Channels& channels, std::string_view instance, const std::vector<ReportFrame>& frames);
   // In the cycle: no allocation.
   void publish(const PlaneMotion& motion, sdk::TimeNs now_ns, const sdk::Pose& plane, const sdk::Pose& fist,
                const sdk::Pose& fsoll) noexcept;
+  void publish_truth(std::size_t frame, const FrameTruth& truth) noexcept;
 
  private:
   struct FrameIds {

@@ -79,12 +79,23 @@ int run_estimate(const EstimateArgs& a) {
       j["theta_rx_deg"] = sdk::rad2deg(e.theta_rx_rad);
       j["theta_ry_deg"] = sdk::rad2deg(e.theta_ry_rad);
       j["quality"] = std::isfinite(e.quality) ? nlohmann::json(e.quality) : nlohmann::json(nullptr);
+      j["at"] = tools.layout.drill_point_mm ? "drill_point" : "S1_spot";
+      auto finite_or_null = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+      j["theta_rx_std_deg"] = finite_or_null(sdk::rad2deg(e.theta_rx_std_rad));
+      j["theta_ry_std_deg"] = finite_or_null(sdk::rad2deg(e.theta_ry_std_rad));
       fmt::print("{}\n", j.dump());
     } else {
-      fmt::print("estimator:  {}\norigin_mm:  {:.6f} {:.6f} {:.6f}\nnormal:     {:.9f} {:.9f} {:.9f}\n", name,
-                 e.origin_mm.x(), e.origin_mm.y(), e.origin_mm.z(), e.normal.x(), e.normal.y(), e.normal.z());
+      const std::string at = tools.layout.drill_point_mm
+                                 ? fmt::format("the drilling point ({}, {}) mm on the surface",
+                                               tools.layout.drill_point_mm->x(), tools.layout.drill_point_mm->y())
+                                 : std::string("the spot of ") + sensors[0].name;
+      fmt::print("estimator:  {}\nat:         {}\norigin_mm:  {:.6f} {:.6f} {:.6f}\nnormal:     {:.9f} {:.9f} {:.9f}\n",
+                 name, at, e.origin_mm.x(), e.origin_mm.y(), e.origin_mm.z(), e.normal.x(), e.normal.y(), e.normal.z());
       fmt::print("theta_rx:   {:.6f} deg\ntheta_ry:   {:.6f} deg\nquality:    {}\n", sdk::rad2deg(e.theta_rx_rad),
                  sdk::rad2deg(e.theta_ry_rad), e.quality);
+      if (std::isfinite(e.theta_rx_std_rad))
+        fmt::print("std:        {:.6f} {:.6f} deg (theta_rx, theta_ry, from the sensors' repeatability)\n",
+                   sdk::rad2deg(e.theta_rx_std_rad), sdk::rad2deg(e.theta_ry_std_rad));
     }
     return kExitOk;
   });

@@ -61,9 +61,11 @@ struct Beam {
 // The most sensors one module may have; fixes buffer sizes so the cycle does not allocate.
 inline constexpr std::size_t kMaxSensors = 8;
 
-// A plane estimated in the module frame S (paper Eq. 4, docs/conventions.md §Plane frame):
-// origin = spot A of the first sensor; R = S_R_Plane with columns x, y, z; z is the plane normal
-// pointing away from the module.
+// The surface estimated in the module frame S (paper Eq. 4, docs/conventions.md §Plane frame):
+// origin = the point the tool turns about: the spot A of the first sensor, or, once the
+// estimator was given a drilling point (Estimator::set_drill_point), the point where the tool
+// axis meets the estimated surface; R = S_R_Plane with columns x, y, z; z is the surface normal
+// at the origin, pointing away from the module.
 struct PlaneEstimate {
   Vec3 origin_mm = Vec3::Zero();
   Mat3 R = Mat3::Identity();
@@ -75,6 +77,10 @@ struct PlaneEstimate {
   // figure of the spot triangle for vectorial. Smaller is better; NaN if not computed.
   double quality = kNaN;
   bool valid = false;
+  // One standard deviation of theta_rx / theta_ry from the sensors' noise (Estimator::set_noise),
+  // to first order; NaN when the estimator does not compute it.
+  double theta_rx_std_rad = kNaN;
+  double theta_ry_std_rad = kNaN;
 };
 
 // What the robot interface reports each cycle.
