@@ -44,10 +44,11 @@ class SimSurface final : public sim::TargetWorld {
   }
 
   double cast_beam_mm(const sdk::Beam& beam_in_flange) const noexcept override {
-    const sdk::Pose& T = target();
-    const sdk::Vec3 o = T.inverse() * (fist() * beam_in_flange.origin_mm);
-    const sdk::Vec3 d = T.linear().transpose() * (fist().linear() * beam_in_flange.direction.normalized());
-    return surface_->cast(o, d).distance_mm;
+    return cast(beam_in_flange).distance_mm;
+  }
+  sdk::Vec3 normal_at_beam(const sdk::Beam& beam_in_flange) const noexcept override {
+    const sim::SurfaceHit hit = cast(beam_in_flange);
+    return hit.hit() ? sdk::Vec3(target().linear() * hit.normal) : sdk::Vec3::Constant(sdk::kNaN);
   }
 
  protected:
@@ -62,6 +63,14 @@ class SimSurface final : public sim::TargetWorld {
   }
 
  private:
+  // The beam taken from the flange frame to the surface frame, and cast there.
+  sim::SurfaceHit cast(const sdk::Beam& beam_in_flange) const noexcept {
+    const sdk::Pose& T = target();
+    const sdk::Vec3 o = T.inverse() * (fist() * beam_in_flange.origin_mm);
+    const sdk::Vec3 d = T.linear().transpose() * (fist().linear() * beam_in_flange.direction.normalized());
+    return surface_->cast(o, d);
+  }
+
   std::unique_ptr<sim::Surface> surface_;
 };
 

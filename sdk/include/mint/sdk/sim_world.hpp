@@ -17,6 +17,13 @@ class SimWorld : public Service {
   virtual Pose true_flange_in_base() const noexcept = 0;
   virtual Pose plane_in_base() const noexcept = 0;  // plane frame: z = surface normal
   virtual TimeNs sim_time_ns() const noexcept = 0;
+  // The unit surface normal in BASE, into the part, where a beam given in the flange frame meets
+  // the target; NaN when it misses. A plane's is its z everywhere (the default); a curved
+  // world overrides it (the world contract checks it against finite differences of beam casts).
+  virtual Vec3 normal_at_beam(const Beam& beam_in_flange) const noexcept {
+    (void)beam_in_flange;
+    return plane_in_base().linear().col(2);
+  }
 };
 
 }  // namespace mint::sdk

@@ -6,7 +6,8 @@
 // What they check: activate() succeeds; advance() succeeds (ok, or stopped once the world has
 // ended, and then stays stopped); if the world offers the service "sim_world" (it was created
 // with `services`), its true flange pose is the FIST it was advanced from, its time never goes
-// back, and a beam cast from the flange gives a distance that is NaN or >= 0; a state with a
+// back, a beam cast from the flange gives a distance that is NaN or >= 0, and the surface normal
+// there (normal_at_beam) is the one the beam casts give by finite differences; a state with a
 // non-finite FIST is survived (no crash, and the next good state is taken); advance() allocates
 // nothing (when a probe is given); deactivate / activate works.
 #include <mint/sdk/services.hpp>
@@ -24,6 +25,9 @@ struct WorldContractOptions {
   sdk::TimeNs period_ns = 12'000'000;
   sdk::Pose start_flange = sdk::Pose::Identity();  // the flange pose of the first state, in BASE
   AllocationProbe allocations{};
+  // How far normal_at_beam() may be from the beams' finite differences: exact surfaces 2e-6 rad;
+  // a mesh whose normals are interpolated across flat facets needs about its facet angle.
+  double normal_tolerance_rad = 2e-6;
 };
 
 namespace detail {
@@ -84,6 +88,34 @@ inline CheckReport world_checks(sdk::World& world, const sdk::Services& services
         last = sim->sim_time_ns();
         const double d = sim->cast_beam_mm(Beam{});
         if (!c.expect(std::isnan(d) || d >= 0.0, str("cast_beam_mm() along the flange's z gave ", d))) break;
+      }
+    }
+  }
+  {
+    Check c(report, "the surface normal is that of the beam casts (finite differences about the flange's z)");
+    if (!sim) {
+      c.not_checked("the world offers no \"sim_world\" service");
+    } else {
+      // Four beams parallel to the flange's z, +-h across x and y: the cross product of the two
+      // chords between their spots is the normal to second order in h.
+      constexpr double h = 0.05;
+      const double d0 = sim->cast_beam_mm(Beam{});
+      const Vec3 n = sim->normal_at_beam(Beam{});
+      if (!std::isfinite(d0)) {
+        c.not_checked("the flange's z misses the target at the checked pose");
+      } else if (c.expect(n.allFinite() && std::abs(n.norm() - 1.0) < 1e-9,
+                          str("normal_at_beam() is not a unit vector: (", n.x(), ", ", n.y(), ", ", n.z(), ")"))) {
+        const Pose& F = sim->true_flange_in_base();
+        auto spot = [&](double x, double y) {
+          const Beam b{Vec3(x, y, 0.0), Vec3::UnitZ()};
+          return Vec3(F * b.point_at(sim->cast_beam_mm(b)));
+        };
+        const Vec3 fd = (spot(h, 0) - spot(-h, 0)).cross(spot(0, h) - spot(0, -h)).normalized();
+        const Vec3 along = F.linear().col(2);
+        const Vec3 fd_in = fd.dot(along) < 0.0 ? Vec3(-fd) : fd;  // into the part: along the beams
+        const double angle = std::atan2(fd_in.cross(n).norm(), fd_in.dot(n));
+        c.expect(angle < opt.normal_tolerance_rad, str("normal_at_beam() is ", angle, " rad from the beams' finite differences"));
+        c.expect(n.dot(along) > 0.0, "normal_at_beam() does not point into the part (along the beam)");
       }
     }
   }
