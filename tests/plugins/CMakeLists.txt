@@ -1,7 +1,7 @@
 # Tests across the metrology plugin kinds: the SDK's contract kits run on every in-tree estimator,
 # filter and compensator, and their benchmark (through the plugin files).
 set(mint_math_plugins
-  mint_estimator_vectorial mint_estimator_tangent mint_estimator_plane_fit
+  mint_estimator_vectorial mint_estimator_tangent mint_estimator_plane_fit mint_estimator_surface_fit
   mint_filter_kalman
   mint_compensator_unity_saturation mint_compensator_pi mint_compensator_deadbeat)
 set(mint_math_plugins ${mint_math_plugins} PARENT_SCOPE)

@@ -101,8 +101,8 @@ class SurfaceFitEstimator final : public sdk::Estimator {
     if (!pm::beams_well_formed(beams, need, why)) return sdk::Result::invalid_input;
     count_ = beams.size();
     for (std::size_t i = 0; i < count_; ++i) beams_[i] = beams[i];
-    // Until a drilling point is given: the tool axis through S1's beam origin.
-    drill_ = sdk::Vec3(beams[0].origin_mm.x(), beams[0].origin_mm.y(), 0.0);
+    // The drilling point given (before or after this call), else the tool axis through S1's beam origin.
+    drill_ = has_drill_point() ? drill_point_mm() : sdk::Vec3(beams[0].origin_mm.x(), beams[0].origin_mm.y(), 0.0);
     configured_ = true;
     return check_layout(why);
   }

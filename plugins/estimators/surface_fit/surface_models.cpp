@@ -59,8 +59,8 @@ struct LinearSolution {
   Eigen::Matrix2d slope_cov = Eigen::Matrix2d::Zero();  // of (b, c) in scaled coordinates
 };
 
-// The pseudo-inverse over the directions the spots determine; undetermined only when a direction
-// they do not determine tilts the surface at D (changes b or c).
+// The pseudo-inverse over the directions the spots determine; undetermined when a direction they
+// do not determine moves the surface at D (changes a, b or c: its height or its slope there).
 LinearSolution solve(const LinearSystem& s) {
   LinearSolution out;
   const Eigen::SelfAdjointEigenSolver<Mat6> eig(s.normal);
@@ -73,8 +73,8 @@ LinearSolution solve(const LinearSystem& s) {
     const double lambda = eig.eigenvalues()(k);
     if (lambda > kNullRatio * largest) {
       pinv += v * v.transpose() / lambda;
-    } else if (std::abs(v(1)) > kNullSlope || std::abs(v(2)) > kNullSlope) {
-      return out;
+    } else if (std::abs(v(0)) > kNullSlope || std::abs(v(1)) > kNullSlope || std::abs(v(2)) > kNullSlope) {
+      return out;  // it moves the surface's height or slope at D
     }
   }
   out.p = pinv * s.rhs;
@@ -256,8 +256,9 @@ bool normal_determined(const ModelSpec& m, std::span<const Vec3> spots, const Ve
   if (why)
     *why = m.model == Model::quadric
                ? "the spots lie on one conic (six on one circle, say): the skin's mean curvature does not show in "
-                 "them, so the normal is known only at the circle's centre; add a sensor off the circle, put the "
-                 "drilling point at the centre, or give the part's radius (model: sphere or cylinder)"
+                 "them, so neither the normal at the drilling point nor the skin's height there is known (at the "
+                 "circle's centre the normal is, the height is not); add a sensor off the circle, or give the "
+                 "part's radius (model: sphere or cylinder)"
                : "the spots are collinear: they do not determine a normal";
   return false;
 }

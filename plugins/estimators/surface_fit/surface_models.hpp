@@ -15,8 +15,8 @@
 //
 // Linear models: weighted least squares by the eigen-decomposition of the normal equations in
 // scaled coordinates; a direction they do not determine is left out (pseudo-inverse) only when
-// the normal at D does not depend on it, otherwise the fit is degenerate (six spots on one
-// circle, say: the skin's mean curvature does not show in them). Sphere and cylinder:
+// neither the normal nor the height at D depends on it, otherwise the fit is degenerate (six
+// spots on one circle, say: the skin's mean curvature does not show in them). Sphere and cylinder:
 // Gauss-Newton from the linear plane's (curvature-corrected) start. No allocation.
 #include <mint/sdk/types.hpp>
 

@@ -402,13 +402,13 @@ class Perpendicularity final : public sdk::Module {
       const auto s = read_sub(e, inst_prefix);
       auto est = ctx.factory.create<sdk::Estimator>(s.plugin, s.instance, s.params);
       std::string why;
-      if (const auto r = est->set_geometry(beams, &why); sdk::failed(r))
-        e.fail("plugin", "estimator '" + s.plugin + "' cannot use this sensor layout: " +
-                             (why.empty() ? std::string(sdk::to_string(r)) : why));
       if (layout_.drill_point_mm)
         if (const auto r = est->set_drill_point(*layout_.drill_point_mm, &why); sdk::failed(r))
           e.fail("plugin", "estimator '" + s.plugin + "' cannot give the normal at drill_point_mm: " +
                                (why.empty() ? std::string(sdk::to_string(r)) : why));
+      if (const auto r = est->set_geometry(beams, &why); sdk::failed(r))
+        e.fail("plugin", "estimator '" + s.plugin + "' cannot use this sensor layout: " +
+                             (why.empty() ? std::string(sdk::to_string(r)) : why));
       if (const auto r = est->set_noise(noise_std_mm); sdk::failed(r))
         e.fail("plugin",
                "estimator '" + s.plugin + "' refused the sensors' noise (" + std::string(sdk::to_string(r)) + ")");

@@ -60,14 +60,14 @@ sdk::Owned<sdk::Estimator> PerpTools::make_estimator(const std::string& plugin_o
   if (!est) throw std::runtime_error("'" + plugin + "' is not an estimator plugin");
   const auto beams = layout.beams();
   std::string why;
-  if (const auto r = est->set_geometry(beams, &why); sdk::failed(r))
-    throw std::runtime_error("estimator '" + plugin + "' cannot use the sensor layout of " + config.file + ": " +
-                             (why.empty() ? std::string(sdk::to_string(r)) : why));
-  // As the module does: the drilling point, and the sensors' repeatability for the deviation.
+  // As the module does: the drilling point, the layout, the sensors' repeatability.
   if (layout.drill_point_mm)
     if (const auto r = est->set_drill_point(*layout.drill_point_mm, &why); sdk::failed(r))
       throw std::runtime_error("estimator '" + plugin + "' cannot give the normal at drill_point_mm: " +
                                (why.empty() ? std::string(sdk::to_string(r)) : why));
+  if (const auto r = est->set_geometry(beams, &why); sdk::failed(r))
+    throw std::runtime_error("estimator '" + plugin + "' cannot use the sensor layout of " + config.file + ": " +
+                             (why.empty() ? std::string(sdk::to_string(r)) : why));
   std::vector<double> noise;
   for (const auto& spec : specs) noise.push_back(spec.noise_std_mm);
   est->set_noise(noise);

@@ -26,7 +26,8 @@ class Estimator : public Plugin {
     }
   }
   // The drilling point: where the tool axis (S's z) crosses the sensors' plane z = 0, in S
-  // (point_mm.z() is ignored). Once, after set_geometry. From then on every estimate's origin is
+  // (point_mm.z() is ignored). Once, before set_geometry (so that a layout check there can use it;
+  // the perpendicularity module does so) or after it. From then on every estimate's origin is
   // the point where the tool axis meets the estimated surface, and its normal the normal there.
   // Without this call the origin stays the spot of S1 (the paper's behaviour, bit for bit).
   // An estimator that models a plane needs to do nothing: the normal is the same everywhere, and

@@ -192,4 +192,70 @@ inline CheckReport estimator_checks(sdk::Estimator& e, const std::vector<sdk::Be
   return report;
 }
 
+// --- Curved skins (docs/estimators.md, surface_fit): an estimator configured for the skin must
+// give the normal at the drilling point D where the tool axis (S's z through D) meets it.
+
+// A sphere or a cylinder (axis along S's x or y before the tilt) of radius R; convex: the skin
+// falls away from the tool (its centre beyond the skin).
+struct CurvedSkin {
+  enum class Kind { sphere, cylinder_x, cylinder_y } kind = Kind::sphere;
+  double radius_mm = 2000.0;
+  bool convex = true;
+};
+
+// The distance along `beam` to the skin whose point on the tool axis is Q = (D.x, D.y, d0) and
+// whose normal there is tilted_normal(rx, ry); the cylinder's axis is its nominal one made
+// perpendicular to that normal. Closed form (the roots of |across(o + s d - C)|^2 = R^2).
+inline double distance_to_skin(const sdk::Beam& beam, const CurvedSkin& skin, const sdk::Vec3& drill, double d0,
+                               double rx_rad, double ry_rad) {
+  const sdk::Vec3 n = tilted_normal(rx_rad, ry_rad);
+  const sdk::Vec3 q(drill.x(), drill.y(), d0);
+  const sdk::Vec3 centre = q + (skin.convex ? 1.0 : -1.0) * skin.radius_mm * n;
+  sdk::Vec3 axis = sdk::Vec3::Zero();
+  if (skin.kind != CurvedSkin::Kind::sphere) {
+    const sdk::Vec3 a0 = skin.kind == CurvedSkin::Kind::cylinder_x ? sdk::Vec3::UnitX() : sdk::Vec3::UnitY();
+    axis = (a0 - a0.dot(n) * n).normalized();
+  }
+  auto across = [&](const sdk::Vec3& v) { return sdk::Vec3(v - v.dot(axis) * axis); };
+  const sdk::Vec3 w = across(beam.origin_mm - centre), dp = across(beam.direction);
+  const double a = dp.squaredNorm(), b = w.dot(dp), c = w.squaredNorm() - skin.radius_mm * skin.radius_mm;
+  const double root = std::sqrt(b * b - a * c);
+  return skin.convex ? (-b - root) / a : (-b + root) / a;  // entering from outside; leaving from inside
+}
+
+inline std::vector<double> distances_to_skin(const std::vector<sdk::Beam>& beams, const CurvedSkin& skin,
+                                             const sdk::Vec3& drill, double d0, double rx_rad, double ry_rad) {
+  std::vector<double> d;
+  for (const auto& b : beams) d.push_back(distance_to_skin(b, skin, drill, d0, rx_rad, ry_rad));
+  return d;
+}
+
+// `e` was created for `skin` (its model and radius) and given `layout` and `drill`
+// (set_drill_point) by the caller. Square and tilted tools (up to 3 deg): the reported tilt is the
+// skin's at D within `tolerance_rad`, and the origin is D's point on the skin within 1e-6 mm x R.
+inline CheckReport curved_skin_checks(sdk::Estimator& e, const std::vector<sdk::Beam>& layout, const CurvedSkin& skin,
+                                      const sdk::Vec3& drill, double tolerance_rad, double d0_mm = 50.0) {
+  CheckReport report;
+  Check c(report, str("the normal at the drilling point on a ", skin.convex ? "convex " : "concave ",
+                      skin.kind == CurvedSkin::Kind::sphere ? "sphere" : "cylinder", " of R ", skin.radius_mm,
+                      " mm (square and tilted up to 3 deg)"));
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  const double tilts[][2] = {{0, 0}, {1.0, 0}, {0, -2.0}, {1.5, 1.0}, {-3.0, 2.0}};
+  for (const auto& t : tilts) {
+    const double rx = t[0] * kDeg, ry = t[1] * kDeg;
+    const auto d = distances_to_skin(layout, skin, drill, d0_mm, rx, ry);
+    sdk::PlaneEstimate out;
+    const sdk::Result r = e.estimate(d, out);
+    if (!c.expect(r == sdk::Result::ok && out.valid, str("tilt (", t[0], ", ", t[1], ") deg: ", sdk::to_string(r))))
+      continue;
+    c.expect(detail::near(out.theta_rx_rad, rx, tolerance_rad) && detail::near(out.theta_ry_rad, ry, tolerance_rad),
+             str("tilt (", t[0], ", ", t[1], ") deg: got (", out.theta_rx_rad / kDeg, ", ", out.theta_ry_rad / kDeg,
+                 ") deg"));
+    c.expect((out.origin_mm - sdk::Vec3(drill.x(), drill.y(), d0_mm)).norm() <= 1e-6 * skin.radius_mm,
+             str("tilt (", t[0], ", ", t[1], ") deg: origin (", out.origin_mm.x(), ", ", out.origin_mm.y(), ", ",
+                 out.origin_mm.z(), ") is not the drilling point on the skin"));
+  }
+  return report;
+}
+
 }  // namespace mint::testkit

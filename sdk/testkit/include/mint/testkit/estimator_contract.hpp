@@ -17,4 +17,11 @@ inline void expect_estimator_contract(sdk::Estimator& e, const std::vector<sdk::
   expect_checks_passed(estimator_checks(e, layout, plane_distance_mm, count_allocations));
 }
 
+// The curved-skin checks (estimator_checks.hpp) for an estimator set up for that skin.
+inline void expect_curved_skin_contract(sdk::Estimator& e, const std::vector<sdk::Beam>& layout, const CurvedSkin& skin,
+                                        const sdk::Vec3& drill, double tolerance_rad) {
+  SCOPED_TRACE("curved skin contract");
+  expect_checks_passed(curved_skin_checks(e, layout, skin, drill, tolerance_rad));
+}
+
 }  // namespace mint::testkit

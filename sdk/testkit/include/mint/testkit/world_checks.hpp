@@ -114,7 +114,8 @@ inline CheckReport world_checks(sdk::World& world, const sdk::Services& services
         const Vec3 along = F.linear().col(2);
         const Vec3 fd_in = fd.dot(along) < 0.0 ? Vec3(-fd) : fd;  // into the part: along the beams
         const double angle = std::atan2(fd_in.cross(n).norm(), fd_in.dot(n));
-        c.expect(angle < opt.normal_tolerance_rad, str("normal_at_beam() is ", angle, " rad from the beams' finite differences"));
+        c.expect(angle < opt.normal_tolerance_rad,
+                 str("normal_at_beam() is ", angle, " rad from the beams' finite differences"));
         c.expect(n.dot(along) > 0.0, "normal_at_beam() does not point into the part (along the beam)");
       }
     }
