@@ -34,6 +34,7 @@ set(mint_test_dirs
   plugins/robots/sim_kuka
   plugins/robots/kuka_rsi
   plugins/worlds/sim_plane
+  plugins/worlds/sim_surface
   plugins/modules/perpendicularity
   plugins/modules/perpendicularity/experiment
   plugins/modules/perpendicularity/calibration

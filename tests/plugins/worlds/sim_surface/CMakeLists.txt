@@ -1,0 +1,8 @@
+# Tests of plugins/worlds/sim_surface: the analytic surfaces and the CAD mesh against closed forms,
+# the shipped example mesh against its generator, and the plugin through its interface (the
+# truth at the drilling point, the world contract with its finite-difference normal check,
+# located errors).
+mint_add_test(mint_sim_surface_tests SOURCES sim_surface_test.cpp
+              LIBRARIES mint_sim_surface mint_test_support mint_alloc_counter)
+target_include_directories(mint_sim_surface_tests PRIVATE ${PROJECT_SOURCE_DIR}/sdk/testkit/include)
+add_dependencies(mint_sim_surface_tests mint_world_sim_surface)
