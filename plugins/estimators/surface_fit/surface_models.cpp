@@ -61,15 +61,21 @@ struct LinearSolution {
 
 // The pseudo-inverse over the directions the spots determine; undetermined when a direction they
 // do not determine moves the surface at D (changes a, b or c: its height or its slope there).
-LinearSolution solve(const LinearSystem& s) {
+template <int N>
+LinearSolution solve_n(const Eigen::Matrix<double, N, N>& normal, const Eigen::Matrix<double, N, 1>& rhs) {
   LinearSolution out;
-  const Eigen::SelfAdjointEigenSolver<Mat6> eig(s.normal);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>> eig;
+  if constexpr (N == 3) {
+    eig.computeDirect(normal);  // closed form: the plane, every tick
+  } else {
+    eig.compute(normal);
+  }
   if (eig.info() != Eigen::Success) return out;
   const double largest = eig.eigenvalues().maxCoeff();
   if (!finite_positive(largest)) return out;
-  Mat6 pinv = Mat6::Zero();
-  for (int k = 0; k < 6; ++k) {
-    const Vec6 v = eig.eigenvectors().col(k);
+  Eigen::Matrix<double, N, N> pinv = Eigen::Matrix<double, N, N>::Zero();
+  for (int k = 0; k < N; ++k) {
+    const Eigen::Matrix<double, N, 1> v = eig.eigenvectors().col(k);
     const double lambda = eig.eigenvalues()(k);
     if (lambda > kNullRatio * largest) {
       pinv += v * v.transpose() / lambda;
@@ -77,10 +83,15 @@ LinearSolution solve(const LinearSystem& s) {
       return out;  // it moves the surface's height or slope at D
     }
   }
-  out.p = pinv * s.rhs;
-  out.slope_cov = pinv.block<2, 2>(1, 1);
+  out.p.head<N>() = pinv * rhs;
+  out.slope_cov = pinv.template block<2, 2>(1, 1);
   out.determined = out.p.allFinite();
   return out;
+}
+
+LinearSolution solve(const LinearSystem& s) {
+  if (s.columns == 3) return solve_n<3>(s.normal.topLeftCorner<3, 3>(), s.rhs.head<3>());
+  return solve_n<6>(s.normal, s.rhs);
 }
 
 // The tilt of the normal (-b, -c, 1) and its first-order deviation from cov(b, c).
@@ -124,33 +135,43 @@ struct Implicit {
   static Vec3 normal(double tx, double ty) {
     return {std::sin(ty) * std::cos(tx), -std::sin(tx), std::cos(ty) * std::cos(tx)};
   }
-  // Residual of spot p and its gradient in x.
-  double residual(const Vec4& x, const Vec3& p, Vec4* grad) const {
-    const double tx = x(0), ty = x(1), h = x(2), k = x(3);
-    const Vec3 n = normal(tx, ty);
-    const Vec3 n_tx(-std::sin(ty) * std::sin(tx), -std::cos(tx), -std::cos(ty) * std::sin(tx));
-    const Vec3 n_ty(std::cos(ty) * std::cos(tx), 0.0, -std::sin(ty) * std::cos(tx));
-    const Vec3 v = p - Vec3(drill.x(), drill.y(), h);
-    double g = v.squaredNorm();  // |v across the axis|^2 (sphere: all of v)
-    Vec3 a = Vec3::Zero(), a_tx = Vec3::Zero(), a_ty = Vec3::Zero();
+  // What every spot's residual needs at x, computed once per iteration: the normal, the axis
+  // made perpendicular to it (cylinder), their derivatives in tx and ty, and Q.
+  struct At {
+    double k = 0;
+    Vec3 q, n, n_tx, n_ty, a = Vec3::Zero(), a_tx = Vec3::Zero(), a_ty = Vec3::Zero();
+  };
+  At at(const Vec4& x) const {
+    At f;
+    const double ct = std::cos(x(0)), st = std::sin(x(0)), cy = std::cos(x(1)), sy = std::sin(x(1));
+    f.k = x(3);
+    f.q = Vec3(drill.x(), drill.y(), x(2));
+    f.n = Vec3(sy * ct, -st, cy * ct);
+    f.n_tx = Vec3(-sy * st, -ct, -cy * st);
+    f.n_ty = Vec3(cy * ct, 0.0, -sy * ct);
     if (m.model == Model::cylinder) {
-      const Vec3 mv = m.axis - m.axis.dot(n) * n;  // the axis made perpendicular to n
+      const Vec3 mv = m.axis - m.axis.dot(f.n) * f.n;
       const double len = mv.norm();
-      a = mv / len;
-      const Vec3 m_tx = -m.axis.dot(n_tx) * n - m.axis.dot(n) * n_tx;
-      const Vec3 m_ty = -m.axis.dot(n_ty) * n - m.axis.dot(n) * n_ty;
-      a_tx = (m_tx - a * a.dot(m_tx)) / len;
-      a_ty = (m_ty - a * a.dot(m_ty)) / len;
-      g -= a.dot(v) * a.dot(v);
+      f.a = mv / len;
+      const Vec3 m_tx = -m.axis.dot(f.n_tx) * f.n - m.axis.dot(f.n) * f.n_tx;
+      const Vec3 m_ty = -m.axis.dot(f.n_ty) * f.n - m.axis.dot(f.n) * f.n_ty;
+      f.a_tx = (m_tx - f.a * f.a.dot(m_tx)) / len;
+      f.a_ty = (m_ty - f.a * f.a.dot(m_ty)) / len;
     }
+    return f;
+  }
+  // Residual of spot p and its gradient in x (the sphere's a is zero: nothing is taken across).
+  static double residual(const At& f, const Vec3& p, Vec4* grad) {
+    const Vec3 v = p - f.q;
+    const double av = f.a.dot(v);
+    const double g = v.squaredNorm() - av * av;  // |v across the axis|^2 (sphere: all of v)
     if (grad) {
-      const double av = a.dot(v);
-      (*grad)(0) = v.dot(n_tx) + k * av * a_tx.dot(v);
-      (*grad)(1) = v.dot(n_ty) + k * av * a_ty.dot(v);
-      (*grad)(2) = -n.z() + k * (v.z() - av * a.z());
+      (*grad)(0) = v.dot(f.n_tx) + f.k * av * f.a_tx.dot(v);
+      (*grad)(1) = v.dot(f.n_ty) + f.k * av * f.a_ty.dot(v);
+      (*grad)(2) = -f.n.z() + f.k * (v.z() - av * f.a.z());
       (*grad)(3) = -0.5 * g;
     }
-    return v.dot(n) - 0.5 * k * g;
+    return v.dot(f.n) - 0.5 * f.k * g;
   }
 };
 
@@ -180,9 +201,10 @@ SurfaceFit fit_implicit(const ModelSpec& m, std::span<const Vec3> spots, std::sp
   for (int iter = 0; iter < 30 && !converged; ++iter) {
     jtj = Mat4::Zero();
     Vec4 jtr = Vec4::Zero();
+    const Implicit::At here = f.at(x);
     for (std::size_t i = 0; i < spots.size(); ++i) {
       Vec4 g;
-      const double r = f.residual(x, spots[i], &g);
+      const double r = Implicit::residual(here, spots[i], &g);
       const double w = std_mm.empty() ? 1.0 : 1.0 / (std_mm[i] * std_mm[i]);
       for (int k = unknowns; k < 4; ++k) g(k) = 0.0;
       jtj += w * g * g.transpose();
@@ -200,8 +222,9 @@ SurfaceFit fit_implicit(const ModelSpec& m, std::span<const Vec3> spots, std::sp
     return out;
   }
   double sum_sq = 0.0;
+  const Implicit::At final_at = f.at(x);
   for (const Vec3& p : spots) {
-    const double r = f.residual(x, p, nullptr);
+    const double r = Implicit::residual(final_at, p, nullptr);
     sum_sq += r * r;
   }
   out.point_mm = Vec3(drill.x(), drill.y(), x(2));
