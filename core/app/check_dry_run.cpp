@@ -81,6 +81,12 @@ std::vector<std::string> dry_run_warnings(core::Runtime& runtime, std::uint64_t 
                     "gives no reading?)",
                     result.cycles, m.name, m.faulty_ticks, m.ticks, details.empty() ? "" : ": ", details));
   }
+  // A plugin's own set-up finding (its report's `check_warning` text, docs/writing-a-plugin.md),
+  // e.g. a layout whose curvature error on the simulated part exceeds the module's tolerance.
+  if (run.summary_has({"plugins"}))
+    for (const std::string& plugin : run.summary_keys({"plugins"}))
+      if (run.summary_has({"plugins", plugin, "check_warning"}))
+        warnings.push_back(fmt::format("{}: {}", plugin, run.summary_text({"plugins", plugin, "check_warning"})));
   const bool ended_normally = result.stop_reason == "completed" || result.stop_reason.starts_with("world ended");
   if (!ended_normally && result.cycles < cycles)
     warnings.push_back(

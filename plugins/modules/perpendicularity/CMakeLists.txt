@@ -6,7 +6,7 @@
 #                  replay, tune (programs mint-<name>, which `mint <name>` runs)
 # The layout reader, correction law and sensor-fault detectors are a static library of their own,
 # shared with the commands and tested directly.
-add_library(mint_perpendicularity_core STATIC layout.cpp correction_law.cpp fault_detector.cpp)
+add_library(mint_perpendicularity_core STATIC layout.cpp correction_law.cpp fault_detector.cpp principle_error.cpp)
 target_include_directories(mint_perpendicularity_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mint_perpendicularity_core PUBLIC mint::sdk PRIVATE mint_warnings fmt::fmt)
 set_target_properties(mint_perpendicularity_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -5,6 +5,7 @@
 #include "correction_law.hpp"
 #include "fault_detector.hpp"
 #include "layout.hpp"
+#include "principle_error.hpp"
 
 #include <mint/sdk/compensator.hpp>
 #include <mint/sdk/estimator.hpp>
@@ -13,6 +14,7 @@
 #include <mint/sdk/history.hpp>
 #include <mint/sdk/module.hpp>
 #include <mint/sdk/sensor.hpp>
+#include <mint/sdk/sim_world.hpp>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -128,6 +130,7 @@ class Perpendicularity final : public sdk::Module {
     square_cycles_ = p.integer("square_cycles");
     read_measurement_delay(p, ctx.cycle.period_ns);
     read_fault_detection(p, ctx.cycle.period_ns);
+    check_principle_error(ctx, tol);
     add_channels(ctx.channels, prefix);
     ctx.log.info(
         "{}: {} sensors, estimator + {} shadow(s), {} filter, pivot about {}{}, in-flight policy {}, "
@@ -144,6 +147,7 @@ class Perpendicularity final : public sdk::Module {
     sink.number("invalid_cycles", static_cast<double>(invalid_cycles_));
     sink.number("estimator_failures", static_cast<double>(estimator_failures_));
     sink.number("square_cycles_total", static_cast<double>(square_total_));
+    if (!check_warning_.empty()) sink.text("check_warning", check_warning_);
     sink.number("fault_cycles", static_cast<double>(fault_cycles_));
     sink.number("faults", static_cast<double>(fault_onsets_));
     // The fault cycles by cause, by name (the `<module>.fault` column holds the code).
@@ -424,6 +428,32 @@ class Perpendicularity final : public sdk::Module {
     }
   }
 
+  // Against a simulated part (a world offering "sim_world"), at set-up only: what the primary
+  // estimator reads there with perfect sensors and the tool square at the drilling point. Beyond
+  // the square tolerance the loop would turn a square tool off the normal: a warning (logged, and
+  // in the report, which `mint check` shows), naming the fixes. The loop never reads the world.
+  void check_principle_error(const sdk::CreateContext& ctx, const std::array<double, 2>& tol_deg) {
+    const auto* world = ctx.services.find<sdk::SimWorld>();
+    if (!world || sensors_.empty()) return;
+    const sdk::Beam s1 = layout_.sensors[0].beam();
+    const sdk::SensorSpec spec = sensors_[0]->spec();
+    const double standoff = s1.origin_mm.z() + 0.5 * (spec.range_near_mm + spec.range_far_mm) * s1.direction.z();
+    const sdk::Vec3 drill = layout_.drill_point_mm.value_or(sdk::Vec3(s1.origin_mm.x(), s1.origin_mm.y(), 0));
+    const PrincipleError e = principle_error(*estimator_, layout_.beams(), drill, standoff,
+                                             [world](const sdk::Beam& b) { return world->cast_in_target_mm(b); });
+    if (!e.ok) return;  // e.g. the part is not where the sensors look: the dry run says so
+    const double rx = std::abs(sdk::rad2deg(e.rx_rad)), ry = std::abs(sdk::rad2deg(e.ry_rad));
+    if (rx <= tol_deg[0] && ry <= tol_deg[1]) return;
+    check_warning_ = fmt::format(
+        "on the simulated part this layout reads a tilt of ({:.3f}, {:.3f}) deg with the tool square at the drilling "
+        "point ({}, {}) mm (its principle error, from the skin's curvature), beyond square_tolerance_deg [{}, {}]: "
+        "the loop would turn a square tool off the normal. Fixes: the drilling point at the layout's centre with a "
+        "symmetric layout (drill_point_mm; a ring of 4 or more sensors), surface_fit with the part's radius (model: "
+        "cylinder or sphere, radius_mm), or a smaller spot radius (mint budget CONFIG shows each)",
+        rx, ry, drill.x(), drill.y(), tol_deg[0], tol_deg[1]);
+    ctx.log.warn("{}: {}", name_, check_warning_);
+  }
+
   // Eq. 7 wants FIST "at the time of the measurement": a sensor with a response time reports
   // the surface as it was about that long ago, so the distances are paired with the flange
   // pose of then. Without this the loop acts on stale geometry and overshoots.
@@ -553,6 +583,7 @@ class Perpendicularity final : public sdk::Module {
   std::vector<std::uint64_t> sample_threw_;    // per sensor: sample() threw
   std::vector<std::string> sensor_instances_;  // "perp.S1", ...
   std::uint64_t cycles_ = 0, invalid_cycles_ = 0, estimator_failures_ = 0, square_total_ = 0;
+  std::string check_warning_;  // the set-up check's finding, for the report (check_principle_error)
 
   EstimateChannels est_ch_, raw_ch_;
   std::vector<EstimateChannels> shadow_ch_;

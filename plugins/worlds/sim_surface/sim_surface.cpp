@@ -46,6 +46,9 @@ class SimSurface final : public sim::TargetWorld {
   double cast_beam_mm(const sdk::Beam& beam_in_flange) const noexcept override {
     return cast(beam_in_flange).distance_mm;
   }
+  double cast_in_target_mm(const sdk::Beam& beam_in_target) const noexcept override {
+    return surface_->cast(beam_in_target.origin_mm, beam_in_target.direction.normalized()).distance_mm;
+  }
   sdk::Vec3 normal_at_beam(const sdk::Beam& beam_in_flange) const noexcept override {
     const sim::SurfaceHit hit = cast(beam_in_flange);
     return hit.hit() ? sdk::Vec3(target().linear() * hit.normal) : sdk::Vec3::Constant(sdk::kNaN);

@@ -5,6 +5,8 @@
 #include <mint/sdk/services.hpp>
 #include <mint/sdk/types.hpp>
 
+#include <cmath>
+
 namespace mint::sdk {
 
 class SimWorld : public Service {
@@ -23,6 +25,15 @@ class SimWorld : public Service {
   virtual Vec3 normal_at_beam(const Beam& beam_in_flange) const noexcept {
     (void)beam_in_flange;
     return plane_in_base().linear().col(2);
+  }
+  // The distance along a beam given in the target's own frame (its origin on the skin, z the
+  // normal there, into the part), whatever the flange's pose; NaN when it misses. For set-up
+  // checks such as a layout's principle (curvature) error, never for the loop. A plane's: z = 0.
+  virtual double cast_in_target_mm(const Beam& beam_in_target) const noexcept {
+    const Vec3 d = beam_in_target.direction.normalized();
+    if (!(beam_in_target.origin_mm.z() <= 0.0) || !(std::abs(d.z()) >= 1e-9)) return kNaN;
+    const double s = -beam_in_target.origin_mm.z() / d.z();
+    return s >= 0.0 ? s : kNaN;
   }
 };
 
