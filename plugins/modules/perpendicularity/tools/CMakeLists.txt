@@ -1,7 +1,7 @@
 # The perpendicularity package's commands, one program each (mint-<name>; `mint <name>` runs it).
 # Their bodies are one static library; each program is a three-line main.
 add_library(mint_perpendicularity_tools STATIC
-  perp_tools.cpp run_pool.cpp cmd_experiment.cpp cmd_compare.cpp cmd_tune.cpp cmd_budget.cpp cmd_estimate.cpp cmd_calibrate.cpp cmd_replay.cpp)
+  perp_tools.cpp run_pool.cpp cmd_experiment.cpp cmd_compare.cpp cmd_tune.cpp cmd_budget.cpp curvature_budget.cpp cmd_estimate.cpp cmd_calibrate.cpp cmd_replay.cpp)
 target_link_libraries(mint_perpendicularity_tools
   PUBLIC mint::cli mint_perpendicularity_core mint_experiment mint_calibration
   PRIVATE nlohmann_json::nlohmann_json mint_warnings)
@@ -9,7 +9,7 @@ target_link_libraries(mint_perpendicularity_tools
 set(summaries
   "experiment|run the paper's experiment offline (or --analyse-only DIR): run.csv, metrics.json, plots, report.md"
   "compare|run the experiment for several variants and compare their metrics"
-  "budget|error budget of the sensor layout (Eq. 2, Eq. 3, Monte Carlo)"
+  "budget|error budget of the sensor layout (Eq. 2, Eq. 3, Monte Carlo, principle error on curved skins, best spot radius)"
   "estimate|estimate the plane for given raw distances (perpendicularity module)"
   "calibrate|calibrate sensors: offsets and gains (gauge blocks), beam poses (flat plate)"
   "replay|re-estimate a recorded run's distances with another estimator"
