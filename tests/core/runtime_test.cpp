@@ -189,6 +189,19 @@ TEST(Runtime, TheCycleDoesNotAllocateAfterWarmUp) {
   EXPECT_GE(mint::testing::AllocCounter::count(), 1u);
 }
 
+// The curved skins' cycle: sim_surface casting on a cylinder and on the CAD mesh (Embree), four
+// sensors, surface_fit's Gauss-Newton and its noise figures, two shadows.
+TEST(Runtime, TheCurvedSkinCyclesDoNotAllocateAfterWarmUp) {
+  for (const char* config : {"fuselage_sim.yaml", "panel_mesh_sim.yaml", "wing_sim.yaml"}) {
+    core::RunOptions opt;
+    opt.stop_after.cycles = 3000;
+    opt.tick_hook = count_after_warmup;
+    const auto r = run(kConfigs + config, {}, std::string("noalloc_") + config, opt);
+    ASSERT_EQ(r.cycles, 3000u) << config;
+    EXPECT_EQ(mint::testing::AllocCounter::count(), 0u) << "allocations in 2800 cycles of " << config;
+  }
+}
+
 TEST(Runtime, FourMillisecondCycleWorks) {
   core::RunOptions opt;
   opt.stop_after.duration_s = 3.0;
