@@ -2,7 +2,8 @@
 # Installs the Debian packages mint needs to build, test and plot, and to make and check its
 # Debian packages (scripts/package.sh: dpkg-dev for dpkg-shlibdeps, lintian; systemd for
 # systemd-analyze verify), GNU parallel for the test of `mint compare --plan`, and for the live
-# view (docs/live.md) cpp-httplib and Chart.js to build, headless Chromium for its browser test.
+# view (docs/live.md) cpp-httplib and Chart.js to build, headless Chromium for its browser test;
+# assimp and Embree for the CAD meshes of the sim_surface world (docs/simulation.md).
 # Safe to run again.
 set -euo pipefail
 packages=(
