@@ -439,7 +439,12 @@ class Perpendicularity final : public sdk::Module {
     const sdk::SensorSpec spec = sensors_[0]->spec();
     const double standoff = s1.origin_mm.z() + 0.5 * (spec.range_near_mm + spec.range_far_mm) * s1.direction.z();
     const sdk::Vec3 drill = layout_.drill_point_mm.value_or(sdk::Vec3(s1.origin_mm.x(), s1.origin_mm.y(), 0));
-    const PrincipleError e = principle_error(*estimator_, layout_.beams(), drill, standoff,
+    // A second instance of the primary estimator, so that the loop's own sees no extra call.
+    const auto entry = read_sub(ctx.params.child("estimator"), name_ + ".estimator");
+    auto est = ctx.factory.create<sdk::Estimator>(entry.plugin, entry.instance + ".check", entry.params);
+    if (layout_.drill_point_mm && sdk::failed(est->set_drill_point(*layout_.drill_point_mm))) return;
+    if (sdk::failed(est->set_geometry(layout_.beams()))) return;
+    const PrincipleError e = principle_error(*est, layout_.beams(), drill, standoff,
                                              [world](const sdk::Beam& b) { return world->cast_in_target_mm(b); });
     if (!e.ok) return;  // e.g. the part is not where the sensors look: the dry run says so
     const double rx = std::abs(sdk::rad2deg(e.rx_rad)), ry = std::abs(sdk::rad2deg(e.ry_rad));
