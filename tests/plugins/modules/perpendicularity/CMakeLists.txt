@@ -3,6 +3,8 @@
 # the folders of the same names; the module in the loop by tests/core (the whole runtime).
 mint_add_test(mint_correction_law_tests SOURCES correction_law_test.cpp LIBRARIES mint_perpendicularity_core)
 mint_add_test(mint_fault_detector_tests SOURCES fault_detector_test.cpp LIBRARIES mint_perpendicularity_core)
+mint_add_test(mint_drill_point_tests SOURCES drill_point_test.cpp LIBRARIES mint_perpendicularity_core mint_test_support)
+add_dependencies(mint_drill_point_tests mint_estimator_vectorial mint_estimator_plane_fit)
 
 # The package's commands as a user runs them: `mint experiment`, then `--analyse-only`.
 add_test(NAME perpendicularity.experiment_commands
@@ -28,3 +30,10 @@ add_test(NAME perpendicularity.tune_commands
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/tune_commands
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tune_commands.cmake)
 set_tests_properties(perpendicularity.tune_commands PROPERTIES TIMEOUT 300)
+
+# The curved-skin commands as a user runs them: estimate, budget --radius, check's warning, errors.
+add_test(NAME perpendicularity.curved_commands
+         COMMAND ${CMAKE_COMMAND} -DMINT=$<TARGET_FILE:mint> -DMINT_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/curved_commands
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/curved_commands.cmake)
+set_tests_properties(perpendicularity.curved_commands PROPERTIES TIMEOUT 120)
