@@ -3,7 +3,10 @@
 namespace mint::sim {
 
 TargetWorld::TargetWorld(const sdk::CreateContext& ctx, WorldBlock block)
-    : instance_(ctx.instance_name), events_(ctx.events), period_ns_(ctx.cycle.period_ns) {
+    : instance_(ctx.instance_name),
+      events_(ctx.events),
+      channels_table_(ctx.channels),
+      period_ns_(ctx.cycle.period_ns) {
   stop_at_pattern_end_ = block.stop_at_pattern_end;
   time_source_ = block.time;
   ipoc_unit_ns_ = block.ipoc_unit_ns;
@@ -33,6 +36,7 @@ sdk::Result TargetWorld::on_advance(const sdk::RobotState& robot) {
   if (robot.fist.matrix().allFinite()) fist_ = robot.fist;
   if (robot.fsoll.matrix().allFinite()) fsoll_ = robot.fsoll;
   target_ = motion_->pose_at(now);
+  place_target(robot, now, target_);
   channels_->publish(*motion_, now, target_, fist_, fsoll_);
   for (std::size_t i = 0; i < frames_.size(); ++i) channels_->publish_truth(i, truth(fist_, frames_[i], target_));
   const auto& pattern = motion_->pattern();
@@ -42,6 +46,7 @@ sdk::Result TargetWorld::on_advance(const sdk::RobotState& robot) {
       events_.post({now, sdk::EventLevel::info, instance_.c_str(), "end of the target's pattern at {} s",
                     static_cast<double>(now) * 1e-9, sdk::kNaN});
   }
+  if (program_ended()) return sdk::Result::stopped;
   return stop_at_pattern_end_ && pattern_ended_ ? sdk::Result::stopped : sdk::Result::ok;
 }
 

@@ -64,6 +64,8 @@ class TargetWorld : public sdk::World, public sdk::SimWorld {
   void report(sdk::ReportSink& sink) const override;
   // A pattern that ends, and the run ends with it.
   bool ends_run() const noexcept override { return stop_at_pattern_end_ && motion_->pattern().has_value(); }
+  // The channels (for a part program's own, added after the world's).
+  sdk::Channels& channels() const noexcept { return channels_table_; }
 
   // --- SimWorld
   sdk::Pose true_flange_in_base() const noexcept override { return fist_; }
@@ -75,6 +77,10 @@ class TargetWorld : public sdk::World, public sdk::SimWorld {
   // The truth in report frame i, for the target at `target_in_base` and the flange at `fist`.
   virtual FrameTruth truth(const sdk::Pose& fist, const ReportFrame& frame,
                            const sdk::Pose& target_in_base) const noexcept = 0;
+  // A part program may place the target itself (the pattern's pose is passed in) and end the run.
+  virtual void place_target(const sdk::RobotState& /*robot*/, sdk::TimeNs /*now_ns*/, sdk::Pose& /*target*/) noexcept {}
+  virtual bool program_ended() const noexcept { return false; }
+  const std::vector<ReportFrame>& frames() const noexcept { return frames_; }
 
   const sdk::Pose& fist() const noexcept { return fist_; }
   const sdk::Pose& target() const noexcept { return target_; }
@@ -85,6 +91,7 @@ class TargetWorld : public sdk::World, public sdk::SimWorld {
 
   std::string instance_;
   sdk::EventSink& events_;
+  sdk::Channels& channels_table_;
   std::int64_t period_ns_;
   bool stop_at_pattern_end_ = true;
   TimeSource time_source_ = TimeSource::stamp;

@@ -3,6 +3,7 @@
 // sim_plane's plane is (origin pose, pattern, actuation noise). Beams are cast exactly on the
 // analytic surfaces and by ray casting on a mesh. The truth it writes in a report frame is the
 // surface normal where the frame's tool axis (through its drilling point) meets the surface.
+#include "hole_program.hpp"
 #include "surface_block.hpp"
 #include "surface_world.hpp"
 
@@ -11,6 +12,7 @@
 #include <spdlog/spdlog.h>
 
 #include <memory>
+#include <optional>
 
 namespace {
 
@@ -31,6 +33,12 @@ class SimSurface final : public sim::TargetWorld {
       sim::kStopAtPatternEndParam,
       sim::kTimeParam,
       sim::kIpocUnitParam,
+      {"holes", sdk::ParamType::any, false, "", nullptr,
+       "a part program: a CSV file (id, x_mm, y_mm, rx_deg, ry_deg, standoff_error_mm) or a list of { id, xy_mm, "
+       "approach_deg, standoff_error_mm }: holes on the surface visited one by one (with hole_program)"},
+      {"hole_program", sdk::ParamType::map, false, "", nullptr,
+       "{ frame: NAME (a report frame), standoff_mm, done: [ { channel, cycles } ], timeout_s }: how each hole is "
+       "approached and when it is done"},
       {"report_frames", sdk::ParamType::map, false, "", nullptr,
        "frames fixed to the flange to write the truth in: { NAME: { xyz_mm, abc_deg } } or { NAME: { frame: { "
        "xyz_mm, abc_deg }, drill_point_mm: [x, y] } }: the normal where the frame's z axis through the drilling "
@@ -38,10 +46,40 @@ class SimSurface final : public sim::TargetWorld {
   };
 
   explicit SimSurface(const sdk::CreateContext& ctx)
-      : TargetWorld(ctx, sim::read_world_block(ctx.params, ctx.seed, "origin", {"surface"})),
-        surface_(sim::read_surface_block(ctx.params.child("surface"))) {
+      : TargetWorld(ctx, sim::read_world_block(ctx.params, ctx.seed, "origin", {"surface", "holes", "hole_program"})),
+        surface_(sim::read_surface_block(ctx.params.child("surface"))),
+        log_(ctx.log) {
     ctx.log.info("{}: {}", ctx.instance_name, surface_->describe());
+    sim::HoleProgram program = sim::read_hole_program(ctx.params, *surface_);
+    if (program.holes.empty()) return;
+    hole_frame_ = frames().size();
+    for (std::size_t i = 0; i < frames().size(); ++i)
+      if (frames()[i].name == program.frame) hole_frame_ = i;
+    if (hole_frame_ == frames().size())
+      ctx.params.child("hole_program").fail("frame", "no report frame named '" + program.frame + "' (report_frames)");
+    const std::string prefix(ctx.instance_name);
+    ch_hole_ = ctx.channels.add(prefix + ".hole");
+    ch_result_ = ctx.channels.add(prefix + ".hole_result");
+    std::vector<sdk::Channels::CodeName> ids{{0, "none"}};
+    for (std::size_t i = 0; i < program.holes.size(); ++i)
+      ids.push_back({static_cast<int>(i + 1), program.holes[i].id});
+    ctx.channels.name_codes(ch_hole_, std::move(ids));
+    ctx.channels.name_codes(ch_result_, {{0, "none"}, {1, "squaring"}, {2, "done"}, {3, "timeout"}});
+    ctx.log.info("{}: a part program of {} holes, approached by frame '{}'", ctx.instance_name, program.holes.size(),
+                 program.frame);
+    holes_.emplace(std::move(program));
   }
+
+  void report(sdk::ReportSink& sink) const override {
+    TargetWorld::report(sink);
+    if (!holes_) return;
+    sink.number("holes_total", static_cast<double>(holes_->program().holes.size()));
+    sink.number("holes_done", static_cast<double>(holes_->done_count()));
+    sink.number("holes_timeout", static_cast<double>(holes_->timeout_count()));
+    sink.number("holes_skipped",
+                static_cast<double>(holes_->program().holes.size() - holes_->done_count() - holes_->timeout_count()));
+  }
+  bool ends_run() const noexcept override { return TargetWorld::ends_run() || holes_.has_value(); }
 
   double cast_beam_mm(const sdk::Beam& beam_in_flange) const noexcept override {
     return cast(beam_in_flange).distance_mm;
@@ -55,6 +93,43 @@ class SimSurface final : public sim::TargetWorld {
   }
 
  protected:
+  sdk::Result on_activate() override {
+    if (!holes_) return sdk::Result::ok;
+    std::string why;
+    if (!holes_->resolve(channels(), why)) {
+      log_.error("{}: {}", instance(), why);
+      return sdk::Result::invalid_input;
+    }
+    return sdk::Result::ok;
+  }
+
+  // The part program: at each new hole the part is placed so that the hole sits on the frame's
+  // tool axis with its approach error, relative to the robot's nominal pose (its first FIST).
+  void place_target(const sdk::RobotState& robot, sdk::TimeNs now_ns, sdk::Pose& target) noexcept override {
+    if (!holes_) return;
+    if (!have_nominal_ && robot.fist.matrix().allFinite()) {
+      nominal_flange_ = robot.fist;
+      have_nominal_ = true;
+    }
+    if (holes_->advance(channels(), now_ns)) {
+      const sim::Hole& h = holes_->program().holes[holes_->current()];
+      const sim::ReportFrame& f = frames()[hole_frame_];
+      sdk::Pose at = nominal_flange_ * f.flange_T_frame;
+      at.translate(
+          sdk::Vec3(f.drill_point_mm.x(), f.drill_point_mm.y(), holes_->program().standoff_mm + h.standoff_error_mm));
+      // The hole's normal in the tool frame has the approach tilt (rx about x, then ry about y).
+      at.rotate(Eigen::AngleAxisd(sdk::deg2rad(h.approach_ry_deg), sdk::Vec3::UnitY()) *
+                Eigen::AngleAxisd(sdk::deg2rad(h.approach_rx_deg), sdk::Vec3::UnitX()));
+      hole_target_ = at * h.surface_T_hole.inverse();
+    }
+    target = hole_target_;
+    channels().set(ch_hole_, static_cast<double>(holes_->shown() + 1));
+    channels().set(ch_result_, static_cast<double>(holes_->result()));
+    // After the last hole's result row, the end (the next cycle).
+    if (holes_->ended()) ended_ = last_row_written_ ? true : (last_row_written_ = true, false);
+  }
+  bool program_ended() const noexcept override { return ended_; }
+
   sim::FrameTruth truth(const sdk::Pose& fist, const sim::ReportFrame& frame,
                         const sdk::Pose& target) const noexcept override {
     const sdk::Pose f = fist * frame.flange_T_frame;
@@ -75,6 +150,13 @@ class SimSurface final : public sim::TargetWorld {
   }
 
   std::unique_ptr<sim::Surface> surface_;
+  spdlog::logger& log_;
+  std::optional<sim::HoleRunner> holes_;
+  std::size_t hole_frame_ = 0;
+  sdk::ChannelId ch_hole_ = sdk::kNoChannel, ch_result_ = sdk::kNoChannel;
+  sdk::Pose nominal_flange_ = sdk::Pose::Identity();
+  sdk::Pose hole_target_ = sdk::Pose::Identity();
+  bool have_nominal_ = false, last_row_written_ = false, ended_ = false;
 };
 
 }  // namespace

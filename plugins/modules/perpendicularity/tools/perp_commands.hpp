@@ -13,5 +13,6 @@ using namespace mint::cli;  // exit codes, ConfigOptions, with_runtime ... share
 using AddCommand = void(CLI::App& app, Action& action);
 AddCommand add_experiment_command, add_compare_command, add_budget_command;
 AddCommand add_estimate_command, add_calibrate_command, add_replay_command, add_tune_command;
+AddCommand add_holes_command;
 
 }  // namespace mint::perp_tools

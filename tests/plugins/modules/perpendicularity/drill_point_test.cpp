@@ -37,15 +37,15 @@ std::string layout_error(const std::string& drill) {
 TEST(DrillPoint, IsReadAndMustLieInsideTheLayout) {
   const auto none = perpendicularity::read_layout(sdk::Params::parse(module_params(""), "cell.yaml"));
   EXPECT_FALSE(none.drill_point_mm.has_value()) << "absent: S1's spot, as before";
-  const auto inside = perpendicularity::read_layout(sdk::Params::parse(module_params("drill_point_mm: [20, 30],"), "cell.yaml"));
+  const auto inside =
+      perpendicularity::read_layout(sdk::Params::parse(module_params("drill_point_mm: [20, 30],"), "cell.yaml"));
   ASSERT_TRUE(inside.drill_point_mm.has_value());
   EXPECT_EQ(*inside.drill_point_mm, Vec3(20, 30, 0));
   EXPECT_EQ(layout_error("drill_point_mm: [0, 0],"), "") << "S1's own beam: a corner of the layout";
   EXPECT_EQ(layout_error("drill_point_mm: [50, 42.5],"), "") << "on the edge S2-S3";
   const std::string outside = layout_error("drill_point_mm: [80, 60],");
   EXPECT_NE(outside.find("cell.yaml:1:"), std::string::npos) << outside;
-  EXPECT_NE(outside.find("drill_point_mm: (80, 60) mm lies outside the sensors' layout"), std::string::npos)
-      << outside;
+  EXPECT_NE(outside.find("drill_point_mm: (80, 60) mm lies outside the sensors' layout"), std::string::npos) << outside;
   EXPECT_NE(layout_error("drill_point_mm: [1, 2, 3],").find("expected a list of 2 numbers, got 3"), std::string::npos);
 }
 
@@ -80,14 +80,14 @@ TEST(PrincipleError, ThePapersLayoutReadsHalfItsBaselineOverTheRadiusAndARingRea
                                                            perpendicularity::closed_form_skin(SkinKind::cylinder_x, R));
     EXPECT_NEAR(along_x.rx_rad, std::atan((R - std::sqrt(R * R - 85.0 * 85.0)) / 85.0), 1e-12);
   }
-  EXPECT_NEAR(sdk::rad2deg(std::abs(perpendicularity::principle_error(
-                                        *vectorial, l, Vec3::Zero(), 150,
-                                        perpendicularity::closed_form_skin(SkinKind::cylinder_y, 2000))
-                                        .ry_rad)),
+  EXPECT_NEAR(sdk::rad2deg(std::abs(
+                  perpendicularity::principle_error(*vectorial, l, Vec3::Zero(), 150,
+                                                    perpendicularity::closed_form_skin(SkinKind::cylinder_y, 2000))
+                      .ry_rad)),
               1.433, 1e-3);
   auto plane_fit = host.make<sdk::Estimator>("plane_fit");
-  const std::vector<Beam> ring{Beam{{20, 0, 0}, {0, 0, 1}}, Beam{{0, 20, 0}, {0, 0, 1}},
-                               Beam{{-20, 0, 0}, {0, 0, 1}}, Beam{{0, -20, 0}, {0, 0, 1}}};
+  const std::vector<Beam> ring{Beam{{20, 0, 0}, {0, 0, 1}}, Beam{{0, 20, 0}, {0, 0, 1}}, Beam{{-20, 0, 0}, {0, 0, 1}},
+                               Beam{{0, -20, 0}, {0, 0, 1}}};
   ASSERT_EQ(plane_fit->set_drill_point(Vec3::Zero()), sdk::Result::ok);
   ASSERT_EQ(plane_fit->set_geometry(ring), sdk::Result::ok);
   for (const auto kind : {SkinKind::cylinder_x, SkinKind::cylinder_y, SkinKind::sphere}) {
