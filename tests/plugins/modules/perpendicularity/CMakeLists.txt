@@ -37,3 +37,10 @@ add_test(NAME perpendicularity.curved_commands
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/curved_commands
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/curved_commands.cmake)
 set_tests_properties(perpendicularity.curved_commands PROPERTIES TIMEOUT 120)
+
+# A part program run and summed up by `mint holes`, as a user does.
+add_test(NAME perpendicularity.holes_commands
+         COMMAND ${CMAKE_COMMAND} -DMINT=$<TARGET_FILE:mint> -DMINT_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/holes_commands
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/holes_commands.cmake)
+set_tests_properties(perpendicularity.holes_commands PROPERTIES TIMEOUT 120)

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -150,6 +151,12 @@ std::string world_params(const std::string& surface, const std::string& extra = 
   return "{ origin: { xyz_mm: [0, 0, 150] }, surface: " + surface + ", actuation_noise_deg: 0" + extra + " }";
 }
 
+struct MapReport : sdk::ReportSink {
+  std::map<std::string, double> numbers;
+  void number(std::string_view k, double v) override { numbers[std::string(k)] = v; }
+  void text(std::string_view, std::string_view) override {}
+};
+
 sdk::RobotState state_at(const sdk::Pose& fist, std::uint64_t i) {
   sdk::RobotState s;
   s.fist = s.fsoll = fist;
@@ -225,6 +232,92 @@ TEST(SimSurface, BadSurfacesAreLocatedErrors) {
   const std::string mesh = error("{ type: mesh, file: /nonexistent/part.stl }");
   EXPECT_NE(mesh.find("surface.file: /nonexistent/part.stl: cannot read the mesh"), std::string::npos) << mesh;
   EXPECT_NE(error("{ type: sphere, radius_mm: 10, axis: y }").find("unknown key"), std::string::npos);
+}
+
+// --- the part program
+
+const char* kTwoHoles =
+    ", holes: [ { id: A1, xy_mm: [0, 0], approach_deg: [1.5, 0], standoff_error_mm: 2 },"
+    " { id: B7, xy_mm: [60, -30], approach_deg: [0, -2] } ],"
+    " hole_program: { frame: perp, standoff_mm: 80, done: [ { channel: test.square, cycles: 3 } ], timeout_s: 0.06 },"
+    " report_frames: { perp: { frame: { xyz_mm: [0, 0, 0] }, drill_point_mm: [0, 0] } }";
+
+TEST(SimSurface, APartProgramPlacesEachHoleOnTheToolAxisWithItsErrorAndMovesOnWhenDone) {
+  mint::testing::PluginHost host;
+  auto world = host.make<sdk::World>(
+      "sim_surface", "{ origin: { xyz_mm: [0, 0, 0] }, surface: " + std::string(kCylinder) + kTwoHoles + " }", "world");
+  const auto square = host.channels.add("test.square");  // the module's channel, added after the world's
+  ASSERT_EQ(world->activate(), sdk::Result::ok);
+  const auto* sim = host.services.find<sdk::SimWorld>();
+  auto channel = [&](const std::string& n) { return host.channels.get(host.channels.find(n)); };
+  std::uint64_t tick = 0;
+  ASSERT_EQ(world->advance(state_at(sdk::Pose::Identity(), tick++)), sdk::Result::ok);
+  // Hole A1: on the tool axis at 80 + 2 mm, its normal tilted 1.5 deg about x.
+  EXPECT_NEAR(sim->cast_beam_mm(sdk::Beam{}), 82.0, 1e-9);
+  EXPECT_NEAR(channel("world.perp.true_rx_deg"), 1.5, 1e-9);
+  EXPECT_NEAR(channel("world.perp.true_ry_deg"), 0.0, 1e-9);
+  EXPECT_EQ(channel("world.hole"), 1.0);
+  EXPECT_EQ(channel("world.hole_result"), 1.0) << "squaring";
+  // Square for 3 cycles: done on the third, its row still hole 1; the next cycle hole 2.
+  host.channels.set(square, 1.0);
+  for (int k = 0; k < 2; ++k) ASSERT_EQ(world->advance(state_at(sdk::Pose::Identity(), tick++)), sdk::Result::ok);
+  EXPECT_EQ(channel("world.hole_result"), 1.0);
+  ASSERT_EQ(world->advance(state_at(sdk::Pose::Identity(), tick++)), sdk::Result::ok);
+  EXPECT_EQ(channel("world.hole"), 1.0);
+  EXPECT_EQ(channel("world.hole_result"), 2.0) << "done";
+  host.channels.set(square, 0.0);
+  ASSERT_EQ(world->advance(state_at(sdk::Pose::Identity(), tick++)), sdk::Result::ok);
+  EXPECT_EQ(channel("world.hole"), 2.0);
+  EXPECT_NEAR(sim->cast_beam_mm(sdk::Beam{}), 80.0, 1e-9) << "B7: no stand-off error";
+  EXPECT_NEAR(channel("world.perp.true_ry_deg"), -2.0, 1e-9);
+  // Never square: a timeout after 0.06 s (5 cycles of 12 ms), then the end on the next cycle.
+  sdk::Result r = sdk::Result::ok;
+  int cycles = 0;
+  while ((r = world->advance(state_at(sdk::Pose::Identity(), tick++))) == sdk::Result::ok && cycles < 100) {
+    ++cycles;
+    if (channel("world.hole_result") == 3.0) break;
+  }
+  EXPECT_EQ(channel("world.hole_result"), 3.0) << "timeout";
+  EXPECT_EQ(cycles, 5);
+  EXPECT_EQ(world->advance(state_at(sdk::Pose::Identity(), tick++)), sdk::Result::stopped);
+  MapReport report;
+  world->report(report);
+  EXPECT_EQ(report.numbers["holes_total"], 2);
+  EXPECT_EQ(report.numbers["holes_done"], 1);
+  EXPECT_EQ(report.numbers["holes_timeout"], 1);
+}
+
+TEST(SimSurface, APartProgramsBadInputIsLocated) {
+  auto error = [](const std::string& holes) {
+    mint::testing::PluginHost host;
+    try {
+      host.make<sdk::World>("sim_surface",
+                            "{ origin: { xyz_mm: [0, 0, 0] }, surface: { type: sphere, radius_mm: 500 }" + holes + " }",
+                            "world");
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string program =
+      ", hole_program: { frame: perp, standoff_mm: 80, done: [ { channel: perp.square } ], timeout_s: 5 }, "
+      "report_frames: { perp: { xyz_mm: [0, 0, 0] } }";
+  EXPECT_NE(error(", holes: [ { id: A, xy_mm: [0, 0] }, { id: A, xy_mm: [10, 0] } ]" + program)
+                .find("hole 'A' (holes[1]): the id is used twice"),
+            std::string::npos);
+  EXPECT_NE(error(", holes: [ { id: A, xy_mm: [900, 0] } ]" + program).find("(900, 0) mm is off the surface"),
+            std::string::npos);
+  EXPECT_NE(error(", holes: [ { id: A, xy_mm: [0, 0] } ]").find("holes and hole_program come together"),
+            std::string::npos);
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto csv = (dir / "mint_holes_missing.csv").string();
+  std::ofstream(csv) << "id,x_mm,y_mm,rx_deg,ry_deg\nA,0,0,1,1\n";
+  const std::string missing = error(", holes: " + csv + program);
+  EXPECT_NE(missing.find("standoff_error_mm"), std::string::npos) << missing;
+  const std::string frame = error(
+      ", holes: [ { id: A, xy_mm: [0, 0] } ], hole_program: { frame: nope, "
+      "standoff_mm: 80, done: [ { channel: perp.square } ], timeout_s: 5 }");
+  EXPECT_NE(frame.find("no report frame named 'nope'"), std::string::npos) << frame;
 }
 
 }  // namespace
