@@ -12,7 +12,8 @@ target_link_libraries(mint_sim_surface PUBLIC mint_sim_world mint::sdk PRIVATE $
 target_include_directories(mint_sim_surface SYSTEM PRIVATE ${MINT_ASSIMP_INCLUDE} ${MINT_EMBREE_INCLUDE})
 set_target_properties(mint_sim_surface PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN OFF)
 
-mint_add_plugin(sim_surface KIND world SOURCES sim_surface.cpp LIBRARIES mint_sim_surface)
+mint_add_plugin(sim_surface KIND world SOURCES sim_surface.cpp LIBRARIES mint_sim_surface
+                LIVE_LAYOUT live_layout.json)  # its panels in the live view (docs/live.md)
 
 # The generator of the shipped example mesh (configs/meshes/panel_600x400.obj; a test compares).
 add_executable(mint-make-panel-mesh tools/make_panel_mesh.cpp)

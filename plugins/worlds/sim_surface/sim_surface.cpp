@@ -60,6 +60,9 @@ class SimSurface final : public sim::TargetWorld {
     const std::string prefix(ctx.instance_name);
     ch_hole_ = ctx.channels.add(prefix + ".hole");
     ch_result_ = ctx.channels.add(prefix + ".hole_result");
+    ch_total_ = ctx.channels.add(prefix + ".holes_total");  // the part's progress, for the live view
+    ch_done_ = ctx.channels.add(prefix + ".holes_done");
+    ch_timeout_ = ctx.channels.add(prefix + ".holes_timeout");
     std::vector<sdk::Channels::CodeName> ids{{0, "none"}};
     for (std::size_t i = 0; i < program.holes.size(); ++i)
       ids.push_back({static_cast<int>(i + 1), program.holes[i].id});
@@ -125,6 +128,9 @@ class SimSurface final : public sim::TargetWorld {
     target = hole_target_;
     channels().set(ch_hole_, static_cast<double>(holes_->shown() + 1));
     channels().set(ch_result_, static_cast<double>(holes_->result()));
+    channels().set(ch_total_, static_cast<double>(holes_->program().holes.size()));
+    channels().set(ch_done_, static_cast<double>(holes_->done_count()));
+    channels().set(ch_timeout_, static_cast<double>(holes_->timeout_count()));
     // After the last hole's result row, the end (the next cycle).
     if (holes_->ended()) ended_ = last_row_written_ ? true : (last_row_written_ = true, false);
   }
@@ -153,7 +159,8 @@ class SimSurface final : public sim::TargetWorld {
   spdlog::logger& log_;
   std::optional<sim::HoleRunner> holes_;
   std::size_t hole_frame_ = 0;
-  sdk::ChannelId ch_hole_ = sdk::kNoChannel, ch_result_ = sdk::kNoChannel;
+  sdk::ChannelId ch_hole_ = sdk::kNoChannel, ch_result_ = sdk::kNoChannel, ch_total_ = sdk::kNoChannel,
+                 ch_done_ = sdk::kNoChannel, ch_timeout_ = sdk::kNoChannel;
   sdk::Pose nominal_flange_ = sdk::Pose::Identity();
   sdk::Pose hole_target_ = sdk::Pose::Identity();
   bool have_nominal_ = false, last_row_written_ = false, ended_ = false;
