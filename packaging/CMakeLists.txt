@@ -19,9 +19,29 @@ install(FILES "${CMAKE_CURRENT_BINARY_DIR}/mint@.service" DESTINATION "${MINT_SY
 # --- Debian packages ---------------------------------------------------------------------------
 # Debian wants a copyright file and a compressed changelog in each package's doc folder (a native
 # package: changelog.gz).
-# The Maintainer field and the changelog's signature: who builds the packages (scripts/package.sh
-# passes git's user.name and user.email); lintian refuses the made-up default host.
-set(MINT_PACKAGE_CONTACT "the mint authors <mint@localhost>" CACHE STRING "Maintainer of the Debian packages: Name <email>")
+# The Maintainer field and the changelog's signature: who builds the packages, from the build's
+# configuration (-DMINT_PACKAGE_CONTACT="Name <email>"; else Debian's DEBFULLNAME and DEBEMAIL;
+# else git's user.name and user.email). scripts/package.sh refuses to build without one.
+set(MINT_PACKAGE_CONTACT "" CACHE STRING "Maintainer of the Debian packages: Name <email> (default: DEBFULLNAME <DEBEMAIL>, or git's user)")
+set(MINT_PACKAGE_MAINTAINER "${MINT_PACKAGE_CONTACT}")
+if(NOT MINT_PACKAGE_MAINTAINER AND DEFINED ENV{DEBFULLNAME} AND DEFINED ENV{DEBEMAIL})
+  set(MINT_PACKAGE_MAINTAINER "$ENV{DEBFULLNAME} <$ENV{DEBEMAIL}>")
+endif()
+if(NOT MINT_PACKAGE_MAINTAINER)
+  find_package(Git QUIET)
+  if(GIT_FOUND)
+    execute_process(COMMAND "${GIT_EXECUTABLE}" -C "${PROJECT_SOURCE_DIR}" config user.name OUTPUT_VARIABLE git_name
+                    OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    execute_process(COMMAND "${GIT_EXECUTABLE}" -C "${PROJECT_SOURCE_DIR}" config user.email OUTPUT_VARIABLE git_email
+                    OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    if(git_name AND git_email)
+      set(MINT_PACKAGE_MAINTAINER "${git_name} <${git_email}>")
+    endif()
+  endif()
+endif()
+if(NOT MINT_PACKAGE_MAINTAINER)
+  set(MINT_PACKAGE_MAINTAINER "unknown <unknown@invalid>")  # scripts/package.sh stops on it
+endif()
 string(TIMESTAMP MINT_CHANGELOG_DATE "%a, %d %b %Y %H:%M:%S +0000" UTC)
 configure_file(debian/changelog.in "${CMAKE_CURRENT_BINARY_DIR}/changelog" @ONLY)
 find_program(GZIP_PROGRAM gzip)
@@ -39,7 +59,7 @@ endif()
 
 set(CPACK_PACKAGE_NAME mint)
 set(CPACK_PACKAGE_VENDOR "the mint authors")
-set(CPACK_PACKAGE_CONTACT "${MINT_PACKAGE_CONTACT}")
+set(CPACK_PACKAGE_CONTACT "${MINT_PACKAGE_MAINTAINER}")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
 set(CPACK_PACKAGE_VERSION "${PROJECT_VERSION}")
 set(CPACK_RESOURCE_FILE_LICENSE "${PROJECT_SOURCE_DIR}/LICENSE")
@@ -64,9 +84,18 @@ their commands, configurations and patterns under /usr/share/mint, the
 systemd unit mint@.service and the documents.")
 set(CPACK_DEBIAN_DEV_DESCRIPTION "The SDK of mint: headers, CMake package (find_package(mint)) and contract
 test kits to build mint plugins and commands out of tree.")
-# libmint_sdk is a public shared library in /usr/lib: ldconfig runs from a trigger.
+# libmint_sdk is a public shared library in /usr/lib: ldconfig runs from a trigger. The
+# maintainer scripts create the service's user and follow the instances of mint@.service
+# (deb-systemd-invoke: stopped on remove, restarted on upgrade when they ran; no dangling link
+# after purge).
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/triggers" "activate-noawait ldconfig\n")
-set(CPACK_DEBIAN_RUNTIME_PACKAGE_CONTROL_EXTRA "${CMAKE_CURRENT_BINARY_DIR}/triggers")
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_CONTROL_EXTRA "${CMAKE_CURRENT_BINARY_DIR}/triggers"
+    "${CMAKE_CURRENT_SOURCE_DIR}/debian/postinst" "${CMAKE_CURRENT_SOURCE_DIR}/debian/prerm"
+    "${CMAKE_CURRENT_SOURCE_DIR}/debian/postrm")
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_CONTROL_STRICT_PERMISSION ON)
+# Besides the libraries (shlibdeps): adduser for the user, init-system-helpers for
+# deb-systemd-invoke and deb-systemd-helper.
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS "adduser, init-system-helpers (>= 1.54)")
 # The SDK's headers use Eigen and spdlog (mintConfig.cmake finds them); the test kits GoogleTest.
 set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS
     "mint (= ${PROJECT_VERSION}), libeigen3-dev (>= 3.4), libspdlog-dev, libfmt-dev, cmake (>= 3.25)")

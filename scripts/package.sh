@@ -11,7 +11,8 @@
 #   scripts/package.sh                 # build, package, check
 #   scripts/package.sh --out DIR       # the .deb files go to DIR (default: packages/)
 #   scripts/package.sh --check-only    # check the packages already in DIR
-# Environment: MINT_PACKAGE_BUILD (default build-package), JOBS (default: nproc).
+# Environment: MINT_PACKAGE_BUILD (default build-package), JOBS (default: nproc), MINT_PACKAGE_CONTACT
+# ("Name <email>": the Maintainer; default DEBFULLNAME <DEBEMAIL>, or git's user.name <user.email>).
 # Needs dpkg-dev (dpkg-shlibdeps) and lintian: scripts/install-deps.sh installs them.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -29,11 +30,17 @@ done
 if [[ $check_only -eq 0 ]]; then
   launcher=()
   command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-  contact=()
-  if name="$(git -C "$root" config user.name)" && email="$(git -C "$root" config user.email)"; then
-    contact=(-DMINT_PACKAGE_CONTACT="$name <$email>")
+  # The packages' Maintainer: MINT_PACKAGE_CONTACT, else DEBFULLNAME <DEBEMAIL>, else git's user.
+  contact="${MINT_PACKAGE_CONTACT:-}"
+  if [[ -z "$contact" && -n "${DEBFULLNAME:-}" && -n "${DEBEMAIL:-}" ]]; then contact="$DEBFULLNAME <$DEBEMAIL>"; fi
+  if [[ -z "$contact" ]] && name="$(git -C "$root" config user.name)" && email="$(git -C "$root" config user.email)"; then
+    contact="$name <$email>"
   fi
-  cmake -S "$root" -B "$build" -G Ninja "${contact[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_INSTALL_PREFIX=/usr \
+  if [[ -z "$contact" ]]; then
+    echo "package.sh: who maintains these packages? set MINT_PACKAGE_CONTACT=\"Name <email>\" (or DEBFULLNAME and DEBEMAIL, or git's user.name and user.email)" >&2
+    exit 2
+  fi
+  cmake -S "$root" -B "$build" -G Ninja -DMINT_PACKAGE_CONTACT="$contact" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_INSTALL_PREFIX=/usr \
     -DMINT_BUILD_TESTS=OFF -DMINT_BUILD_BENCHMARKS=OFF -DMINT_WERROR=ON "${launcher[@]}"
   cmake --build "$build" -j"${JOBS:-$(nproc)}"
   mkdir -p "$out"

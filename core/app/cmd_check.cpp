@@ -21,7 +21,9 @@ void add_check_command(CLI::App& app, Action& action) {
       ->capture_default_str();
   cmd->callback([&action, o, dry_cycles] {
     action = [o, dry_cycles] {
-      return with_runtime(*o, {}, [&](core::Runtime& rt) {
+      cli::SessionTweaks tweaks;
+      tweaks.check_only = true;  // a check works while the service runs: no socket is opened
+      return with_runtime(*o, tweaks, [&](core::Runtime& rt) {
         for (const auto& line : rt.describe()) fmt::print("{}\n", line);
         const std::string file = rt.config().file;
         const auto warnings = dry_run_warnings(rt, *dry_cycles);

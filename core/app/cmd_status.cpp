@@ -72,6 +72,8 @@ Shown describe(const std::string& name, const core::RunStatus& s) {
   if (!s.last_core_fault.empty()) out += fmt::format(" (last: {} at tick {})", s.last_core_fault, s.last_fault_tick);
   out += "\n";
   out += fmt::format("  link:     {}\n", s.link.empty() ? "(no transition reported)" : s.link);
+  if (!s.senders.empty()) out += fmt::format("  senders:  {}\n", s.senders);
+  if (!s.monitoring.empty()) out += fmt::format("  monitoring: {}\n", s.monitoring);
   out += fmt::format("  last problem: {}\n", s.last_problem.empty() ? "none" : s.last_problem);
   if (!s.stop_reason.empty()) out += fmt::format("  stopped:  {}\n", s.stop_reason);
   out += fmt::format("  updated {} ago\n", span(age < 0 ? 0 : age));

@@ -1,5 +1,6 @@
 // The `live:` block of a configuration (docs/live.md, docs/configuration.md "live").
 #include <mint/core/config.hpp>
+#include <mint/core/dashboard_access.hpp>
 
 #include <charconv>
 
@@ -26,7 +27,7 @@ LiveConfig read_live_config(const sdk::Params& live) {
   LiveConfig c;
   if (live.is_null()) return c;
   if (!live.is_map()) live.fail("", "expected a map: { port: 8080 } or { plotjuggler: 127.0.0.1:9870 }");
-  live.reject_unknown_keys({"host", "port", "rate_hz", "max_clients", "plotjuggler"});
+  live.reject_unknown_keys({"host", "port", "rate_hz", "max_clients", "plotjuggler", "host_names", "token_file"});
   c.host = live.string_or("host", c.host);
   if (c.host.empty()) live.fail("host", "the host is empty (127.0.0.1 for this PC only, 0.0.0.0 for every network)");
   if (live.has("port")) {
@@ -42,6 +43,19 @@ LiveConfig read_live_config(const sdk::Params& live) {
     if (n < 1 || n > 64) live.fail("max_clients", "expected 1 to 64 dashboard clients, got " + std::to_string(n));
     c.max_clients = static_cast<int>(n);
   }
+  if (live.has("host_names")) {
+    for (const auto& name : live.list("host_names")) {
+      const std::string n = name.as_string();
+      if (n.empty() || n.find_first_of(" /:[]") != std::string::npos)
+        name.fail("", "expected a host name such as cell1.example.org (no port), got '" + n + "'");
+      c.host_names.push_back(n);
+    }
+  }
+  if (live.has("token_file")) c.token_file = live.file_path("token_file");
+  if (c.dashboard && !is_loopback_host(c.host) && c.token_file.empty())
+    live.fail("host", c.host +
+                          " is not a loopback address: the live view then asks for a token; give live.token_file "
+                          "(a file readable by mint holding the token, docs/live.md \"Access\")");
   if (live.has("plotjuggler")) {
     const std::string text = live.string("plotjuggler");
     const auto hp = parse_host_port(text, "127.0.0.1");

@@ -36,6 +36,8 @@ std::string to_json(const RunStatus& s) {
   j["last_fault_tick"] = s.last_fault_tick;
   j["last_problem"] = s.last_problem;
   j["link"] = s.link;
+  j["senders"] = s.senders;
+  j["monitoring"] = s.monitoring;
   j["stop_reason"] = s.stop_reason;
   return j.dump(2) + "\n";
 }
@@ -65,6 +67,8 @@ RunStatus parse_run_status(const std::string& json_text, const std::string& file
     s.last_fault_tick = j.value("last_fault_tick", std::uint64_t{0});
     s.last_problem = j.value("last_problem", "");
     s.link = j.value("link", "");
+    s.senders = j.value("senders", "");
+    s.monitoring = j.value("monitoring", "");
     s.stop_reason = j.value("stop_reason", "");
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(file + ": a key of the wrong type (" + std::string(e.what()) + ")");

@@ -7,6 +7,7 @@
 
 #include <mint/core/arbitration.hpp>
 #include <mint/core/plugin_host.hpp>
+#include <mint/sdk/check_mode.hpp>
 #include <mint/sdk/geometry.hpp>
 #include <mint/sdk/world.hpp>
 
@@ -54,6 +55,7 @@ struct Runtime::Impl {
   EventQueue& events;
   sdk::Channels& channels;
   PluginLoader& loader;
+  sdk::Service check_only_marker;  // offered as sdk::kCheckOnlyService by `mint check`
 
   // Declaration order matters (destruction runs backwards): the modules and the sensors they own
   // go before the robot, and all of them before the world, whose services they use.
@@ -78,6 +80,7 @@ struct Runtime::Impl {
         events(host.events()),
         channels(host.channels()),
         loader(l) {
+    if (cfg.check_only) host.services().add(sdk::kCheckOnlyService, &check_only_marker);
     world = create_world(host, cfg);  // first: the others may use its services
     // The robot and each module are created even when one before them failed, so that one pass
     // (`mint check`) reports every plugin's errors.
@@ -190,15 +193,17 @@ RunResult Runtime::run(const RunOptions& options) {
   const CoreChannels core_channels = add_core_channels(m.channels, m.module_names);
   std::vector<std::string> columns = prepare_output(opt.out_dir, m.channels, res);
   write_effective_config(m.cfg, m.host.created(), opt.out_dir);
-  std::unique_ptr<Telemetry> telemetry = start_telemetry(m.cfg, opt, columns, m.loader, *m.log);
+  std::string monitoring_off;  // a live view or PlotJuggler stream that could not be opened
+  std::unique_ptr<Telemetry> telemetry = start_telemetry(m.cfg, opt, columns, m.loader, *m.log, monitoring_off);
   RowSink sink;
   sink.write_file = opt.write_csv;
   if (opt.on_row) sink.on_row = [&opt, names = columns](const double* row) { opt.on_row(names, row); };
   Recorder recorder(res.csv, std::move(columns), recorder_ring_rows(m.cfg), recorder_limits(m.cfg, opt.out_dir, *m.log),
                     std::move(sink));
   LiveCounters live;
-  StatusWriter status(opt.status_file.empty() ? opt.out_dir / "status.json" : opt.status_file,
-                      status_base(m.cfg, opt.out_dir), live);
+  RunStatus base = status_base(m.cfg, opt.out_dir);
+  base.monitoring = monitoring_off;
+  StatusWriter status(opt.status_file.empty() ? opt.out_dir / "status.json" : opt.status_file, std::move(base), live);
   Housekeeping housekeeping(m.events, *m.log, &status, telemetry ? &telemetry->log_lines() : nullptr);
   Watchdog watchdog(watchdog_poll_ns(m.cfg), 1'000'000'000, watchdog_trip(parts, res), watchdog_no_return(*m.log));
   activate_plugins(parts);

@@ -24,9 +24,12 @@ StatusWriter::StatusWriter(std::filesystem::path file, RunStatus base, const Liv
 }
 
 void StatusWriter::observe(const sdk::Event& e) {
-  const std::string line = "[" + std::to_string(static_cast<double>(e.stamp_ns) * 1e-9) + " s] " + e.source + ": " +
-                           EventQueue::format_message(e);
-  if (std::string_view(e.message).starts_with("link ")) status_.link = line;
+  // format_message() names the source already ("robot: link silent ...").
+  const std::string line =
+      fmt::format("[{:.3f} s] {}", static_cast<double>(e.stamp_ns) * 1e-9, EventQueue::format_message(e));
+  const std::string_view message(e.message ? e.message : "");
+  if (message.starts_with("link ")) status_.link = line;
+  if (message.starts_with("sender ")) status_.senders = line;  // foreign or refused, a line a second at most
   if (e.level == sdk::EventLevel::warn || e.level == sdk::EventLevel::error) status_.last_problem = line;
 }
 

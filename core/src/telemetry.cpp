@@ -288,6 +288,8 @@ Telemetry::Telemetry(std::vector<std::string> columns, TelemetrySetup setup)
       content.meta["history_s"] = setup_.history_s;
       content.live = &store_;
       content.log = &log_;
+      content.host_names = setup_.live.host_names;
+      content.token = setup_.token;
       server_ = std::make_unique<DashboardServer>(setup_.live.host, setup_.live.port, setup_.live.max_clients,
                                                   std::move(content));
     }

@@ -1,4 +1,5 @@
 // The dashboard's HTTP server (telemetry.hpp): cpp-httplib, GET of built-in paths only.
+#include <mint/core/dashboard_access.hpp>
 #include <mint/core/realtime.hpp>
 #include <mint/core/telemetry.hpp>
 
@@ -40,7 +41,7 @@ struct DashboardServer::Impl {
   int max_clients = 4;
   httplib::Server server;
   std::atomic<int> streams{0};
-  std::atomic<std::uint64_t> refused{0}, requests{0};
+  std::atomic<std::uint64_t> refused{0}, requests{0}, forbidden{0};
   std::atomic<bool> stopping{false}, finished{false};
   std::atomic<int> sched_policy{-1}, sched_priority{-1}, sched_cpus{0};
   std::thread thread;
@@ -142,6 +143,31 @@ struct DashboardServer::Impl {
       if (!take_stream()) return refuse(res);
       stream(res);
     });
+    // Before any route: a request for another name (DNS rebinding) or without the token is
+    // answered here, and nothing else is.
+    server.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
+      const DashboardAccess access{host, content.host_names, content.token};
+      if (!host_allowed(access, req.get_header_value("Host"))) {
+        forbidden.fetch_add(1, std::memory_order_relaxed);
+        res.status = 403;
+        res.set_content(
+            "403: this live view answers to " + host + " and live.host_names only (the Host header names another)\n",
+            "text/plain");
+        return httplib::Server::HandlerResponse::Handled;
+      }
+      const std::string query_token = req.has_param("token") ? req.get_param_value("token") : "";
+      if (!token_matches(access, query_token, req.get_header_value("Cookie"), req.get_header_value("Authorization"))) {
+        forbidden.fetch_add(1, std::memory_order_relaxed);
+        res.status = 401;
+        res.set_content("401: this live view asks for its token: open /?token=... (the text of live.token_file)\n",
+                        "text/plain");
+        return httplib::Server::HandlerResponse::Handled;
+      }
+      if (!content.token.empty() && !query_token.empty())  // the page's own requests then carry it
+        res.set_header("Set-Cookie",
+                       std::string(kTokenCookie) + "=" + content.token + "; Path=/; HttpOnly; SameSite=Strict");
+      return httplib::Server::HandlerResponse::Unhandled;
+    });
     server.set_error_handler([](const httplib::Request&, httplib::Response& res) {
       if (res.body.empty())
         res.set_content(std::to_string(res.status) + (res.status == 404 ? ": no such page\n" : "\n"), "text/plain");
@@ -209,6 +235,7 @@ const std::string& DashboardServer::host() const noexcept { return impl_->host; 
 int DashboardServer::streams() const noexcept { return impl_->streams.load(); }
 std::uint64_t DashboardServer::refused() const noexcept { return impl_->refused.load(); }
 std::uint64_t DashboardServer::requests() const noexcept { return impl_->requests.load(); }
+std::uint64_t DashboardServer::forbidden() const noexcept { return impl_->forbidden.load(); }
 ThreadScheduling DashboardServer::server_thread() const noexcept {
   return {impl_->sched_policy.load(), impl_->sched_priority.load(), impl_->sched_cpus.load()};
 }

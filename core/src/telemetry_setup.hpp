@@ -19,9 +19,15 @@ inline constexpr std::size_t kTelemetryExtraColumns = 2;
 // The configuration's `live:` with `--live` (RunOptions::live) applied; nullopt: no live view.
 std::optional<LiveConfig> live_config_of(const RunConfig& cfg, const RunOptions& opt);
 
-// Starts the live view (null when there is none); `columns` are run.csv's. Throws
-// std::runtime_error when its address cannot be used. Logs the dashboard's address.
+// Starts the live view (null when there is none); `columns` are run.csv's. Logs the dashboard's
+// address. Monitoring never stops the correction: a dashboard or PlotJuggler address that cannot
+// be used is a warning ("live view off: port 8080 busy"), added to `off` for status.json, and the
+// run goes on without that part.
 std::unique_ptr<Telemetry> start_telemetry(const RunConfig& cfg, const RunOptions& opt,
-                                           std::vector<std::string> columns, PluginLoader& loader, spdlog::logger& log);
+                                           std::vector<std::string> columns, PluginLoader& loader, spdlog::logger& log,
+                                           std::string& off);
+
+// "live view off: port 8080 busy", or why else the dashboard's address cannot be used.
+std::string live_view_off_reason(const LiveConfig& live);
 
 }  // namespace mint::core

@@ -2,6 +2,7 @@
 // requests, a 1 MB header, path traversal, many clients at once, a client that never reads. The
 // server survives, refuses what it must, and the telemetry thread keeps draining the cycle's ring
 // (every push accepted: the cycle never sees the attack).
+#include <mint/core/dashboard_access.hpp>
 #include <mint/core/telemetry.hpp>
 
 #include <gtest/gtest.h>
@@ -72,8 +73,8 @@ int status_of(const std::string& response) {
   return std::stoi(response.substr(9, 3));
 }
 
-std::string get(int port, const std::string& path) {
-  return talk(port, "GET " + path + " HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
+std::string get(int port, const std::string& path, const std::string& headers = "Host: 127.0.0.1\r\n") {
+  return talk(port, "GET " + path + " HTTP/1.1\r\n" + headers + "Connection: close\r\n\r\n");
 }
 
 struct Fixture {
@@ -145,10 +146,10 @@ TEST(DashboardServer, OnlyBuiltInPathsAreServedNothingFromTheFileSystem) {
   }
   // and nothing but GET
   EXPECT_NE(status_of(talk(f.port(),
-                           "POST /api/meta HTTP/1.1\r\nHost: x\r\nContent-Length: 2\r\n"
+                           "POST /api/meta HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Length: 2\r\n"
                            "Connection: close\r\n\r\n{}")),
             200);
-  EXPECT_NE(status_of(talk(f.port(), "DELETE / HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n")), 200);
+  EXPECT_NE(status_of(talk(f.port(), "DELETE / HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n")), 200);
 }
 
 TEST(DashboardServer, SurvivesTenThousandMalformedRequestsAndAOneMegabyteHeader) {
@@ -160,7 +161,7 @@ TEST(DashboardServer, SurvivesTenThousandMalformedRequestsAndAOneMegabyteHeader)
                                       "GET / HTTP/1.1\r\nContent-Length: -5\r\n\r\n",
                                       std::string(300, '\0'),
                                       "GET /" + std::string(20000, 'a') + " HTTP/1.1\r\n\r\n",
-                                      "GET / HTTP/1.1\r\nHost: x\r\nTransfer-Encoding: chunked\r\n\r\nzz\r\n"};
+                                      "GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nTransfer-Encoding: chunked\r\n\r\nzz\r\n"};
   // 10 000 requests over 250 connections (pipelined junk: the server must close or answer each)
   int answered_or_closed = 0;
   for (int c = 0; c < 250; ++c) {
@@ -170,7 +171,7 @@ TEST(DashboardServer, SurvivesTenThousandMalformedRequestsAndAOneMegabyteHeader)
     ++answered_or_closed;
   }
   EXPECT_EQ(answered_or_closed, 250);
-  const std::string huge = "GET / HTTP/1.1\r\nHost: x\r\nX-Big: " + std::string(1 << 20, 'b') + "\r\n\r\n";
+  const std::string huge = "GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nX-Big: " + std::string(1 << 20, 'b') + "\r\n\r\n";
   EXPECT_NE(status_of(talk(f.port(), huge, 4096)), 200);
   // still serving, and the ring was drained the whole time
   EXPECT_EQ(status_of(get(f.port(), "/api/meta")), 200);
@@ -184,7 +185,7 @@ TEST(DashboardServer, FiftyClientsAtOnceAndTheFifthStreamIsRefusedWith503) {
   std::vector<int> streams;
   for (int i = 0; i < 4; ++i) {
     const int fd = connect_to(f.port());
-    send_all(fd, "GET /events HTTP/1.1\r\nHost: x\r\n\r\n");
+    send_all(fd, "GET /events HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n");
     streams.push_back(fd);
   }
   for (int i = 0; i < 200 && f.t.server()->streams() < 4; ++i)
@@ -227,7 +228,7 @@ TEST(DashboardServer, AClientThatNeverReadsIsDroppedAndOthersAreServed) {
   a.sin_port = htons(static_cast<std::uint16_t>(f.port()));
   a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
   ASSERT_EQ(::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
-  send_all(fd, "GET /events HTTP/1.1\r\nHost: x\r\n\r\n");
+  send_all(fd, "GET /events HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n");
   // A slow client too: half a request line, then silence.
   const int slow = connect_to(f.port());
   send_all(slow, "GET /api/me");
@@ -254,6 +255,63 @@ TEST(DashboardServer, ARecordedRunIsServedWithoutAStream) {
   EXPECT_EQ(frames[0]["hi"][1], 5);
   EXPECT_EQ(frames[1]["v"][1], 2);
   EXPECT_EQ(status_of(get(s.port(), "/events")), 404);
+}
+
+// DNS rebinding: a page of another site that resolves its name to 127.0.0.1 sends its own name
+// as Host; only the bound address, its loopback names and live.host_names are answered.
+TEST(DashboardServer, ARequestForAnotherHostIsRefusedWith403) {
+  core::DashboardContent c;
+  c.meta = {{"mode", "view"}, {"columns", {"time_s"}}};
+  c.host_names = {"cell1.example.org"};
+  core::DashboardServer s("127.0.0.1", 0, 4, std::move(c));
+  const std::string port = std::to_string(s.port());
+  for (const std::string host : {"evil.example.com", "evil.example.com:" + port, "127.0.0.1.evil.example.com", ""}) {
+    const std::string r = get(s.port(), "/api/meta", "Host: " + host + "\r\n");
+    EXPECT_EQ(status_of(r), 403) << host;
+    EXPECT_NE(r.find("403: this live view answers to 127.0.0.1 and live.host_names only"), std::string::npos) << r;
+  }
+  EXPECT_EQ(status_of(get(s.port(), "/", "")), 403) << "no Host header at all";
+  for (const std::string host : {"127.0.0.1:" + port, "127.0.0.1", "localhost:" + port, "LOCALHOST", "[::1]:" + port,
+                                 "cell1.example.org:" + port})
+    EXPECT_EQ(status_of(get(s.port(), "/api/meta", "Host: " + host + "\r\n")), 200) << host;
+  EXPECT_EQ(s.forbidden(), 5u);
+}
+
+TEST(DashboardAccess, TheHostPartAndTheWildcardBind) {
+  EXPECT_EQ(core::host_of_header("Cell1.Example.org:8080"), "cell1.example.org");
+  EXPECT_EQ(core::host_of_header("[fd00::2]:8080"), "fd00::2");
+  EXPECT_EQ(core::host_of_header("fd00::2"), "fd00::2");
+  const core::DashboardAccess any{"0.0.0.0", {}, ""};
+  EXPECT_TRUE(core::host_allowed(any, "192.168.10.2:8080"));  // a number is no rebinding
+  EXPECT_TRUE(core::host_allowed(any, "[fd00::2]:8080"));
+  EXPECT_FALSE(core::host_allowed(any, "cell1:8080"));  // a name must be configured
+  const core::DashboardAccess one{"192.168.10.2", {"cell1"}, ""};
+  EXPECT_TRUE(core::host_allowed(one, "cell1:8080"));
+  EXPECT_FALSE(core::host_allowed(one, "192.168.10.3:8080"));
+  EXPECT_FALSE(core::host_allowed(one, "localhost:8080"));  // not bound to loopback
+}
+
+// Off loopback the page asks for its token: ?token= once (a cookie then), or a Bearer header.
+TEST(DashboardServer, WithATokenEveryRequestMustCarryIt) {
+  core::DashboardContent c;
+  c.meta = {{"mode", "view"}, {"columns", {"time_s"}}};
+  c.token = "s3cret-token-0123456789";
+  core::DashboardServer s("127.0.0.1", 0, 4, std::move(c));
+  const std::string host = "Host: 127.0.0.1\r\n";
+  const std::string none = get(s.port(), "/api/meta");
+  EXPECT_EQ(status_of(none), 401);
+  EXPECT_NE(none.find("401: this live view asks for its token: open /?token=..."), std::string::npos) << none;
+  EXPECT_EQ(status_of(get(s.port(), "/?token=s3cret-token-0123456780")), 401);
+  EXPECT_EQ(status_of(get(s.port(), "/api/meta", host + "Cookie: mint_live_token=s3cret\r\n")), 401);
+  const std::string first = get(s.port(), "/?token=s3cret-token-0123456789");
+  EXPECT_EQ(status_of(first), 200);
+  EXPECT_NE(first.find("Set-Cookie: mint_live_token=s3cret-token-0123456789; Path=/; HttpOnly; SameSite=Strict"),
+            std::string::npos)
+      << first.substr(0, 400);
+  EXPECT_EQ(status_of(get(s.port(), "/api/meta", host + "Cookie: a=1; mint_live_token=s3cret-token-0123456789\r\n")),
+            200);
+  EXPECT_EQ(status_of(get(s.port(), "/api/meta", host + "Authorization: Bearer s3cret-token-0123456789\r\n")), 200);
+  EXPECT_EQ(s.forbidden(), 3u);
 }
 
 namespace {

@@ -63,6 +63,7 @@ int with_runtime(const ConfigOptions& o, const SessionTweaks& tweaks, const std:
     if (tweaks.clock) overrides.push_back({"cycle.clock", core::to_string(*tweaks.clock)});
     sdk::ConfigErrorCollector config_errors;
     core::RunConfig cfg = core::load_config(o.config, overrides, config_errors);
+    cfg.check_only = tweaks.check_only;
     std::vector<std::filesystem::path> extra = cfg.plugin_path;
     extra.insert(extra.end(), o.plugin_dirs.begin(), o.plugin_dirs.end());
     core::PluginLoader loader(core::PluginLoader::default_search_path(extra));

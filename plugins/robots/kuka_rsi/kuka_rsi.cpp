@@ -7,7 +7,9 @@
 
 #include <mint/rsi/codec.hpp>
 #include <mint/rsi/udp_socket.hpp>
+#include <mint/sdk/check_mode.hpp>
 #include <mint/sdk/geometry.hpp>
+#include <mint/sdk/local_ports.hpp>
 #include <mint/sdk/robot.hpp>
 #include <mint/sdk/robot_link.hpp>
 #include <mint/sdk/step_limit.hpp>
@@ -17,7 +19,9 @@
 #include <array>
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <optional>
+#include <string>
 
 namespace mint::kuka_rsi {
 namespace {
@@ -40,8 +44,9 @@ class KukaRsi final : public sdk::RobotInterface {
 
   explicit KukaRsi(const sdk::CreateContext& ctx)
       : settings_(read_settings(ctx.params)),
-        socket_(settings_.listen),
-        peer_(settings_.controller),
+        checking_(sdk::check_only(ctx.services)),
+        socket_(checking_ ? rsi::UdpSocket() : rsi::UdpSocket(settings_.listen)),
+        peer_(PeerFilter::Rule{settings_.controller, settings_.controller_port_pinned, settings_.new_session_after_ns}),
         link_(ctx.events, ctx.instance_name.data(), {settings_.silent_after_ns, settings_.end_after_silence_ns}),
         events_(ctx.events),
         channels_(ctx.channels),
@@ -53,12 +58,14 @@ class KukaRsi final : public sdk::RobotInterface {
     ch_late_ = channels_.add(prefix + ".late_replies");
     ch_rejected_ = channels_.add(prefix + ".rejected_packets");
     ch_latency_ = channels_.add(prefix + ".reply_latency_us");
-    ch_sessions_ = channels_.add(prefix + ".link_sessions");  // a step: the controller restarted
+    ch_sessions_ = channels_.add(prefix + ".link_sessions");   // a step: the controller restarted
+    ch_foreign_ = channels_.add(prefix + ".foreign_packets");  // senders that are not the controller
+    ch_refused_ = channels_.add(prefix + ".refused_packets");  // would-be new sessions refused
     for (std::size_t i = 1; i < rsi::kRejectReasonCount; ++i)
       reject_text_[i] = std::string(rsi::to_string(static_cast<rsi::RejectReason>(i)));
-    ctx.log.info("{}: listening on {} for the RSI controller ({}), Sen Type \"{}\"; a silence of {} ms {}", prefix,
-                 socket_.local_endpoint().to_string(),
-                 settings_.controller ? "host " + settings_.controller->to_string() : std::string("any host"),
+    if (checking_) note_listen_port(ctx.log, prefix);
+    ctx.log.info("{}: {} {} for the RSI controller ({}), Sen Type \"{}\"; a silence of {} ms {}", prefix,
+                 checking_ ? "would listen on" : "listening on", listen_text(), controller_text(settings_),
                  std::string(settings_.sen_type.view()), static_cast<double>(settings_.silent_after_ns) / 1e6,
                  settings_.end_after_silence_ns > 0
                      ? fmt::format("is logged, one of {} ms ends the run",
@@ -70,14 +77,16 @@ class KukaRsi final : public sdk::RobotInterface {
     return {settings_.max_step_translation_mm, settings_.max_step_rotation_rad, settings_.transport_delay_cycles};
   }
   bool paces_cycle() const noexcept override { return true; }
-  const char* stop_reason() const noexcept override { return link_.end_reason(); }
+  const char* stop_reason() const noexcept override { return contested_ ? contest_reason_ : link_.end_reason(); }
 
   void report(sdk::ReportSink& sink) const override {
     stats_.write(sink);
     link_.report(sink);
-    sink.text("listen", socket_.local_endpoint().to_string());
+    sink.text("listen", listen_text());
     sink.text("controller", peer_.known() ? peer_.peer().to_string() : std::string("none"));
-    sink.text("stop_reason", late_limit_reached_    ? "late_limit"
+    if (contested_) sink.text("contested_by", contest_reason_);
+    sink.text("stop_reason", contested_             ? "contested"
+                             : late_limit_reached_  ? "late_limit"
                              : controller_silent_   ? "controller_silent"
                              : stop_latched_.load() ? "stop"
                                                     : "none");
@@ -124,21 +133,23 @@ class KukaRsi final : public sdk::RobotInterface {
       const std::int64_t until = link_due >= 0 && link_due + start_ns_ < deadline ? link_due + start_ns_ : deadline;
       have = take_datagram(until - t);
       if (socket_failed_) return sdk::Result::error;
-      if (have) break;
+      if (have || contested_) break;
     }
-    if (!have) {
+    if (!have && !contested_) {
       ++stats_.timeouts;
       return sdk::Result::timeout;
     }
     // Older packets may be queued behind this one (the cycle fell behind): answer the newest.
+    // On a contested link the session's own packet may be queued behind the other sender's.
     for (int i = 0; i < kMaxDrain; ++i) {
       const std::uint64_t taken = stats_.accepted;
       if (!take_datagram(0)) {
         if (stats_.accepted == taken) break;
       }
     }
+    if (!pending_) return sdk::Result::stopped;  // contested, nothing to answer: stop() tells the session
     fill_state(out);
-    if (late_limit_reached_ || stop_latched_.load()) {
+    if (late_limit_reached_ || stop_latched_.load() || contested_) {
       // RSI is ending the motion: answer now with zero and Stop, then report it.
       reply_zero_and_stop();
       return sdk::Result::stopped;
@@ -272,11 +283,7 @@ class KukaRsi final : public sdk::RobotInterface {
       return false;
     }
     const std::int64_t now = steady_ns();
-    // Another host than the controller's, or a second sender while a session is live.
-    if (!peer_.host_allowed(d.from) || (link_.live() && !peer_.is_peer(d.from))) {
-      ++stats_.foreign;
-      return false;
-    }
+    if (!sender_admitted(d.from, now)) return false;
     ++stats_.packets;
     const rsi::RejectReason r = d.full_size > rsi::kMaxPacketBytes
                                     ? rsi::RejectReason::too_large
@@ -316,6 +323,88 @@ class KukaRsi final : public sdk::RobotInterface {
     last_ipoc_.store(incoming_.ipoc);
     stats_.last_ipoc = incoming_.ipoc;
     return true;
+  }
+
+  // The controller's packets pass; a foreign or refused sender is counted and logged (at most a
+  // line a second), a contested link becomes the fault that ends the run with Stop.
+  bool sender_admitted(const rsi::UdpEndpoint& from, std::int64_t now) noexcept {
+    const std::int64_t quiet = link_.sessions() > 0 ? now - start_ns_ - link_.last_packet_ns() : 0;
+    const bool live = link_.live() && quiet < settings_.silent_after_ns;
+    switch (peer_.classify(from, live, quiet)) {
+      case Sender::peer:
+      case Sender::new_peer: return true;
+      case Sender::foreign:
+        ++stats_.foreign;
+        channels_.set(ch_foreign_, static_cast<double>(stats_.foreign));
+        note_sender(now, from, "sender {text} dropped: not the controller ({} foreign so far)", stats_.foreign);
+        return false;
+      case Sender::refused:
+        ++stats_.refused_senders;
+        channels_.set(ch_refused_, static_cast<double>(stats_.refused_senders));
+        note_sender(now, from,
+                    "sender {text} refused: the session's sender has been quiet for less than "
+                    "new_session_after_ms ({} refused so far)",
+                    stats_.refused_senders);
+        return false;
+      case Sender::contested: contest(from); return false;
+    }
+    return false;
+  }
+
+  // One line a second at most: a flood of foreign packets cannot fill the log.
+  void note_sender(std::int64_t now, const rsi::UdpEndpoint& from, const char* message, std::uint64_t count) noexcept {
+    if (sender_logged_ && now - last_sender_log_ns_ < kSenderLogIntervalNs) return;
+    sender_logged_ = true;
+    last_sender_log_ns_ = now;
+    char text[160];  // the event keeps its first kEventTextChars - 1
+    char who[64];
+    PeerFilter::format(from, who, sizeof who);
+    if (peer_.known()) std::snprintf(text, sizeof text, "%s (the session: %s)", who, peer_.peer_text());
+    else std::snprintf(text, sizeof text, "%s", who);
+    post(sdk::EventLevel::warn, message, static_cast<double>(count), sdk::kNaN, text);
+  }
+
+  // Two senders of the controller's host in one session: never a silent choice between them.
+  void contest(const rsi::UdpEndpoint& from) noexcept {
+    ++stats_.contested;
+    if (contested_) return;
+    contested_ = true;
+    stop_latched_.store(true);
+    char who[64];
+    PeerFilter::format(from, who, sizeof who);
+    std::snprintf(contest_reason_, sizeof contest_reason_,
+                  "link contested: packets from %s (the session) and %s, both of the controller's host",
+                  peer_.peer_text(), who);
+    char text[160];  // the event keeps its first kEventTextChars - 1
+    std::snprintf(text, sizeof text, "%s (the session) and %s", peer_.peer_text(), who);
+    post(sdk::EventLevel::error,
+         "link contested: packets from {text} in one session, both of the controller's host: zero correction and "
+         "Stop sent, the run ends",
+         sdk::kNaN, sdk::kNaN, text);
+  }
+
+  std::string listen_text() const {
+    return socket_.is_open() ? socket_.local_endpoint().to_string() : settings_.listen_text;
+  }
+
+  // mint check opens no socket (the service may hold the port): it only says whether it is taken.
+  void note_listen_port(spdlog::logger& log, const std::string& prefix) const {
+    const auto taken = sdk::local_port_taken(reinterpret_cast<const sockaddr*>(&settings_.listen.storage), false);
+    if (settings_.listen.port() != 0 && taken.value_or(false))
+      log.info(
+          "{}: note: UDP port {} is taken on this machine (the service running with it, or another program): "
+          "`mint run` cannot listen on {} until it is free",
+          prefix, settings_.listen.port(), settings_.listen_text);
+  }
+
+  static std::string controller_text(const RsiSettings& s) {
+    if (s.controller && s.controller_port_pinned) return "only " + s.controller->to_string();
+    char after[48];
+    std::snprintf(after, sizeof after, ", a new sender after %g ms of silence",
+                  static_cast<double>(s.new_session_after_ns) / 1e6);
+    if (!s.controller) return "any host" + std::string(after);
+    const std::string host = s.controller->to_string();  // the address with port 0
+    return "host " + host.substr(0, host.rfind(':')) + after;
   }
 
   // Duplicates and reordered packets are dropped (nothing is commanded twice); gaps are counted.
@@ -370,6 +459,7 @@ class KukaRsi final : public sdk::RobotInterface {
   }
 
   RsiSettings settings_;
+  bool checking_ = false;  // created by mint check: no socket
   rsi::UdpSocket socket_;
   PeerFilter peer_;
   sdk::RobotLink link_;
@@ -380,6 +470,12 @@ class KukaRsi final : public sdk::RobotInterface {
   std::int64_t start_ns_;
   sdk::ChannelId ch_ipoc_ = sdk::kNoChannel, ch_late_ = sdk::kNoChannel;
   sdk::ChannelId ch_rejected_ = sdk::kNoChannel, ch_latency_ = sdk::kNoChannel, ch_sessions_ = sdk::kNoChannel;
+  sdk::ChannelId ch_foreign_ = sdk::kNoChannel, ch_refused_ = sdk::kNoChannel;
+  static constexpr std::int64_t kSenderLogIntervalNs = 1'000'000'000;
+  bool sender_logged_ = false;
+  std::int64_t last_sender_log_ns_ = 0;
+  bool contested_ = false;
+  char contest_reason_[224] = {};
 
   std::array<char, rsi::kMaxPacketBytes + 1> rx_{};  // +1: a cut datagram is seen as too large
   std::array<char, rsi::kMaxPacketBytes> tx_{};

@@ -18,15 +18,17 @@ struct LinkStatistics {
   std::uint64_t stop_replies = 0;  // of which with <Stop>1</Stop>
   std::uint64_t rejected = 0;      // malformed packets (see by_reason)
   rsi::RejectCounts by_reason{};
-  std::uint64_t missing_pose = 0;   // valid packets without RIst or RSol (check the SEND list)
-  std::uint64_t foreign = 0;        // datagrams from other senders, dropped
-  std::uint64_t duplicates = 0;     // same IPOC again, dropped (never answered twice)
-  std::uint64_t stale = 0;          // older IPOC than one already taken (reordered), dropped
-  std::uint64_t superseded = 0;     // taken but a newer packet was already queued: not answered
-  std::uint64_t unanswered = 0;     // taken but send() was not called before the next receive()
-  std::uint64_t ipoc_gaps = 0;      // packets missing from the IPOC sequence (lost on the way)
-  std::uint64_t ipoc_restarts = 0;  // IPOC jumped far back: a new RSI session
-  std::uint64_t timeouts = 0;       // receive() calls that saw no packet in time
+  std::uint64_t missing_pose = 0;     // valid packets without RIst or RSol (check the SEND list)
+  std::uint64_t foreign = 0;          // datagrams from senders that may not be the controller, dropped
+  std::uint64_t refused_senders = 0;  // from an allowed sender, too soon for a new session: dropped
+  std::uint64_t contested = 0;        // from the session's host on another port while it was live
+  std::uint64_t duplicates = 0;       // same IPOC again, dropped (never answered twice)
+  std::uint64_t stale = 0;            // older IPOC than one already taken (reordered), dropped
+  std::uint64_t superseded = 0;       // taken but a newer packet was already queued: not answered
+  std::uint64_t unanswered = 0;       // taken but send() was not called before the next receive()
+  std::uint64_t ipoc_gaps = 0;        // packets missing from the IPOC sequence (lost on the way)
+  std::uint64_t ipoc_restarts = 0;    // IPOC jumped far back: a new RSI session
+  std::uint64_t timeouts = 0;         // receive() calls that saw no packet in time
   std::uint64_t socket_errors = 0;
   std::uint64_t scaled = 0;   // corrections scaled down to the per-cycle limits
   std::uint64_t refused = 0;  // corrections refused (NaN, not a rotation): zero sent
@@ -51,6 +53,8 @@ struct LinkStatistics {
                     static_cast<double>(by_reason[i]));
     n("missing_pose", static_cast<double>(missing_pose));
     n("foreign_dropped", static_cast<double>(foreign));
+    n("refused_dropped", static_cast<double>(refused_senders));
+    n("contested_dropped", static_cast<double>(contested));
     n("duplicates", static_cast<double>(duplicates));
     n("stale", static_cast<double>(stale));
     n("superseded", static_cast<double>(superseded));

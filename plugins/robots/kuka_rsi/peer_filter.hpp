@@ -1,31 +1,56 @@
 #pragma once
 // Which sender is the controller. The configuration names the controller's host (an IP address:
-// only that host may drive the robot), or says that any host may (`any`; `auto` is the same and
-// is accepted only on a loopback listen address). A session latches the sender's address and
-// port: while it is live every other sender is dropped (and counted by the caller); after a
-// silence, a packet from an allowed host may begin a new session (a restarted RSI program sends
-// from a new port).
+// only that host may drive the robot), its host and port ("IP:PORT": only that socket may), or
+// says that any host may (`any`; `auto` is the same and is accepted only on a loopback listen
+// address). A session latches the sender's address and port. Every other sender is classified:
+//   - foreign: not the configured host (or not its pinned port), or another host while the
+//     session is live: dropped;
+//   - contested: the session's host from another port while the session is live: two senders of
+//     the controller's address at once, a fault (the caller answers zero and Stop, and ends);
+//   - refused: an allowed sender that would begin a new session before the session's sender has
+//     been quiet for new_session_after (a restarted RSI program sends from a new port, but so
+//     does an impostor that waits for a gap): dropped.
+// After that silence a packet from an allowed sender begins a new session.
 #include <mint/rsi/udp_endpoint.hpp>
 
 #include <arpa/inet.h>
 
 #include <atomic>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <optional>
 
 namespace mint::kuka_rsi {
 
+enum class Sender : std::uint8_t { peer, new_peer, foreign, contested, refused };
+
 class PeerFilter {
  public:
-  PeerFilter() = default;  // any host
-  explicit PeerFilter(const std::optional<rsi::UdpEndpoint>& controller_host)
-      : fixed_ip_(controller_host.value_or(rsi::UdpEndpoint{})), has_fixed_ip_(controller_host.has_value()) {}
+  struct Rule {
+    std::optional<rsi::UdpEndpoint> controller;  // nullopt: any host
+    bool port_pinned = false;                    // controller: "IP:PORT"
+    std::int64_t new_session_after_ns = 0;       // quiet time before another sender may begin a session
+  };
 
-  // May this host be the controller at all?
-  bool host_allowed(const rsi::UdpEndpoint& from) const noexcept {
-    return !has_fixed_ip_ || fixed_ip_.same_address(from);
+  PeerFilter() = default;  // any host, any time
+  explicit PeerFilter(const Rule& rule) : rule_(rule) {}
+
+  // What a datagram from `from` is, given whether the session is live and how long its sender
+  // has been quiet. No allocation.
+  Sender classify(const rsi::UdpEndpoint& from, bool session_live, std::int64_t quiet_ns) const noexcept {
+    if (rule_.controller) {
+      const bool allowed =
+          rule_.port_pinned ? rule_.controller->same_endpoint(from) : rule_.controller->same_address(from);
+      if (!allowed) return Sender::foreign;
+    }
+    if (!known()) return Sender::new_peer;
+    if (peer_.same_endpoint(from)) return Sender::peer;
+    if (rule_.port_pinned) return Sender::new_peer;  // cannot happen: one endpoint is allowed
+    if (session_live) return peer_.same_address(from) ? Sender::contested : Sender::foreign;
+    return quiet_ns >= rule_.new_session_after_ns ? Sender::new_peer : Sender::refused;
   }
+
   // Is this the sender of the current session?
   bool is_peer(const rsi::UdpEndpoint& from) const noexcept { return known() && peer_.same_endpoint(from); }
   // The cycle thread, for the first packet of a session. stop() on the watchdog thread reads the
@@ -54,8 +79,7 @@ class PeerFilter {
   }
 
  private:
-  rsi::UdpEndpoint fixed_ip_;
-  bool has_fixed_ip_ = false;
+  Rule rule_;
   rsi::UdpEndpoint peer_;
   char text_[64] = "none";
   std::atomic<bool> known_{false};

@@ -5,6 +5,9 @@
 #include <arpa/inet.h>
 #include <netinet/in.h>
 
+#include <algorithm>
+#include <cstdio>
+
 namespace mint::kuka_rsi {
 
 bool is_loopback(const rsi::UdpEndpoint& e) noexcept {
@@ -19,6 +22,35 @@ bool is_loopback(const rsi::UdpEndpoint& e) noexcept {
   }
   return false;
 }
+
+namespace {
+
+// "192.168.10.1" (the host), "192.168.10.1:49152" or "[fd00::1]:49152" (host and port).
+rsi::UdpEndpoint read_controller(const sdk::Params& p, const std::string& text, bool& port_pinned) {
+  std::string error;
+  const bool has_port =
+      text.find("]:") != std::string::npos ||
+      (text.front() != '[' && text.find(':') != std::string::npos && text.find(':') == text.rfind(':'));
+  const auto e = has_port ? rsi::parse_endpoint(text, error) : rsi::parse_address(text, error);
+  if (!e) p.fail("controller", "expected the controller's IP address or IP:PORT, \"any\" or \"auto\": " + error);
+  if (has_port && e->port() == 0) p.fail("controller", "port 0 pins nothing: give the controller's source port");
+  port_pinned = has_port;
+  return *e;
+}
+
+std::int64_t read_new_session_after(const sdk::Params& p, std::int64_t silent_after_ns) {
+  if (!p.has("new_session_after_ms")) return std::max(RsiSettings::kDefaultNewSessionAfterNs, silent_after_ns);
+  const auto ns = static_cast<std::int64_t>(p.number("new_session_after_ms") * 1e6);
+  if (ns < silent_after_ns) {
+    char silent_ms[32];
+    std::snprintf(silent_ms, sizeof silent_ms, "%g", static_cast<double>(silent_after_ns) / 1e6);
+    p.fail("new_session_after_ms", "must be at least silent_after_ms (" + std::string(silent_ms) +
+                                       "): a session cannot be replaced while it is live");
+  }
+  return ns;
+}
+
+}  // namespace
 
 RsiSettings read_settings(const sdk::Params& p) {
   RsiSettings s;
@@ -44,9 +76,7 @@ RsiSettings read_settings(const sdk::Params& p) {
                                " is on a network: give the controller's IP address, or \"any\" to let any host on "
                                "it drive the robot");
   } else if (controller != "any") {
-    const auto ip = rsi::parse_address(controller, error);
-    if (!ip) p.fail("controller", "expected the controller's IP address, \"any\" or \"auto\": " + error);
-    s.controller = *ip;
+    s.controller = read_controller(p, controller, s.controller_port_pinned);
   }
   if (p.has("receive_timeout_ms"))
     s.receive_timeout_ns = static_cast<std::int64_t>(p.number_in("receive_timeout_ms", 0.1, 60'000.0) * 1e6);
@@ -64,6 +94,7 @@ RsiSettings read_settings(const sdk::Params& p) {
     s.end_after_silence_ns = static_cast<std::int64_t>(p.number("end_after_silence_ms") * 1e6);
     if (s.end_after_silence_ns < s.silent_after_ns) s.silent_after_ns = s.end_after_silence_ns;
   }
+  s.new_session_after_ns = read_new_session_after(p, s.silent_after_ns);
   return s;
 }
 

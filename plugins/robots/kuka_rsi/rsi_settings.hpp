@@ -17,8 +17,9 @@ inline constexpr sdk::ParamSpec kRsiParams[] = {
     {"sen_type", sdk::ParamType::string, false, "", "ImFree",
      "Type of the <Sen> reply, must equal SENTYPE in the controller's ethernet XML"},
     {"controller", sdk::ParamType::string, false, "", "auto",
-     "the controller's IP address (only it may drive the robot), \"any\" (any host may), or \"auto\" (the same, "
-     "accepted on a loopback listen address only)"},
+     "the controller's IP address (only it may drive the robot), its \"IP:PORT\" (only that socket may: a new "
+     "session is accepted from it alone), \"any\" (any host may), or \"auto\" (the same, accepted on a loopback "
+     "listen address only)"},
     {"receive_timeout_ms", sdk::ParamType::number, false, "ms", nullptr,
      "longest wait in receive() for the controller's packet; the core's timeout when shorter (default: the core's)",
      0.1, 60'000.0},
@@ -40,6 +41,11 @@ inline constexpr sdk::ParamSpec kRsiParams[] = {
      "a silence this long ends the run (\"controller silent for N s\", exit status 1); default: keep waiting for "
      "the controller (a new RSI session is answered)",
      1.0, 3'600'000.0},
+    {"new_session_after_ms", sdk::ParamType::number, false, "ms", nullptr,
+     "without a pinned port: another sender of the controller's host may begin a new session only after the "
+     "session's sender has been quiet this long (a restarted RSI program; earlier it is refused and logged); "
+     "default: 1000 or silent_after_ms when longer",
+     1.0, 3'600'000.0},
 };
 
 struct RsiSettings {
@@ -47,6 +53,7 @@ struct RsiSettings {
   std::string listen_text;
   rsi::TypeName sen_type;
   std::optional<rsi::UdpEndpoint> controller;  // the controller's host; nullopt: any host (any, auto)
+  bool controller_port_pinned = false;         // controller: "IP:PORT"
   std::int64_t receive_timeout_ns = 0;         // 0: the core's timeout
   double max_step_rotation_rad = 0.0;
   double max_step_translation_mm = 0.0;
@@ -57,6 +64,8 @@ struct RsiSettings {
   int decimals = 0;
   std::int64_t silent_after_ns = 100'000'000;
   std::int64_t end_after_silence_ns = 0;  // 0: keep waiting
+  std::int64_t new_session_after_ns = kDefaultNewSessionAfterNs;
+  static constexpr std::int64_t kDefaultNewSessionAfterNs = 1'000'000'000;
 };
 
 // 127.0.0.0/8, ::1 or ::ffff:127.x.y.z.

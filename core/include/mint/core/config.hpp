@@ -77,6 +77,8 @@ struct LiveConfig {
   int max_clients = 4;             // dashboard streams at once; the next is refused with 503
   std::string plotjuggler_host;    // empty: no PlotJuggler stream
   int plotjuggler_port = 0;
+  std::vector<std::string> host_names;  // `host_names:` Host header names accepted besides `host`
+  std::string token_file;               // `token_file:` the dashboard's token; required off loopback
   bool enabled() const noexcept { return dashboard || plotjuggler_port > 0; }
 };
 
@@ -106,6 +108,7 @@ struct RunConfig {
   std::optional<std::uint64_t> record_max_bytes;
   std::vector<std::filesystem::path> plugin_path;
   std::optional<LiveConfig> live;  // `live:`; `mint run --live` adds or overrides it
+  bool check_only = false;         // `mint check`: plugins open no socket (sdk/check_mode.hpp)
 };
 
 // One `--set key.path=value` override; the value is parsed as YAML (a scalar, [list] or {map}).

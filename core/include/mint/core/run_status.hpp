@@ -40,6 +40,8 @@ struct RunStatus {
   std::uint64_t last_fault_tick = 0;
   std::string last_problem;  // the newest warning or error event, as logged
   std::string link;          // the robot link's newest transition, as logged ("" : none said)
+  std::string senders;       // the newest foreign or refused sender of the robot link, as logged
+  std::string monitoring;    // "" or what of the live view could not be opened ("live view off: port 8080 busy")
   std::string stop_reason;   // when ended
 };
 

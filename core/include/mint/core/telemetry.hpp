@@ -125,11 +125,13 @@ ThreadScheduling current_thread_scheduling() noexcept;
 // stream, Server-Sent Events). Read-only: only GET of these paths; nothing from a request reaches
 // the file system. At most `max_clients` streams; the next page or stream is refused with 503.
 // nlohmann::json's noexcept move calls assert_invariant(), which the check counts as throwing.
-struct DashboardContent {            // NOLINT(bugprone-exception-escape)
-  nlohmann::json meta;               // the run: columns, instances and their layouts, limits, mode
-  const FrameStore* live = nullptr;  // live: /events streams from it
-  const LogLines* log = nullptr;     // live: /api/log serves the run's log from it
-  std::string frames_json;           // a recorded run (mint view): /api/frames
+struct DashboardContent {               // NOLINT(bugprone-exception-escape)
+  nlohmann::json meta;                  // the run: columns, instances and their layouts, limits, mode
+  const FrameStore* live = nullptr;     // live: /events streams from it
+  const LogLines* log = nullptr;        // live: /api/log serves the run's log from it
+  std::string frames_json;              // a recorded run (mint view): /api/frames
+  std::vector<std::string> host_names;  // live.host_names: Host names accepted besides the bound address
+  std::string token;                    // live.token_file's token; empty: none asked (dashboard_access.hpp)
 };
 
 class DashboardServer {
@@ -146,6 +148,7 @@ class DashboardServer {
   int streams() const noexcept;                     // open /events streams
   std::uint64_t refused() const noexcept;           // 503 answers
   std::uint64_t requests() const noexcept;          // answered requests
+  std::uint64_t forbidden() const noexcept;         // 403 (another Host) and 401 (no token) answers
   ThreadScheduling server_thread() const noexcept;  // as the listening thread found itself
 
  private:
@@ -160,6 +163,7 @@ struct TelemetrySetup {
   std::size_t ring_rows = 1024;  // 12 s of ticks at 12 ms
   double history_s = 60;         // frames a new client receives at once, and the page keeps
   nlohmann::json meta;           // the run's description; "columns" is added here
+  std::string token;             // the text of live.token_file (empty: no token asked)
 };
 
 class Telemetry {

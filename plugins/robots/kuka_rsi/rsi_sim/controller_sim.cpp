@@ -31,6 +31,14 @@ rsi::UdpEndpoint loopback_any_port(const rsi::UdpEndpoint& like) {
   return *e;
 }
 
+// The second sender plays another host of the cell network (127.0.0.2: foreign to mint); on IPv6
+// loopback there is no other host, so it sends from ::1 on another port, which contests the link.
+rsi::UdpEndpoint second_host_any_port(const rsi::UdpEndpoint& like) {
+  std::string error;
+  auto e = rsi::parse_endpoint(like.family() == AF_INET6 ? "[::1]:0" : "127.0.0.2:0", error);
+  return *e;
+}
+
 }  // namespace
 
 ControllerSim::ControllerSim(const SimOptions& options, std::shared_ptr<PoseSource> source)
@@ -45,7 +53,7 @@ ControllerSim::ControllerSim(const SimOptions& options, std::shared_ptr<PoseSour
       ipoc_step_(options.ipoc_step ? options.ipoc_step : static_cast<std::uint64_t>(options.period_ms)) {
   if (!o_.target.valid()) throw std::runtime_error("no target address");
   if (o_.period_ms <= 0) throw std::runtime_error("period must be positive");
-  if (o_.faults.second_sender_percent > 0) second_ = rsi::UdpSocket(loopback_any_port(o_.target));
+  if (o_.faults.second_sender_percent > 0) second_ = rsi::UdpSocket(second_host_any_port(o_.target));
 }
 
 SimSummary ControllerSim::run(const std::atomic<bool>* stop_flag) {

@@ -89,7 +89,8 @@ int run_rsi_sim(int argc, char** argv) {
   app.add_option("--delay-ms", f.delay_ms, "lateness of delayed packets")->check(CLI::NonNegativeNumber);
   app.add_option("--garbage", f.garbage_percent, "% of cycles followed by a malformed datagram")
       ->check(CLI::Range(0.0, 100.0));
-  app.add_option("--second-sender", f.second_sender_percent, "% of cycles with a <Rob> from a second sender")
+  app.add_option("--second-sender", f.second_sender_percent,
+                 "% of cycles with a <Rob> from a second sender (127.0.0.2, another host: mint drops it as foreign)")
       ->check(CLI::Range(0.0, 100.0));
   app.add_option("--json", json_file, "also write the summary to this file");
   CLI11_PARSE(app, argc, argv);

@@ -18,7 +18,7 @@ struct FaultOptions {
   double delay_percent = 0;       // <Rob> packet sent `delay_ms` after its deadline
   double delay_ms = 0;
   double garbage_percent = 0;        // a malformed datagram sent after the packet
-  double second_sender_percent = 0;  // a valid-looking <Rob> from another port
+  double second_sender_percent = 0;  // a valid-looking <Rob> from another host (127.0.0.2)
 };
 
 struct SimOptions {

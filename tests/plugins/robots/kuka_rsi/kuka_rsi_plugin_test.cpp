@@ -115,9 +115,10 @@ TEST_F(KukaRsiTest, AutoIsForLoopbackOnly) {
 }
 
 // The link: connected, silent after silent_after_ms, a new session from a new port (a restarted
-// RSI program) answered there; a second sender during a live session dropped and counted.
+// RSI program) answered there once the old sender was quiet for new_session_after_ms; a sender
+// of another host during the live session dropped and counted as foreign.
 TEST_F(KukaRsiTest, ANewSessionFromANewPortIsAnsweredAfterASilence) {
-  auto robot = make(params(", silent_after_ms: 20"));
+  auto robot = make(params(", silent_after_ms: 20, new_session_after_ms: 30"));
   const auto target = rsi::testing::listening_on(*robot);
   sdk::RobotState s;
   {
@@ -130,7 +131,7 @@ TEST_F(KukaRsiTest, ANewSessionFromANewPortIsAnsweredAfterASilence) {
   }
   EXPECT_EQ(robot->receive(40'000'000, s), sdk::Result::timeout);  // the first program ended
   EXPECT_EQ(report_of(*robot).texts.at("link_state"), "silent");
-  RawController restarted(target), intruder(target);
+  RawController restarted(target), other_host(target, "127.0.0.2:0");
   restarted.send(rob_packet(12));  // its IPOC from its start value, from a new port
   ASSERT_EQ(robot->receive(kWait, s), sdk::Result::ok);
   EXPECT_EQ(s.ipoc, 12u);
@@ -138,18 +139,132 @@ TEST_F(KukaRsiTest, ANewSessionFromANewPortIsAnsweredAfterASilence) {
   const auto reply = restarted.reply();
   ASSERT_TRUE(reply.has_value());
   EXPECT_EQ(reply->ipoc, 12u);
-  intruder.send(rob_packet(24));  // while the new session is live
+  other_host.send(rob_packet(24));  // while the new session is live
   restarted.send(rob_packet(24));
   ASSERT_EQ(robot->receive(kWait, s), sdk::Result::ok);
   EXPECT_EQ(s.ipoc, 24u);
   robot->send(sdk::Correction::zero());
-  EXPECT_FALSE(intruder.reply(20'000'000).has_value());
+  EXPECT_FALSE(other_host.reply(20'000'000).has_value());
   const auto r = report_of(*robot);
   EXPECT_EQ(r.at("link_sessions"), 2.0);
   EXPECT_EQ(r.at("link_silences"), 1.0);
   EXPECT_EQ(r.at("foreign_dropped"), 1.0);
+  EXPECT_EQ(r.at("contested_dropped"), 0.0);
   EXPECT_EQ(r.at("stale"), 0.0);  // the new base is no reordering
   EXPECT_EQ(r.texts.at("link_state"), "connected");
+  EXPECT_EQ(host.channels.get(host.channels.find("robot.foreign_packets")), 1.0);
+}
+
+std::string port_text(const RawController& c) { return std::to_string(c.socket.local_endpoint().port()); }
+
+// Takeover during a live session: a second sender of the controller's host (another port) is a
+// contested link: the session's packet is answered with zero and Stop, the run's reason names
+// both senders, the impostor is never answered.
+TEST_F(KukaRsiTest, ASecondPortOfTheControllersHostDuringASessionIsAContestedLinkAndStops) {
+  auto robot = make();
+  const auto target = rsi::testing::listening_on(*robot);
+  RawController controller(target), impostor(target);
+  controller.send(rob_packet(100));
+  sdk::RobotState s;
+  ASSERT_EQ(robot->receive(kWait, s), sdk::Result::ok);
+  sdk::Correction c = sdk::Correction::zero();
+  c.delta.translation() = sdk::Vec3(0.1, 0, 0);
+  robot->send(c);
+  const auto first = controller.reply();
+  ASSERT_TRUE(first.has_value());
+  EXPECT_DOUBLE_EQ(first->rkorr[0], 0.1);
+  impostor.send(rob_packet(112));
+  controller.send(rob_packet(112));
+  EXPECT_EQ(robot->receive(kWait, s), sdk::Result::stopped);
+  const auto stop = controller.reply();
+  ASSERT_TRUE(stop.has_value());
+  EXPECT_EQ(stop->ipoc, 112u);
+  EXPECT_TRUE(stop->stop);
+  for (double v : stop->rkorr) EXPECT_EQ(v, 0.0);
+  EXPECT_FALSE(impostor.reply(20'000'000).has_value());
+  const std::string reason = "link contested: packets from 127.0.0.1:" + port_text(controller) +
+                             " (the session) and 127.0.0.1:" + port_text(impostor) + ", both of the controller's host";
+  ASSERT_NE(robot->stop_reason(), nullptr);
+  EXPECT_EQ(std::string(robot->stop_reason()), reason);
+  const auto r = report_of(*robot);
+  EXPECT_EQ(r.texts.at("stop_reason"), "contested");
+  EXPECT_EQ(r.at("contested_dropped"), 1.0);
+  EXPECT_EQ(r.at("stop_replies"), 1.0);
+}
+
+// Takeover during a silence: another port of the controller's host is refused until the session's
+// sender has been quiet for new_session_after_ms, and the real controller resumes; after that
+// silence the other port may begin a session (the documented trade-off), and the real controller
+// coming back contests it at once: Stop, never a silent choice.
+TEST_F(KukaRsiTest, DuringASilenceAnotherPortIsRefusedUntilNewSessionAfter) {
+  auto robot = make(params(", silent_after_ms: 20, new_session_after_ms: 150"));
+  const auto target = rsi::testing::listening_on(*robot);
+  RawController controller(target), impostor(target);
+  sdk::RobotState s;
+  controller.send(rob_packet(1000));
+  ASSERT_EQ(robot->receive(kWait, s), sdk::Result::ok);
+  robot->send(sdk::Correction::zero());
+  ASSERT_TRUE(controller.reply().has_value());
+  EXPECT_EQ(robot->receive(40'000'000, s), sdk::Result::timeout);  // silent now (20 ms < 40 ms < 150 ms)
+  impostor.send(rob_packet(5));
+  EXPECT_EQ(robot->receive(30'000'000, s), sdk::Result::timeout);
+  EXPECT_FALSE(impostor.reply(10'000'000).has_value());
+  EXPECT_EQ(report_of(*robot).at("refused_dropped"), 1.0);
+  EXPECT_EQ(host.channels.get(host.channels.find("robot.refused_packets")), 1.0);
+  controller.send(rob_packet(1012));  // the controller resumes its session
+  ASSERT_EQ(robot->receive(kWait, s), sdk::Result::ok);
+  EXPECT_EQ(s.ipoc, 1012u);
+  robot->send(sdk::Correction::zero());
+  ASSERT_TRUE(controller.reply().has_value());
+  EXPECT_EQ(report_of(*robot).at("link_sessions"), 1.0);
+
+  EXPECT_EQ(robot->receive(200'000'000, s), sdk::Result::timeout);  // quiet for more than 150 ms
+  impostor.send(rob_packet(17));
+  ASSERT_EQ(robot->receive(kWait, s), sdk::Result::ok);
+  EXPECT_EQ(s.ipoc, 17u);
+  robot->send(sdk::Correction::zero());
+  ASSERT_TRUE(impostor.reply().has_value());
+  EXPECT_EQ(report_of(*robot).at("link_sessions"), 2.0);
+  controller.send(rob_packet(1024));  // locked out: said at once
+  impostor.send(rob_packet(29));
+  EXPECT_EQ(robot->receive(kWait, s), sdk::Result::stopped);
+  const auto stop = impostor.reply();
+  ASSERT_TRUE(stop.has_value());
+  EXPECT_TRUE(stop->stop);
+  EXPECT_EQ(std::string(robot->stop_reason()), "link contested: packets from 127.0.0.1:" + port_text(impostor) +
+                                                   " (the session) and 127.0.0.1:" + port_text(controller) +
+                                                   ", both of the controller's host");
+}
+
+// A pinned port: only that socket is the controller, in a session, in a silence and after it.
+TEST_F(KukaRsiTest, APinnedPortIsTheOnlyController) {
+  const auto probe = rsi::testing::endpoint("127.0.0.1:0");
+  rsi::UdpSocket placeholder(probe);  // a free port to pin, known before the plugin exists
+  const std::string pinned = "127.0.0.1:" + std::to_string(placeholder.local_endpoint().port());
+  placeholder = rsi::UdpSocket();
+  auto robot = make(params(", silent_after_ms: 20, new_session_after_ms: 20, controller: \"" + pinned + "\""));
+  const auto target = rsi::testing::listening_on(*robot);
+  RawController impostor(target), controller(target, pinned);
+  sdk::RobotState s;
+  impostor.send(rob_packet(1));  // before any session
+  controller.send(rob_packet(500));
+  ASSERT_EQ(robot->receive(kWait, s), sdk::Result::ok);
+  EXPECT_EQ(s.ipoc, 500u);
+  robot->send(sdk::Correction::zero());
+  ASSERT_TRUE(controller.reply().has_value());
+  impostor.send(rob_packet(2));                                    // during the session: foreign, not contested
+  EXPECT_EQ(robot->receive(60'000'000, s), sdk::Result::timeout);  // and then a silence of 60 ms
+  impostor.send(rob_packet(3));                                    // after the silence
+  controller.send(rob_packet(512));
+  ASSERT_EQ(robot->receive(kWait, s), sdk::Result::ok);
+  EXPECT_EQ(s.ipoc, 512u);
+  robot->send(sdk::Correction::zero());
+  EXPECT_FALSE(impostor.reply(20'000'000).has_value());
+  const auto r = report_of(*robot);
+  EXPECT_EQ(r.at("foreign_dropped"), 3.0);
+  EXPECT_EQ(r.at("contested_dropped"), 0.0);
+  EXPECT_EQ(r.at("link_sessions"), 1.0);
+  EXPECT_EQ(robot->stop_reason(), nullptr);
 }
 
 // The end policy: a silence of end_after_silence_ms ends with the reason in words.
@@ -304,7 +419,7 @@ TEST_F(KukaRsiTest, DropsDuplicatesAndReorderedPacketsAndCountsGaps) {
 TEST_F(KukaRsiTest, AnswersOnlyTheFirstSenderInAutoMode) {
   auto robot = make();
   const auto target = rsi::testing::listening_on(*robot);
-  RawController controller(target), intruder(target);
+  RawController controller(target), intruder(target, "127.0.0.2:0");
   controller.send(rob_packet(1));
   sdk::RobotState s;
   ASSERT_EQ(robot->receive(kWait, s), sdk::Result::ok);
@@ -313,7 +428,7 @@ TEST_F(KukaRsiTest, AnswersOnlyTheFirstSenderInAutoMode) {
   intruder.send(rob_packet(13));
   EXPECT_EQ(robot->receive(100'000'000, s), sdk::Result::timeout);
   EXPECT_FALSE(intruder.reply(50'000'000).has_value());
-  EXPECT_EQ(report_of(*robot).at("foreign_dropped"), 1.0);
+  EXPECT_EQ(report_of(*robot).at("foreign_dropped"), 1.0);  // another host, while the session is live
 }
 
 TEST_F(KukaRsiTest, AnswersOnlyTheConfiguredControllerAddress) {

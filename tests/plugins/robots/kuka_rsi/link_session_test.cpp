@@ -36,11 +36,12 @@ namespace fs = std::filesystem;
 // The controller's side: one UDP socket (its own source port), <Rob> packets every period.
 class TestController {
  public:
-  explicit TestController(std::uint16_t mint_port) {
+  // `host`: the loopback address it sends from (127.0.0.2 plays another host of the cell).
+  explicit TestController(std::uint16_t mint_port, const char* host = "127.0.0.1") {
     fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
     sockaddr_in local{};
     local.sin_family = AF_INET;
-    local.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ::inet_pton(AF_INET, host, &local.sin_addr);
     ::bind(fd_, reinterpret_cast<sockaddr*>(&local), sizeof local);
     socklen_t n = sizeof local;
     ::getsockname(fd_, reinterpret_cast<sockaddr*>(&local), &n);
@@ -68,30 +69,39 @@ class TestController {
                   static_cast<unsigned long long>(ipoc));
     send_text(packet);
   }
-  // Replies that arrived so far.
+  // Replies that arrived so far (and whether one of them carried Stop).
   int drain_replies() {
     char buffer[1024];
     int n = 0;
-    for (int i = 0; i < 1000 && ::recv(fd_, buffer, sizeof buffer, 0) > 0; ++i) ++n;
+    for (int i = 0; i < 1000; ++i) {
+      const auto got = ::recv(fd_, buffer, sizeof buffer, 0);
+      if (got <= 0) break;
+      if (std::string(buffer, static_cast<std::size_t>(got)).find("<Stop>1</Stop>") != std::string::npos)
+        saw_stop_ = true;
+      ++n;
+    }
     return n;
   }
+  bool saw_stop() const { return saw_stop_; }
 
  private:
   int fd_ = -1;
   std::uint16_t port_ = 0;
   sockaddr_in to_{};
+  bool saw_stop_ = false;
 };
 
 constexpr int kPeriodMs = 12;
 constexpr int kPackets = 40;  // per session
 constexpr std::uint64_t kFirstBase = 1'000'000, kSecondBase = 12;
 
-// One session: kPackets packets at the period from `c`, IPOC from `base` in steps of the period;
+// One session: `packets` packets at the period from `c`, IPOC from `base` in steps of the period;
 // returns the last IPOC sent. `intruder`, when given, sends 5 packets of its own mid-session.
-std::uint64_t play_session(TestController& c, std::uint64_t base, TestController* intruder, int& replies) {
+std::uint64_t play_session(TestController& c, std::uint64_t base, TestController* intruder, int& replies,
+                           int packets = kPackets) {
   auto next = std::chrono::steady_clock::now();
   std::uint64_t ipoc = base;
-  for (int i = 0; i < kPackets; ++i) {
+  for (int i = 0; i < packets; ++i) {
     ipoc = base + static_cast<std::uint64_t>(i) * kPeriodMs;
     c.send_rob(ipoc);
     if (intruder && i >= 10 && i < 15) intruder->send_rob(ipoc + 1);
@@ -149,8 +159,8 @@ TEST(RobotLink, AControllerThatStopsRestartsAndEndsIsFollowedAndSaidPlainly) {
   }
   std::this_thread::sleep_for(std::chrono::seconds(5));  // the KRL program stopped, edited
   {
-    TestController restarted(port);  // RSI_ON again: a new socket, IPOC from its start value
-    TestController second_sender(port);
+    TestController restarted(port);                   // RSI_ON again: a new socket, IPOC from its start value
+    TestController second_sender(port, "127.0.0.2");  // another host of the cell network
     second_port = restarted.port();
     ASSERT_NE(first_port, second_port);
     last_second = play_session(restarted, kSecondBase, &second_sender, replies);
@@ -187,6 +197,9 @@ TEST(RobotLink, AControllerThatStopsRestartsAndEndsIsFollowedAndSaidPlainly) {
   EXPECT_EQ(count(text, "link ended: " + reason), 1) << text;
   EXPECT_EQ(count(text, "link "), 5) << "no other link lines: " << text;
   EXPECT_EQ(count(text, "first malformed RSI packet of its kind (wrong_root)"), 1) << text;
+  // The other host's 5 packets within 60 ms: logged at once, one line (a line a second at most).
+  EXPECT_EQ(count(text, "robot: sender 127.0.0.2:"), 1) << text;
+  EXPECT_EQ(count(text, " dropped: not the controller (1 foreign so far)"), 1) << text;
   EXPECT_EQ(count(text, "watchdog"), 0) << "the wait for a packet is no stage the watchdog times: " << text;
 
   nlohmann::json summary;
@@ -209,6 +222,86 @@ TEST(RobotLink, AControllerThatStopsRestartsAndEndsIsFollowedAndSaidPlainly) {
   EXPECT_EQ(robot["replies"].get<double>(), static_cast<double>(result.cycles)) << "each tick answered once";
   EXPECT_GT(replies, 0) << "the controller got its answers";
   EXPECT_LE(replies, static_cast<int>(result.cycles));
+}
+
+// Takeover, end to end: an impostor on another port of the controller's host, during a silence
+// (refused, logged once at once, counted) and during the live session (a contested link: Stop to
+// the session, the run ends naming both senders); status.json and summary.json say so.
+TEST(RobotLink, AnImpostorIsRefusedInASilenceAndContestsTheLiveSessionWhichStops) {
+  const fs::path dir = fs::path(MINT_BINARY_DIR) / "test-output" / "rsi" / "link_takeover";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  core::PluginLoader loader({MINT_BUILD_PLUGIN_DIR});
+  // A silence after 300 ms (a loaded machine's gaps are shorter), a new port only after 2 s; the
+  // end policy bounds the test if the contest were missed.
+  const std::vector<core::Override> overrides{{"robot.params.listen", "\"127.0.0.1:0\""},
+                                              {"robot.params.silent_after_ms", "300"},
+                                              {"robot.params.new_session_after_ms", "2000"},
+                                              {"robot.params.end_after_silence_ms", "5000"},
+                                              {"robot.params.late_limit", "1000000"}};
+  core::Runtime rt(core::load_config(std::string(MINT_SOURCE_DIR) + "/configs/rsi/loopback_sim.yaml", overrides),
+                   loader);
+  const std::uint16_t port = rsi::testing::listening_on(rt.robot()).port();
+  std::ostringstream log_text;
+  auto log = core::default_logger();
+  auto sink = std::make_shared<spdlog::sinks::ostream_sink_mt>(log_text);
+  log->sinks().push_back(sink);
+  log->set_level(spdlog::level::info);
+  core::RunResult result;
+  std::thread mint([&] {
+    core::RunOptions opt;
+    opt.out_dir = dir / "run";
+    opt.status_file = dir / "status.json";
+    result = rt.run(opt);
+  });
+
+  TestController program(port), impostor(port);
+  int replies = 0;
+  const std::uint64_t last = play_session(program, kFirstBase, nullptr, replies);
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));  // silent, not yet 2 s
+  int impostor_replies = 0;
+  play_session(impostor, 5, nullptr, impostor_replies, 10);         // a would-be new session: refused
+  play_session(program, last + kPeriodMs, &impostor, replies, 20);  // resumes; the impostor contests
+  mint.join();
+  log->flush();
+  log->sinks().pop_back();
+  const std::string text = log_text.str();
+  impostor_replies += impostor.drain_replies();
+  program.drain_replies();
+
+  const std::string session = "127.0.0.1:" + std::to_string(program.port());
+  const std::string other = "127.0.0.1:" + std::to_string(impostor.port());
+  EXPECT_EQ(impostor_replies, 0) << "an impostor is never answered";
+  EXPECT_TRUE(program.saw_stop()) << "the session was told Stop";
+  EXPECT_EQ(result.stop_reason, "link contested: packets from " + session + " (the session) and " + other +
+                                    ", both of the controller's host");
+  EXPECT_EQ(count(text, "robot: sender " + other + " (the session: " + session +
+                            ") refused: the session's sender has been quiet for less than new_session_after_ms (1 "
+                            "refused so far)"),
+            1)
+      << text;
+  EXPECT_EQ(count(text, " refused: "), 1) << "10 packets in 120 ms: one line: " << text;
+  EXPECT_EQ(count(text, "robot: link contested: packets from " + session + " (the session) and " + other +
+                            " in one session, both of the controller's host: zero correction and Stop sent"),
+            1)
+      << text;
+  EXPECT_EQ(count(text, "link connected again: session 1 from " + session), 1) << text;
+
+  nlohmann::json summary;
+  std::ifstream(dir / "run" / "summary.json") >> summary;
+  const auto& robot = summary["plugins"]["robot"];
+  EXPECT_EQ(robot["refused_dropped"].get<double>(), 10.0);
+  EXPECT_GE(robot["contested_dropped"].get<double>(), 1.0);
+  EXPECT_EQ(robot["link_sessions"].get<double>(), 1.0);
+  EXPECT_EQ(robot["stop_reason"].get<std::string>(), "contested");
+  EXPECT_EQ(summary["stop_reason"].get<std::string>(), result.stop_reason);
+
+  nlohmann::json status;
+  std::ifstream(dir / "status.json") >> status;
+  EXPECT_NE(status["link"].get<std::string>().find("robot: link contested: packets from " + session), std::string::npos)
+      << status.dump();
+  EXPECT_NE(status["senders"].get<std::string>().find("(1 refused so far)"), std::string::npos) << status.dump();
+  EXPECT_EQ(status["last_problem"].get<std::string>().find("robot: robot:"), std::string::npos) << status.dump();
 }
 
 }  // namespace

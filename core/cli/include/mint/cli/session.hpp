@@ -14,6 +14,7 @@ namespace mint::cli {
 
 struct SessionTweaks {
   std::optional<sdk::ClockKind> clock;
+  bool check_only = false;  // mint check: the plugins open no socket (RunConfig::check_only)
 };
 
 // Loads the config (with --set overrides and tweaks), creates the runtime, calls `body`.
