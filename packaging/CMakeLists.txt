@@ -12,6 +12,26 @@ install(DIRECTORY "${PROJECT_SOURCE_DIR}/configs/" DESTINATION "${MINT_DATA_DIR}
 install(FILES "${PROJECT_SOURCE_DIR}/README.md" "${PROJECT_SOURCE_DIR}/CHANGELOG.md"
         DESTINATION "${CMAKE_INSTALL_DATADIR}/doc/mint" COMPONENT data)
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/docs/" DESTINATION "${CMAKE_INSTALL_DATADIR}/doc/mint/docs" COMPONENT data)
+# The READMEs the documents point to, at their repository paths (docs/rsi.md names
+# plugins/robots/kuka_rsi/README.md and its rsi_sim/README.md).
+foreach(readme plugins/robots/kuka_rsi plugins/robots/kuka_rsi/rsi_sim)
+  install(FILES "${PROJECT_SOURCE_DIR}/${readme}/README.md" DESTINATION "${CMAKE_INSTALL_DATADIR}/doc/mint/${readme}"
+          COMPONENT data)
+endforeach()
+
+# mint(1), made from `mint help` at install time (then every command of the packages is built),
+# gzipped as Debian wants it.
+install(CODE "
+  execute_process(COMMAND \"${CMAKE_COMMAND}\" -DMINT=$<TARGET_FILE:mint> -DVERSION=${PROJECT_VERSION}
+                          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/mint.1 -P ${CMAKE_CURRENT_SOURCE_DIR}/man_page.cmake
+                  RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR \"mint.1: the man page could not be made from mint help\")
+  endif()
+  execute_process(COMMAND gzip -9nf ${CMAKE_CURRENT_BINARY_DIR}/mint.1)
+  file(INSTALL ${CMAKE_CURRENT_BINARY_DIR}/mint.1.gz
+       DESTINATION \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_MANDIR}/man1\")
+" COMPONENT mint)
 
 configure_file(systemd/mint@.service.in "${CMAKE_CURRENT_BINARY_DIR}/mint@.service" @ONLY)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/mint@.service" DESTINATION "${MINT_SYSTEMD_UNIT_DIR}" COMPONENT service)

@@ -68,6 +68,7 @@ void add_run_command(CLI::App& app, Action& action) {
         const auto& c = rt.config();
         opt.out_dir = choose_run_dir(a->dir, {c.record_dir, c.record_root, c.record_keep}, std::time(nullptr));
         const auto r = rt.run(opt);
+        rotate_after_run(a->dir, {c.record_dir, c.record_root, c.record_keep});
         print_run_result(r);
         if (r.robot_link_ended) return kExitFailure;  // the controller went away: say so to a script
         if (r.stop_reason != "interrupted" && r.rows_dropped != 0) return kExitFailure;

@@ -154,6 +154,7 @@ Cycle::Flow Cycle::receive() {
     // modules are not run, nothing is sent or recorded and the tick does not count; the
     // robot's link says what a silence means (keep waiting, or end the run).
     ++res_.robot_timeouts;
+    last_packet_ns_ = -1;  // the jitter is packet to packet: a silence is its own figure, not jitter
     return Flow::skip;
   }
   if (sdk::failed(rr)) {

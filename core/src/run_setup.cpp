@@ -117,10 +117,13 @@ void activate_plugins(const CycleParts& parts) {
     if (const auto r = parts.modules[i]->activate(); sdk::failed(r)) fail(parts.module_names[i], r);
 }
 
-void apply_cycle_realtime(const CycleParts& parts) {
+void apply_cycle_realtime(const CycleParts& parts, RunResult& result) {
   const auto& rt = parts.cfg.cycle.realtime;
   if (parts.cfg.cycle.clock == sdk::ClockKind::offline) return;
-  for (const auto& w : apply_realtime({rt.priority, rt.cpu, rt.lock_memory})) parts.log.warn("realtime: {}", w);
+  result.realtime_refused = apply_realtime({rt.priority, rt.cpu, rt.lock_memory});
+  for (const auto& w : result.realtime_refused) parts.log.warn("realtime: {}", w);
+  result.realtime_applied = to_string(applied_realtime());
+  parts.log.info("realtime: the cycle thread runs with {}", result.realtime_applied);
 }
 
 void shut_down_plugins(const CycleParts& parts, bool robot_stopped, bool world_ended) {

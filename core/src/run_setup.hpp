@@ -60,8 +60,9 @@ std::int64_t watchdog_poll_ns(const RunConfig& cfg);
 // Activates the robot, then the modules in order; throws std::runtime_error naming the first
 // plugin that refuses.
 void activate_plugins(const CycleParts& parts);
-// Real-time priority, CPU and memory lock on a real clock (warnings logged).
-void apply_cycle_realtime(const CycleParts& parts);
+// Real-time priority, CPU and memory lock on a real clock: what could not be applied is logged as
+// a warning, what the thread then runs with (read back) as one line, both kept in `result`.
+void apply_cycle_realtime(const CycleParts& parts, RunResult& result);
 
 // After the loop: a zero correction and Stop (unless the watchdog has stopped the robot
 // already), the modules deactivated in reverse order, then the robot.

@@ -142,7 +142,9 @@ void write_summary(const CycleParts& parts, const Cycle& cycle, const Recorder& 
   nlohmann::json j = counters_json(parts.cfg, res);
   j["effective_config"] = kEffectiveConfigFile;
   j["plugins_created"] = plugins;
-  j["jitter_us"] = timing_json(cycle.stats().jitter.summary());
+  j["jitter_us"] = timing_json(cycle.stats().jitter.summary());  // packet to packet, silences excluded
+  if (!res.realtime_applied.empty())
+    j["realtime"] = {{"applied", res.realtime_applied}, {"refused", res.realtime_refused}};
   add_stages(parts, cycle.stats(), j, res);
   add_reports(parts, j);
   add_channel_codes(parts.channels, j);

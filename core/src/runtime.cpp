@@ -203,11 +203,14 @@ RunResult Runtime::run(const RunOptions& options) {
   LiveCounters live;
   RunStatus base = status_base(m.cfg, opt.out_dir);
   base.monitoring = monitoring_off;
-  StatusWriter status(opt.status_file.empty() ? opt.out_dir / "status.json" : opt.status_file, std::move(base), live);
+  const std::filesystem::path run_status = opt.out_dir / "status.json";
+  StatusWriter status(opt.status_file.empty() ? run_status : opt.status_file, std::move(base), live,
+                      opt.status_file.empty() ? std::filesystem::path() : run_status);
   Housekeeping housekeeping(m.events, *m.log, &status, telemetry ? &telemetry->log_lines() : nullptr);
   Watchdog watchdog(watchdog_poll_ns(m.cfg), 1'000'000'000, watchdog_trip(parts, res), watchdog_no_return(*m.log));
   activate_plugins(parts);
-  apply_cycle_realtime(parts);
+  apply_cycle_realtime(parts, res);
+  res.clock = m.cfg.cycle.clock;
 
   Cycle cycle(parts, core_channels, opt, res, recorder, watchdog);
   cycle.publish_to(&live);

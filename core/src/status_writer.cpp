@@ -15,8 +15,9 @@ double unix_now_s() {
 }
 }  // namespace
 
-StatusWriter::StatusWriter(std::filesystem::path file, RunStatus base, const LiveCounters& live)
-    : file_(std::move(file)), status_(std::move(base)), live_(live) {
+StatusWriter::StatusWriter(std::filesystem::path file, RunStatus base, const LiveCounters& live,
+                           std::filesystem::path also)
+    : file_(std::move(file)), also_(std::move(also)), status_(std::move(base)), live_(live) {
   status_.started_unix_s = unix_now_s();
   std::error_code ec;
   if (file_.has_parent_path()) std::filesystem::create_directories(file_.parent_path(), ec);  // write() says so
@@ -52,7 +53,9 @@ void StatusWriter::write() {
   status_.last_core_fault = fault == 0 ? "" : to_string(static_cast<CoreFault>(fault));
   status_.last_fault_tick = live_.last_fault_tick.load(std::memory_order_relaxed);
   status_.updated_unix_s = unix_now_s();
-  if (!replace_file(file_, to_json(status_)) && !warned_) {
+  const std::string text = to_json(status_);
+  if (!also_.empty()) replace_file(also_, text);  // the run folder exists: prepare_output made it
+  if (!replace_file(file_, text) && !warned_) {
     warned_ = true;
     if (auto log = spdlog::get("mint"))
       log->warn("cannot write the status file {}; mint status will not see this run", file_.string());

@@ -13,8 +13,10 @@ namespace mint::core {
 
 class StatusWriter {
  public:
-  // `base` carries what does not change during the run (config, run_dir, pid, period).
-  StatusWriter(std::filesystem::path file, RunStatus base, const LiveCounters& live);
+  // `base` carries what does not change during the run (config, run_dir, pid, period). `also`:
+  // a second file kept the same (the run folder's, when `file` is a service's /run/mint/...), so
+  // that `mint status RUN_DIR` works for every run.
+  StatusWriter(std::filesystem::path file, RunStatus base, const LiveCounters& live, std::filesystem::path also = {});
   const std::filesystem::path& file() const noexcept { return file_; }
   void observe(const sdk::Event& e);  // called for every drained event
   void write_if_due();                // at most about once a second
@@ -22,7 +24,7 @@ class StatusWriter {
 
  private:
   void write();
-  std::filesystem::path file_;
+  std::filesystem::path file_, also_;
   RunStatus status_;
   const LiveCounters& live_;
   std::chrono::steady_clock::time_point last_write_{};

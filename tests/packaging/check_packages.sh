@@ -6,7 +6,12 @@
 #     empty environment: `mint plugins` finds every plugin, `mint help` the packages' commands,
 #     `mint check` and a short offline `mint run` of an installed configuration, `mint status` of
 #     it, `mint rt-check`; apt resolves both packages' dependencies (a simulated install);
-#  4. systemd-analyze verify on the installed unit mint@.service.
+#  4. systemd-analyze verify on the installed unit mint@.service, and its security review
+#     (systemd-analyze security --offline=true: at most 3.0);
+#  5. no root (when run as root): the unpacked mint as an unprivileged user with only the unit's
+#     ambient capabilities (CAP_SYS_NICE CAP_IPC_LOCK) still applies cycle.realtime: the cycle
+#     thread's policy (SCHED_FIFO) and the locked memory read from /proc;
+#  6. the maintainer scripts pass shellcheck, mint(1) and the RSI READMEs are in the package.
 #   check_packages.sh DIR
 set -uo pipefail
 dir="$1"
@@ -99,6 +104,65 @@ elif command -v systemd-analyze > /dev/null; then
   fi
   cat "$scratch/verify.txt"
 fi
+
+# 4b. the security review of the unit as installed
+if [[ -n "$unit" ]] && command -v systemd-analyze > /dev/null; then
+  (cd "$scratch/units" && systemd-analyze security --offline=true mint@.service > "$scratch/security.txt" 2>&1)
+  exposure="$(sed -n 's/.*Overall exposure level for [^:]*: \([0-9.]*\).*/\1/p' "$scratch/security.txt")"
+  if [[ -n "$exposure" ]] && awk -v e="$exposure" 'BEGIN { exit !(e <= 3.0) }'; then
+    ok "systemd-analyze security --offline=true mint@.service: $exposure (at most 3.0)"
+  else
+    fail "systemd-analyze security: exposure '${exposure:-?}', more than 3.0:"
+    grep -F "✗" "$scratch/security.txt"
+  fi
+fi
+
+# 5. no root: the real-time settings with the unit's two capabilities only
+if [[ $(id -u) -eq 0 ]] && command -v setpriv > /dev/null; then
+  out="$scratch/rt-run"
+  mkdir -p "$out" && chmod 0777 "$out"
+  setpriv --reuid=nobody --regid=nogroup --clear-groups --inh-caps=-all,+sys_nice,+ipc_lock \
+    --ambient-caps=-all,+sys_nice,+ipc_lock env -i "$mint" run "$cfg" --clock realtime --duration 4s --quiet \
+    --set "cycle.realtime={priority: 80, lock_memory: true}" --out "$out/run" > "$scratch/rt-run.txt" 2>&1 &
+  pid=$!
+  sleep 2
+  fifo=0
+  for stat in /proc/"$pid"/task/*/stat; do
+    # field 41 of stat is the policy (1: SCHED_FIFO); the name in field 2 may hold spaces
+    policy="$(sed 's/^.*) //' "$stat" 2> /dev/null | awk '{print $39}')"
+    [[ "$policy" == 1 ]] && fifo=$((fifo + 1))
+  done
+  locked="$(awk '/^VmLck:/ {print $2}' /proc/"$pid"/status 2> /dev/null)"
+  user="$(awk '/^Uid:/ {print $2}' /proc/"$pid"/status 2> /dev/null)"
+  wait "$pid"
+  if [[ $fifo -ge 1 && ${locked:-0} -gt 0 && "$user" == "$(id -u nobody)" ]]; then
+    ok "no root: as nobody with CAP_SYS_NICE CAP_IPC_LOCK, $fifo SCHED_FIFO thread(s), $locked kB locked"
+  else
+    fail "no root: SCHED_FIFO threads $fifo, locked ${locked:-?} kB, uid ${user:-?}"
+    cat "$scratch/rt-run.txt"
+  fi
+fi
+
+# 6. what the package brings besides the programs
+control="$scratch/control"
+dpkg-deb -e "${runtime[0]}" "$control"
+for script in postinst prerm postrm; do
+  [[ -x "$control/$script" ]] || fail "no $script in the mint package"
+done
+if command -v shellcheck > /dev/null; then
+  shellcheck -s sh "$control"/postinst "$control"/prerm "$control"/postrm && ok "maintainer scripts: shellcheck clean" \
+    || fail "maintainer scripts: shellcheck"
+fi
+grep -q "deb-systemd-invoke" "$control/postinst" && grep -q "adduser --system" "$control/postinst" \
+  && ok "postinst: the system user and deb-systemd-invoke" || fail "postinst lacks adduser or deb-systemd-invoke"
+[[ -f "$r/usr/share/man/man1/mint.1.gz" ]] && zcat "$r/usr/share/man/man1/mint.1.gz" | grep -q "^.B mint run" \
+  && ok "mint(1) lists the commands" || fail "no mint(1) with the commands"
+for readme in plugins/robots/kuka_rsi/README.md plugins/robots/kuka_rsi/rsi_sim/README.md; do
+  [[ -f "$r/usr/share/doc/mint/$readme" ]] || fail "no /usr/share/doc/mint/$readme"
+done
+maintainer="$(dpkg-deb -f "${runtime[0]}" Maintainer)"
+[[ "$maintainer" != *"@localhost"* && "$maintainer" != *"@invalid"* ]] && ok "Maintainer: $maintainer" \
+  || fail "Maintainer is a placeholder: $maintainer"
 
 [[ $problems -eq 0 ]] && echo "check_packages.sh: all checks passed" || echo "check_packages.sh: $problems problems" >&2
 exit $((problems > 0))

@@ -5,6 +5,9 @@
 mint_add_test(mint_sdk_tests SOURCES params_test.cpp csv_test.cpp step_limit_test.cpp history_test.cpp
                               run_directory_test.cpp LIBRARIES mint::sdk)
 
+# sdk/local_ports.hpp against sockets bound on loopback (mint check's "port taken" note).
+mint_add_test(mint_sdk_local_ports_tests SOURCES local_ports_test.cpp LIBRARIES mint::sdk)
+
 mint_add_test(mint_sdk_sources_tests SOURCES sources_test.cpp LIBRARIES mint_test_support mint_alloc_counter)
 target_include_directories(mint_sdk_sources_tests PRIVATE ${PROJECT_SOURCE_DIR}/sdk/testkit/include)
 add_dependencies(mint_sdk_sources_tests mint_robot_sim_kuka mint_world_sim_plane mint_sensor_banner_q50 mint_sensor_leuze_odsl8

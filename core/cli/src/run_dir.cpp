@@ -1,6 +1,8 @@
 #include <mint/cli/run_dir.hpp>
 
 #include <algorithm>
+#include <fstream>
+#include <iterator>
 #include <regex>
 #include <stdexcept>
 #include <system_error>
@@ -64,23 +66,59 @@ std::vector<fs::path> list_run_folders(const fs::path& root) {
   return out;
 }
 
+bool is_empty_run(const fs::path& run) {
+  std::ifstream summary(run / "summary.json");
+  if (summary) {
+    std::string text((std::istreambuf_iterator<char>(summary)), std::istreambuf_iterator<char>());
+    static const std::regex no_cycles("\"cycles\":\\s*0\\s*[,}]");
+    return std::regex_search(text, no_cycles);
+  }
+  std::ifstream csv(run / "run.csv");  // a run that ended without its summary (killed): its rows
+  std::string line;
+  int lines = 0;
+  while (lines < 2 && std::getline(csv, line)) ++lines;
+  return lines < 2;
+}
+
 std::vector<fs::path> rotate_run_folders(const fs::path& root, std::size_t keep) {
   std::vector<fs::path> removed;
   if (keep == 0) return removed;
-  const auto runs = list_run_folders(root);
-  for (std::size_t i = 0; i + keep < runs.size(); ++i) {
+  auto runs = list_run_folders(root);
+  const auto remove = [&](const fs::path& p) {
     std::error_code ec;
-    fs::remove_all(runs[i], ec);
-    if (!ec) removed.push_back(runs[i]);
+    fs::remove_all(p, ec);
+    if (!ec) removed.push_back(p);
+  };
+  // Runs without a cycle (the controller never came, a start that failed) do not count toward
+  // `keep`: they go, the newest (the run starting or just ended) excepted, which is kept.
+  std::vector<fs::path> real;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const bool newest = i + 1 == runs.size();
+    if (!is_empty_run(runs[i])) real.push_back(runs[i]);
+    else if (!newest) remove(runs[i]);
   }
+  for (std::size_t i = 0; i + keep < real.size(); ++i) remove(real[i]);
   return removed;
+}
+
+namespace {
+std::string run_root_of(const RunDirChoice& cli, const RunDirConfig& cfg) {
+  std::string root = cli.run_root;
+  if (cli.out.empty() && root.empty() && cfg.dir.empty()) root = cfg.root;
+  return root;
+}
+}  // namespace
+
+std::vector<fs::path> rotate_after_run(const RunDirChoice& cli, const RunDirConfig& cfg) {
+  const std::string root = run_root_of(cli, cfg);
+  if (!cli.out.empty() || root.empty()) return {};
+  return rotate_run_folders(root, cli.keep > 0 ? cli.keep : cfg.keep);
 }
 
 fs::path choose_run_dir(const RunDirChoice& cli, const RunDirConfig& cfg, std::time_t now) {
   if (!cli.out.empty() && !cli.run_root.empty())
     throw std::runtime_error("--out and --run-root exclude each other: one fixed folder, or a new folder per run");
-  std::string root = cli.run_root;
-  if (cli.out.empty() && root.empty() && cfg.dir.empty()) root = cfg.root;
+  const std::string root = run_root_of(cli, cfg);
   if (cli.keep > 0 && root.empty())
     throw std::runtime_error("--keep rotates the run folders under a run root: give --run-root DIR or record.root");
   if (!cli.out.empty()) return cli.out;

@@ -18,7 +18,12 @@ extern "C" void on_signal(int) { g_stop.store(true); }
 
 void print_run_result(const core::RunResult& r) {
   fmt::print("stopped: {}\n", r.stop_reason);
-  fmt::print("cycles: {}  simulated: {:.3f} s  wall: {:.3f} s\n", r.cycles, r.sim_time_s, r.wall_time_s);
+  // cycles x period: simulated time offline, the controller's time on its clock, else run time.
+  const char* time_label = r.clock == sdk::ClockKind::offline ? "simulated"
+                           : r.clock == sdk::ClockKind::robot ? "robot time"
+                                                              : "run time";
+  fmt::print("cycles: {}  {}: {:.3f} s  wall: {:.3f} s\n", r.cycles, time_label, r.sim_time_s, r.wall_time_s);
+  if (!r.realtime_applied.empty()) fmt::print("realtime: {}\n", r.realtime_applied);
   fmt::print("overruns: {}  missed cycles: {}  limited steps: {}  robot errors: {}  module errors: {}\n", r.overruns,
              r.missed_cycles, r.limited_steps, r.robot_errors, r.module_errors);
   if (std::isfinite(r.jitter_p50_us))

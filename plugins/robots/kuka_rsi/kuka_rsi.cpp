@@ -389,6 +389,11 @@ class KukaRsi final : public sdk::RobotInterface {
 
   // mint check opens no socket (the service may hold the port): it only says whether it is taken.
   void note_listen_port(spdlog::logger& log, const std::string& prefix) const {
+    if (!sdk::local_address_exists(reinterpret_cast<const sockaddr*>(&settings_.listen.storage)).value_or(true))
+      log.info(
+          "{}: note: {} is not an address of this machine now (an interface down?): `mint run` could not "
+          "listen there",
+          prefix, settings_.listen_text);
     const auto taken = sdk::local_port_taken(reinterpret_cast<const sockaddr*>(&settings_.listen.storage), false);
     if (settings_.listen.port() != 0 && taken.value_or(false))
       log.info(

@@ -63,14 +63,42 @@ TEST(RunDir, RotationKeepsTheNewestRunsAndTouchesNothingElse) {
   std::vector<fs::path> runs;
   for (int i = 0; i < 5; ++i) {
     runs.push_back(choose_run_dir({"", t.path.string(), 3}, {}, k20261218_103610 + 3600 * i));
-    std::ofstream(runs.back() / "run.csv") << "time_s\n";
+    std::ofstream(runs.back() / "run.csv") << "time_s\n0\n";
   }
+  // The newest has no cycle yet: it does not count, until the end of its run rotates again.
+  EXPECT_EQ(list_run_folders(t.path), (std::vector<fs::path>{runs[1], runs[2], runs[3], runs[4]}));
+  EXPECT_EQ(rotate_after_run({"", t.path.string(), 3}, {}), (std::vector<fs::path>{runs[1]}));
   EXPECT_EQ(list_run_folders(t.path), (std::vector<fs::path>{runs[2], runs[3], runs[4]}));
   EXPECT_FALSE(fs::exists(runs[0]));
   EXPECT_TRUE(fs::exists(t.path / "notes" / "keep.txt"));
   EXPECT_EQ(fs::read_symlink(t.path / "latest"), runs[4].filename());
   // keep from the configuration when the command line gives none
-  choose_run_dir({"", t.path.string(), 0}, {"", "", 1}, k20261218_103610 + 3600 * 9);
-  EXPECT_EQ(list_run_folders(t.path).size(), 1u);
+  const fs::path last = choose_run_dir({"", t.path.string(), 0}, {"", "", 1}, k20261218_103610 + 3600 * 9);
+  EXPECT_EQ(list_run_folders(t.path), (std::vector<fs::path>{runs[4], last}));
+  std::ofstream(last / "run.csv") << "time_s\n0\n";
+  rotate_after_run({"", t.path.string(), 0}, {"", t.path.string(), 1});
+  EXPECT_EQ(list_run_folders(t.path), (std::vector<fs::path>{last}));
   EXPECT_TRUE(rotate_run_folders(t.path, 0).empty());  // 0: keep everything
+}
+
+// Starts without a cycle (the controller never sent a packet) do not push a real run out of keep.
+TEST(RunDir, RunsWithoutACycleDoNotCountTowardKeep) {
+  TempDir t;
+  const fs::path real = choose_run_dir({"", t.path.string(), 2}, {}, k20261218_103610);
+  std::ofstream(real / "summary.json") << "{\n  \"cycles\": 49625,\n  \"stop_reason\": \"completed\"\n}\n";
+  const fs::path killed = choose_run_dir({"", t.path.string(), 2}, {}, k20261218_103610 + 60);
+  std::ofstream(killed / "run.csv") << "time_s,a\n0,1\n0.012,2\n";  // kill -9: rows, no summary
+  std::vector<fs::path> empty;
+  for (int i = 0; i < 3; ++i) {
+    empty.push_back(choose_run_dir({"", t.path.string(), 2}, {}, k20261218_103610 + 120 + 60 * i));
+    std::ofstream(empty.back() / "summary.json") << "{\n  \"cycles\": 0,\n  \"stop_reason\": \"interrupted\"\n}\n";
+  }
+  // Every empty run but the newest went; keep 2 counts the two real runs.
+  EXPECT_EQ(list_run_folders(t.path), (std::vector<fs::path>{real, killed, empty[2]}));
+  rotate_after_run({"", t.path.string(), 2}, {});  // the newest ended empty: still no count
+  EXPECT_EQ(list_run_folders(t.path), (std::vector<fs::path>{real, killed, empty[2]}));
+  EXPECT_TRUE(is_empty_run(empty[2]));
+  EXPECT_FALSE(is_empty_run(killed));
+  EXPECT_FALSE(is_empty_run(real));
+  EXPECT_TRUE(is_empty_run(t.path / "no_such_run"));
 }

@@ -24,4 +24,16 @@ std::vector<std::string> apply_realtime(const RealtimeSettings& settings) noexce
 // pinned to the cycle's CPU would compete with the cycle). Returns what could not be done.
 std::vector<std::string> apply_normal_scheduling() noexcept;
 
+// What the calling thread runs with, read back from the kernel (realtime_applied.cpp).
+struct AppliedRealtime {
+  std::string policy = "SCHED_OTHER";  // SCHED_FIFO, SCHED_RR or SCHED_OTHER
+  int priority = 0;
+  int cpu = -1;         // the one CPU it is pinned to; -1: not pinned to one
+  int cpus = 0;         // CPUs in its affinity mask
+  long locked_kb = -1;  // VmLck of the process; 0: nothing locked, -1: unknown
+};
+AppliedRealtime applied_realtime();
+// "SCHED_FIFO 80, CPU 3, memory locked (10240 kB)".
+std::string to_string(const AppliedRealtime& a);
+
 }  // namespace mint::core

@@ -117,7 +117,12 @@ struct RunResult {
   std::vector<ModuleArbitration> arbitration;  // per module, in configuration order
   double wall_time_s = 0;
   double sim_time_s = 0;
-  double jitter_p50_us = 0, jitter_p99_us = 0, jitter_max_us = 0;
+  double jitter_p50_us = 0, jitter_p99_us = 0, jitter_max_us = 0;  // packet to packet, silences excluded
+  sdk::ClockKind clock = sdk::ClockKind::offline;                  // what paced the run
+  // cycle.realtime on a real clock: what the cycle thread ran with, read back ("SCHED_FIFO 80,
+  // CPU 3, memory locked (10240 kB)"; empty offline), and what could not be applied, and why.
+  std::string realtime_applied;
+  std::vector<std::string> realtime_refused;
   std::vector<StageTiming> stages;
   // The live view (docs/live.md), when on: rows handed to it, rows dropped (its ring was full),
   // frames sent.

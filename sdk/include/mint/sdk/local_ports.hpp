@@ -4,6 +4,7 @@
 // the service runs). TCP counts listening sockets, UDP every bound one; an address matches when it
 // is the same, or when either side is the wildcard (0.0.0.0, ::).
 #include <arpa/inet.h>
+#include <ifaddrs.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 
@@ -70,6 +71,21 @@ inline std::optional<bool> local_port_taken(const sockaddr* address, bool tcp) {
   const auto own = d::listed(base + (v6 ? "6" : ""), port, d::proc_hex(address), tcp);
   if (!own || *own || v6) return own;
   return d::listed(base + "6", port, "", tcp).value_or(false) ? std::optional<bool>(true) : own;
+}
+
+// Is `address` one of this machine's (or the wildcard)? From getifaddrs: no port is bound.
+// nullopt: the interfaces cannot be listed.
+inline std::optional<bool> local_address_exists(const sockaddr* address) {
+  namespace d = local_ports_detail;
+  const std::string ours = d::proc_hex(address);
+  if (d::all_zero(ours)) return true;
+  ifaddrs* list = nullptr;
+  if (::getifaddrs(&list) != 0) return std::nullopt;
+  bool found = false;
+  for (const ifaddrs* i = list; i && !found; i = i->ifa_next)
+    found = i->ifa_addr && i->ifa_addr->sa_family == address->sa_family && d::proc_hex(i->ifa_addr) == ours;
+  ::freeifaddrs(list);
+  return found;
 }
 
 }  // namespace mint::sdk

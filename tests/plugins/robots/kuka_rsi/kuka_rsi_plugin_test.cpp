@@ -162,6 +162,7 @@ std::string port_text(const RawController& c) { return std::to_string(c.socket.l
 // both senders, the impostor is never answered.
 TEST_F(KukaRsiTest, ASecondPortOfTheControllersHostDuringASessionIsAContestedLinkAndStops) {
   auto robot = make();
+  ASSERT_EQ(robot->activate(), sdk::Result::ok);  // moving: the contest turns a correction to zero
   const auto target = rsi::testing::listening_on(*robot);
   RawController controller(target), impostor(target);
   controller.send(rob_packet(100));

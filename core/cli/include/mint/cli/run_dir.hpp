@@ -32,9 +32,15 @@ bool is_run_folder_name(const std::string& name);
 // The run folders under `root`, oldest first.
 std::vector<std::filesystem::path> list_run_folders(const std::filesystem::path& root);
 
-// Removes the oldest run folders under `root` until `keep` are left (keep = 0: none removed);
-// returns the folders removed.
+// Removes the oldest run folders under `root` until `keep` runs with a cycle are left (keep = 0:
+// none removed); runs without a cycle (is_empty_run) are removed and never count, except the
+// newest, which is kept (the run starting now has no cycle yet). Returns the folders removed.
+// A run folder whose summary.json says 0 cycles, or, without a summary, whose run.csv holds no row.
+bool is_empty_run(const std::filesystem::path& run);
 std::vector<std::filesystem::path> rotate_run_folders(const std::filesystem::path& root, std::size_t keep);
+// After a run under a run root: the rotation again, now that the run's own cycles are known
+// (during a run there are keep + 1 folders at most).
+std::vector<std::filesystem::path> rotate_after_run(const RunDirChoice& cli, const RunDirConfig& cfg);
 
 // The output folder for a run: --out, else --run-root, else record.dir, else record.root, else
 // runs/last. Under a root, creates <root>/<timestamp>/ (a new one), points <root>/latest at it and
