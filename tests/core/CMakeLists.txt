@@ -61,6 +61,14 @@ add_dependencies(mint_runtime_tests mint_robot_sim_kuka mint_robot_kuka_rsi mint
 mint_add_test(mint_runtime_world_tests SOURCES world_test.cpp LIBRARIES mint_core mint_sim_world mint_test_support)
 add_dependencies(mint_runtime_world_tests mint_robot_sim_kuka mint_world_sim_plane mint_module_noop)
 
+# Monitoring never stops the correction: a busy live-view port, no token file off loopback, and
+# mint check beside a service that holds the RSI port (loopback sockets of the test).
+mint_add_test(mint_monitoring_tests SOURCES monitoring_test.cpp LIBRARIES mint_core mint_test_support)
+add_dependencies(mint_monitoring_tests mint_robot_sim_kuka mint_robot_kuka_rsi mint_world_sim_plane
+                 mint_module_perpendicularity mint_sensor_leuze_odsl8 mint_sensor_banner_q50 mint_sensor_wenglor_cp08
+                 mint_filter_kalman mint_estimator_vectorial mint_estimator_tangent mint_estimator_plane_fit
+                 mint_compensator_unity_saturation mint_compensator_deadbeat)
+
 # Arbitration between modules: masking, the perpendicularity pivot frame, claims in a config and a run.
 mint_add_test(mint_arbitration_tests SOURCES arbitration_test.cpp
               LIBRARIES mint_core mint_perpendicularity_core mint_alloc_counter mint_test_support)

@@ -265,14 +265,15 @@ TEST(DashboardServer, ARequestForAnotherHostIsRefusedWith403) {
   c.host_names = {"cell1.example.org"};
   core::DashboardServer s("127.0.0.1", 0, 4, std::move(c));
   const std::string port = std::to_string(s.port());
-  for (const std::string host : {"evil.example.com", "evil.example.com:" + port, "127.0.0.1.evil.example.com", ""}) {
+  for (const std::string& host :
+       std::vector<std::string>{"evil.example.com", "evil.example.com:" + port, "127.0.0.1.evil.example.com", ""}) {
     const std::string r = get(s.port(), "/api/meta", "Host: " + host + "\r\n");
     EXPECT_EQ(status_of(r), 403) << host;
     EXPECT_NE(r.find("403: this live view answers to 127.0.0.1 and live.host_names only"), std::string::npos) << r;
   }
   EXPECT_EQ(status_of(get(s.port(), "/", "")), 403) << "no Host header at all";
-  for (const std::string host : {"127.0.0.1:" + port, "127.0.0.1", "localhost:" + port, "LOCALHOST", "[::1]:" + port,
-                                 "cell1.example.org:" + port})
+  for (const std::string& host : std::vector<std::string>{"127.0.0.1:" + port, "127.0.0.1", "localhost:" + port,
+                                                          "LOCALHOST", "[::1]:" + port, "cell1.example.org:" + port})
     EXPECT_EQ(status_of(get(s.port(), "/api/meta", "Host: " + host + "\r\n")), 200) << host;
   EXPECT_EQ(s.forbidden(), 5u);
 }

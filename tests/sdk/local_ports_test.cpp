@@ -19,7 +19,9 @@ struct Bound {
     EXPECT_EQ(::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
     socklen_t n = sizeof address;
     ::getsockname(fd, reinterpret_cast<sockaddr*>(&address), &n);
-    if (listen_too) EXPECT_EQ(::listen(fd, 1), 0);
+    if (listen_too) {
+      EXPECT_EQ(::listen(fd, 1), 0);
+    }
   }
   ~Bound() { ::close(fd); }
   const sockaddr* at() const { return reinterpret_cast<const sockaddr*>(&address); }

@@ -105,6 +105,7 @@ class KukaRsi final : public sdk::RobotInterface {
   sdk::Result on_receive(sdk::TimeNs timeout_ns, sdk::RobotState& out) override {
     InCycle guard(in_cycle_);
     out.valid = false;
+    flush_sender_note(steady_ns());
     if (pending_) {  // the core did not answer the last packet
       ++stats_.unanswered;
       pending_ = false;
@@ -207,6 +208,7 @@ class KukaRsi final : public sdk::RobotInterface {
       if (n == 0 || !socket_.send_to({buffer.data(), n}, peer_.peer())) return sdk::Result::error;
     }
     if (in_cycle_.load()) return sdk::Result::ok;  // the cycle answers the next packet with Stop
+    flush_sender_note(steady_ns(), true);          // the last count of foreign or refused senders
     // Nothing else runs: answer the next packets in time ourselves so Stop arrives on time.
     for (int i = 0; i < 2; ++i) {
       sdk::RobotState ignored;
@@ -351,17 +353,25 @@ class KukaRsi final : public sdk::RobotInterface {
     return false;
   }
 
-  // One line a second at most: a flood of foreign packets cannot fill the log.
-  void note_sender(std::int64_t now, const rsi::UdpEndpoint& from, const char* message, std::uint64_t count) noexcept {
-    if (sender_logged_ && now - last_sender_log_ns_ < kSenderLogIntervalNs) return;
-    sender_logged_ = true;
-    last_sender_log_ns_ = now;
-    char text[160];  // the event keeps its first kEventTextChars - 1
+  // One line a second at most: a flood of foreign packets cannot fill the log. What a second
+  // held back is said by flush_sender_note() once the second is over, with the count then.
+  void note_sender(std::int64_t now, const rsi::UdpEndpoint& from, const char* message,
+                   const std::uint64_t& count) noexcept {
     char who[64];
     PeerFilter::format(from, who, sizeof who);
-    if (peer_.known()) std::snprintf(text, sizeof text, "%s (the session: %s)", who, peer_.peer_text());
-    else std::snprintf(text, sizeof text, "%s", who);
-    post(sdk::EventLevel::warn, message, static_cast<double>(count), sdk::kNaN, text);
+    if (peer_.known()) std::snprintf(sender_text_, sizeof sender_text_, "%s (the session: %s)", who, peer_.peer_text());
+    else std::snprintf(sender_text_, sizeof sender_text_, "%s", who);
+    sender_message_ = message;
+    sender_count_ = &count;
+    unsaid_senders_ = true;
+    flush_sender_note(now);
+  }
+  void flush_sender_note(std::int64_t now, bool at_end = false) noexcept {
+    if (!unsaid_senders_ || (!at_end && sender_logged_ && now - last_sender_log_ns_ < kSenderLogIntervalNs)) return;
+    sender_logged_ = true;
+    unsaid_senders_ = false;
+    last_sender_log_ns_ = now;
+    post(sdk::EventLevel::warn, sender_message_, static_cast<double>(*sender_count_), sdk::kNaN, sender_text_);
   }
 
   // Two senders of the controller's host in one session: never a silent choice between them.
@@ -477,8 +487,11 @@ class KukaRsi final : public sdk::RobotInterface {
   sdk::ChannelId ch_rejected_ = sdk::kNoChannel, ch_latency_ = sdk::kNoChannel, ch_sessions_ = sdk::kNoChannel;
   sdk::ChannelId ch_foreign_ = sdk::kNoChannel, ch_refused_ = sdk::kNoChannel;
   static constexpr std::int64_t kSenderLogIntervalNs = 1'000'000'000;
-  bool sender_logged_ = false;
+  bool sender_logged_ = false, unsaid_senders_ = false;
   std::int64_t last_sender_log_ns_ = 0;
+  char sender_text_[160] = {};  // the newest foreign or refused sender (the event keeps 95 characters)
+  const char* sender_message_ = "";
+  const std::uint64_t* sender_count_ = nullptr;
   bool contested_ = false;
   char contest_reason_[224] = {};
 

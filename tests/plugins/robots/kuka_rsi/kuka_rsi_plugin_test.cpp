@@ -114,6 +114,15 @@ TEST_F(KukaRsiTest, AutoIsForLoopbackOnly) {
   EXPECT_EQ(error_with("{listen: \"[::1]:0\", max_step_rotation_deg: 0.1, max_step_translation_mm: 0.5}"), "");
 }
 
+// The packet with `ipoc` is the one received (and answered); `other` is never answered.
+void expect_only_answered(sdk::RobotInterface& robot, std::uint64_t ipoc, RawController& other) {
+  sdk::RobotState s;
+  ASSERT_EQ(robot.receive(kWait, s), sdk::Result::ok);
+  EXPECT_EQ(s.ipoc, ipoc);
+  robot.send(sdk::Correction::zero());
+  EXPECT_FALSE(other.reply(20'000'000).has_value());
+}
+
 // The link: connected, silent after silent_after_ms, a new session from a new port (a restarted
 // RSI program) answered there once the old sender was quiet for new_session_after_ms; a sender
 // of another host during the live session dropped and counted as foreign.
@@ -141,10 +150,7 @@ TEST_F(KukaRsiTest, ANewSessionFromANewPortIsAnsweredAfterASilence) {
   EXPECT_EQ(reply->ipoc, 12u);
   other_host.send(rob_packet(24));  // while the new session is live
   restarted.send(rob_packet(24));
-  ASSERT_EQ(robot->receive(kWait, s), sdk::Result::ok);
-  EXPECT_EQ(s.ipoc, 24u);
-  robot->send(sdk::Correction::zero());
-  EXPECT_FALSE(other_host.reply(20'000'000).has_value());
+  expect_only_answered(*robot, 24, other_host);
   const auto r = report_of(*robot);
   EXPECT_EQ(r.at("link_sessions"), 2.0);
   EXPECT_EQ(r.at("link_silences"), 1.0);
@@ -257,10 +263,7 @@ TEST_F(KukaRsiTest, APinnedPortIsTheOnlyController) {
   EXPECT_EQ(robot->receive(60'000'000, s), sdk::Result::timeout);  // and then a silence of 60 ms
   impostor.send(rob_packet(3));                                    // after the silence
   controller.send(rob_packet(512));
-  ASSERT_EQ(robot->receive(kWait, s), sdk::Result::ok);
-  EXPECT_EQ(s.ipoc, 512u);
-  robot->send(sdk::Correction::zero());
-  EXPECT_FALSE(impostor.reply(20'000'000).has_value());
+  expect_only_answered(*robot, 512, impostor);
   const auto r = report_of(*robot);
   EXPECT_EQ(r.at("foreign_dropped"), 3.0);
   EXPECT_EQ(r.at("contested_dropped"), 0.0);

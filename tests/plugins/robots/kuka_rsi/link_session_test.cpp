@@ -118,35 +118,68 @@ int count(const std::string& text, const std::string& what) {
   return n;
 }
 
+// The RSI link alone (configs/rsi/loopback_sim.yaml) on a free port, the runtime on a thread of
+// its own with its log captured; its files in test-output/rsi/<name>/ (status.json there, the
+// run in run/).
+class LinkRun {
+ public:
+  LinkRun(const std::string& name, std::vector<core::Override> overrides)
+      : dir_(fs::path(MINT_BINARY_DIR) / "test-output" / "rsi" / name),
+        loader_({MINT_BUILD_PLUGIN_DIR}),
+        rt_(core::load_config(std::string(MINT_SOURCE_DIR) + "/configs/rsi/loopback_sim.yaml", with_port(overrides)),
+            loader_),
+        port_(rsi::testing::listening_on(rt_.robot()).port()) {
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    log_ = core::default_logger();
+    log_->sinks().push_back(sink_);
+    log_->set_level(spdlog::level::info);
+    thread_ = std::thread([this] {
+      core::RunOptions opt;
+      opt.out_dir = dir_ / "run";
+      opt.status_file = dir_ / "status.json";
+      result_ = rt_.run(opt);
+    });
+  }
+  ~LinkRun() {
+    if (thread_.joinable()) finish();
+  }
+  std::uint16_t port() const { return port_; }
+  const fs::path& dir() const { return dir_; }
+  // Waits for the run's end (its policy ends it); the log's text.
+  std::string finish() {
+    thread_.join();
+    log_->flush();
+    log_->sinks().pop_back();
+    return text_.str();
+  }
+  const core::RunResult& result() const { return result_; }
+
+ private:
+  static std::vector<core::Override> with_port(std::vector<core::Override> o) {
+    o.push_back({"robot.params.listen", "\"127.0.0.1:0\""});
+    o.push_back({"robot.params.late_limit", "1000000"});
+    return o;
+  }
+  fs::path dir_;
+  core::PluginLoader loader_;
+  core::Runtime rt_;
+  std::uint16_t port_ = 0;
+  std::ostringstream text_;
+  std::shared_ptr<spdlog::sinks::ostream_sink_mt> sink_ = std::make_shared<spdlog::sinks::ostream_sink_mt>(text_);
+  std::shared_ptr<spdlog::logger> log_;
+  core::RunResult result_;
+  std::thread thread_;
+};
+
 TEST(RobotLink, AControllerThatStopsRestartsAndEndsIsFollowedAndSaidPlainly) {
-  const fs::path dir = fs::path(MINT_BINARY_DIR) / "test-output" / "rsi" / "link_sessions";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  core::PluginLoader loader({MINT_BUILD_PLUGIN_DIR});
-  // The RSI link alone (configs/rsi/loopback_sim.yaml), on a free port; a silence of 1 s is
-  // logged (the default 100 ms would see a loaded test machine's scheduling gaps as silences),
-  // one of 7 s ends the run (the 5 s pause of the program does not, with room for a loaded machine).
-  const std::vector<core::Override> overrides{{"robot.params.listen", "\"127.0.0.1:0\""},
-                                              {"robot.params.silent_after_ms", "1000"},
-                                              {"robot.params.end_after_silence_ms", "7000"},
-                                              {"robot.params.late_limit", "1000000"}};
-  core::Runtime rt(core::load_config(std::string(MINT_SOURCE_DIR) + "/configs/rsi/loopback_sim.yaml", overrides),
-                   loader);
-  const std::uint16_t port = rsi::testing::listening_on(rt.robot()).port();
+  // A silence of 1 s is logged (the default 100 ms would see a loaded test machine's scheduling
+  // gaps as silences), one of 7 s ends the run (the 5 s pause of the program does not, with room
+  // for a loaded machine).
+  LinkRun mint("link_sessions",
+               {{"robot.params.silent_after_ms", "1000"}, {"robot.params.end_after_silence_ms", "7000"}});
+  const std::uint16_t port = mint.port();
   ASSERT_NE(port, 0);
-
-  std::ostringstream log_text;
-  auto log = core::default_logger();
-  auto sink = std::make_shared<spdlog::sinks::ostream_sink_mt>(log_text);
-  log->sinks().push_back(sink);
-  log->set_level(spdlog::level::info);
-
-  core::RunResult result;
-  std::thread mint([&] {
-    core::RunOptions opt;
-    opt.out_dir = dir / "run";
-    result = rt.run(opt);
-  });
 
   int replies = 0;
   std::uint16_t first_port = 0, second_port = 0;
@@ -166,10 +199,8 @@ TEST(RobotLink, AControllerThatStopsRestartsAndEndsIsFollowedAndSaidPlainly) {
     last_second = play_session(restarted, kSecondBase, &second_sender, replies);
     EXPECT_EQ(second_sender.drain_replies(), 0) << "a second sender is never answered";
   }
-  mint.join();  // ended by the policy, 7 s after the last packet
-  log->flush();
-  log->sinks().pop_back();
-  const std::string text = log_text.str();
+  const std::string text = mint.finish();  // ended by the policy, 7 s after the last packet
+  const core::RunResult& result = mint.result();
 
   const std::string first_peer = "127.0.0.1:" + std::to_string(first_port);
   const std::string second_peer = "127.0.0.1:" + std::to_string(second_port);
@@ -197,13 +228,15 @@ TEST(RobotLink, AControllerThatStopsRestartsAndEndsIsFollowedAndSaidPlainly) {
   EXPECT_EQ(count(text, "link ended: " + reason), 1) << text;
   EXPECT_EQ(count(text, "link "), 5) << "no other link lines: " << text;
   EXPECT_EQ(count(text, "first malformed RSI packet of its kind (wrong_root)"), 1) << text;
-  // The other host's 5 packets within 60 ms: logged at once, one line (a line a second at most).
-  EXPECT_EQ(count(text, "robot: sender 127.0.0.2:"), 1) << text;
+  // The other host's 5 packets within 60 ms: logged at once, then (a line a second at most) the
+  // count once the second is over.
+  EXPECT_EQ(count(text, "robot: sender 127.0.0.2:"), 2) << text;
   EXPECT_EQ(count(text, " dropped: not the controller (1 foreign so far)"), 1) << text;
+  EXPECT_EQ(count(text, " dropped: not the controller (5 foreign so far)"), 1) << text;
   EXPECT_EQ(count(text, "watchdog"), 0) << "the wait for a packet is no stage the watchdog times: " << text;
 
   nlohmann::json summary;
-  std::ifstream(dir / "run" / "summary.json") >> summary;
+  std::ifstream(mint.dir() / "run" / "summary.json") >> summary;
   const auto& robot = summary["plugins"]["robot"];
   EXPECT_EQ(robot["link_sessions"].get<double>(), 2.0);
   EXPECT_EQ(robot["link_silences"].get<double>(), 2.0);
@@ -212,6 +245,11 @@ TEST(RobotLink, AControllerThatStopsRestartsAndEndsIsFollowedAndSaidPlainly) {
   EXPECT_EQ(robot["rejected.wrong_root"].get<double>(), 1.0);
   EXPECT_EQ(summary["stop_reason"].get<std::string>(), reason);
   EXPECT_FALSE(summary["watchdog_tripped"].get<bool>());
+  // The jitter is packet to packet within a stream: the 5 s pause is a silence, not jitter (it
+  // was its 5 s maximum); the packets that are jitter are every one but the first of each stream.
+  EXPECT_LT(summary["jitter_us"]["max_us"].get<double>(), 1e6) << summary["jitter_us"].dump();
+  EXPECT_LE(summary["jitter_us"]["count"].get<double>(), 2.0 * kPackets - 2);
+  EXPECT_GT(summary["robot_timeouts"].get<double>(), 0.0);
 
   // Every accepted packet is a tick, answered and recorded; the silences are no ticks.
   const double accepted = robot["accepted"].get<double>();
@@ -228,44 +266,20 @@ TEST(RobotLink, AControllerThatStopsRestartsAndEndsIsFollowedAndSaidPlainly) {
 // (refused, logged once at once, counted) and during the live session (a contested link: Stop to
 // the session, the run ends naming both senders); status.json and summary.json say so.
 TEST(RobotLink, AnImpostorIsRefusedInASilenceAndContestsTheLiveSessionWhichStops) {
-  const fs::path dir = fs::path(MINT_BINARY_DIR) / "test-output" / "rsi" / "link_takeover";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  core::PluginLoader loader({MINT_BUILD_PLUGIN_DIR});
   // A silence after 300 ms (a loaded machine's gaps are shorter), a new port only after 2 s; the
   // end policy bounds the test if the contest were missed.
-  const std::vector<core::Override> overrides{{"robot.params.listen", "\"127.0.0.1:0\""},
-                                              {"robot.params.silent_after_ms", "300"},
-                                              {"robot.params.new_session_after_ms", "2000"},
-                                              {"robot.params.end_after_silence_ms", "5000"},
-                                              {"robot.params.late_limit", "1000000"}};
-  core::Runtime rt(core::load_config(std::string(MINT_SOURCE_DIR) + "/configs/rsi/loopback_sim.yaml", overrides),
-                   loader);
-  const std::uint16_t port = rsi::testing::listening_on(rt.robot()).port();
-  std::ostringstream log_text;
-  auto log = core::default_logger();
-  auto sink = std::make_shared<spdlog::sinks::ostream_sink_mt>(log_text);
-  log->sinks().push_back(sink);
-  log->set_level(spdlog::level::info);
-  core::RunResult result;
-  std::thread mint([&] {
-    core::RunOptions opt;
-    opt.out_dir = dir / "run";
-    opt.status_file = dir / "status.json";
-    result = rt.run(opt);
-  });
-
-  TestController program(port), impostor(port);
+  LinkRun mint("link_takeover", {{"robot.params.silent_after_ms", "300"},
+                                 {"robot.params.new_session_after_ms", "2000"},
+                                 {"robot.params.end_after_silence_ms", "5000"}});
+  TestController program(mint.port()), impostor(mint.port());
   int replies = 0;
   const std::uint64_t last = play_session(program, kFirstBase, nullptr, replies);
   std::this_thread::sleep_for(std::chrono::milliseconds(600));  // silent, not yet 2 s
   int impostor_replies = 0;
   play_session(impostor, 5, nullptr, impostor_replies, 10);         // a would-be new session: refused
   play_session(program, last + kPeriodMs, &impostor, replies, 20);  // resumes; the impostor contests
-  mint.join();
-  log->flush();
-  log->sinks().pop_back();
-  const std::string text = log_text.str();
+  const std::string text = mint.finish();
+  const core::RunResult& result = mint.result();
   impostor_replies += impostor.drain_replies();
   program.drain_replies();
 
@@ -280,7 +294,8 @@ TEST(RobotLink, AnImpostorIsRefusedInASilenceAndContestsTheLiveSessionWhichStops
                             "refused so far)"),
             1)
       << text;
-  EXPECT_EQ(count(text, " refused: "), 1) << "10 packets in 120 ms: one line: " << text;
+  EXPECT_EQ(count(text, "(10 refused so far)"), 1) << "10 packets in 120 ms: one line, the count at the end: " << text;
+  EXPECT_EQ(count(text, " refused: "), 2) << text;
   EXPECT_EQ(count(text, "robot: link contested: packets from " + session + " (the session) and " + other +
                             " in one session, both of the controller's host: zero correction and Stop sent"),
             1)
@@ -288,7 +303,7 @@ TEST(RobotLink, AnImpostorIsRefusedInASilenceAndContestsTheLiveSessionWhichStops
   EXPECT_EQ(count(text, "link connected again: session 1 from " + session), 1) << text;
 
   nlohmann::json summary;
-  std::ifstream(dir / "run" / "summary.json") >> summary;
+  std::ifstream(mint.dir() / "run" / "summary.json") >> summary;
   const auto& robot = summary["plugins"]["robot"];
   EXPECT_EQ(robot["refused_dropped"].get<double>(), 10.0);
   EXPECT_GE(robot["contested_dropped"].get<double>(), 1.0);
@@ -297,10 +312,10 @@ TEST(RobotLink, AnImpostorIsRefusedInASilenceAndContestsTheLiveSessionWhichStops
   EXPECT_EQ(summary["stop_reason"].get<std::string>(), result.stop_reason);
 
   nlohmann::json status;
-  std::ifstream(dir / "status.json") >> status;
+  std::ifstream(mint.dir() / "status.json") >> status;
   EXPECT_NE(status["link"].get<std::string>().find("robot: link contested: packets from " + session), std::string::npos)
       << status.dump();
-  EXPECT_NE(status["senders"].get<std::string>().find("(1 refused so far)"), std::string::npos) << status.dump();
+  EXPECT_NE(status["senders"].get<std::string>().find("(10 refused so far)"), std::string::npos) << status.dump();
   EXPECT_EQ(status["last_problem"].get<std::string>().find("robot: robot:"), std::string::npos) << status.dump();
 }
 
