@@ -198,6 +198,12 @@ DashboardServer::DashboardServer(const std::string& host, int port, int max_clie
   const std::size_t workers = 2 * static_cast<std::size_t>(m.max_clients) + 6;
   m.server.new_task_queue = [workers] { return new httplib::ThreadPool(workers); };
   m.routes();
+  // cpp-httplib's default adds SO_REUSEPORT: a second mint on the same port would then share the
+  // port and answer half the requests. SO_REUSEADDR only: a port in use is refused.
+  m.server.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
   const bool bound = port == 0 ? (m.port = m.server.bind_to_any_port(host)) > 0 : m.server.bind_to_port(host, port);
   if (port != 0) m.port = port;
   if (!bound)

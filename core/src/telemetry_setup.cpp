@@ -61,9 +61,13 @@ std::string read_token(const LiveConfig& live, std::string& why) {
   text << in.rdbuf();
   std::string token = text.str();
   while (!token.empty() && (token.back() == '\n' || token.back() == '\r' || token.back() == ' ')) token.pop_back();
-  if (!in || token.size() < 16)
+  const bool url_safe = token.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-._~") ==
+                        std::string::npos;  // it travels in ?token= as it is
+  if (!in || token.size() < 16 || !url_safe)
     why = "live view off: live.token_file " + live.token_file +
-          (in ? " holds fewer than 16 characters" : " cannot be read");
+          (!in                 ? " cannot be read"
+           : token.size() < 16 ? " holds fewer than 16 characters"
+                               : " holds characters a URL changes (use letters, digits, - . _ ~)");
   return why.empty() ? token : "";
 }
 

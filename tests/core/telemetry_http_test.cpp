@@ -257,6 +257,20 @@ TEST(DashboardServer, ARecordedRunIsServedWithoutAStream) {
   EXPECT_EQ(status_of(get(s.port(), "/events")), 404);
 }
 
+// A port in use is refused, also by another mint's live view (no SO_REUSEPORT sharing).
+TEST(DashboardServer, ASecondServerOnTheSamePortIsRefused) {
+  core::DashboardContent c;
+  c.meta = {{"mode", "view"}, {"columns", {"time_s"}}};
+  core::DashboardServer first("127.0.0.1", 0, 4, c);
+  try {
+    core::DashboardServer second("127.0.0.1", first.port(), 4, c);
+    FAIL() << "two servers on port " << first.port();
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "live view: cannot listen on 127.0.0.1:" + std::to_string(first.port()) +
+                                         " (address in use, or not an address of this machine)");
+  }
+}
+
 // DNS rebinding: a page of another site that resolves its name to 127.0.0.1 sends its own name
 // as Host; only the bound address, its loopback names and live.host_names are answered.
 TEST(DashboardServer, ARequestForAnotherHostIsRefusedWith403) {

@@ -3,6 +3,13 @@
 # that are already there: configure with -DMINT_CHECK_PACKAGES_DIR=<dir with the .deb files>
 # to get the test packaging.check_packages (lintian, unpacked run without environment, unit).
 # Not in CI (.ci/run); scripts/package.sh runs the same script after building.
+# Always (no package build needed): the maintainer scripts against a scratch root with stand-ins
+# for adduser and systemd's tools, and the security review of the unit as configured (at most 3.0).
+add_test(NAME packaging.maintainer_scripts
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/maintainer_scripts.sh ${PROJECT_SOURCE_DIR}/packaging/debian)
+add_test(NAME packaging.unit_security
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/unit_security.sh ${PROJECT_BINARY_DIR}/packaging/mint@.service)
+
 set(MINT_CHECK_PACKAGES_DIR "" CACHE PATH "Folder of mint_*.deb and mint-dev_*.deb for packaging.check_packages")
 if(MINT_CHECK_PACKAGES_DIR)
   add_test(NAME packaging.check_packages

@@ -106,15 +106,9 @@ elif command -v systemd-analyze > /dev/null; then
 fi
 
 # 4b. the security review of the unit as installed
-if [[ -n "$unit" ]] && command -v systemd-analyze > /dev/null; then
-  (cd "$scratch/units" && systemd-analyze security --offline=true mint@.service > "$scratch/security.txt" 2>&1)
-  exposure="$(sed -n 's/.*Overall exposure level for [^:]*: \([0-9.]*\).*/\1/p' "$scratch/security.txt")"
-  if [[ -n "$exposure" ]] && awk -v e="$exposure" 'BEGIN { exit !(e <= 3.0) }'; then
-    ok "systemd-analyze security --offline=true mint@.service: $exposure (at most 3.0)"
-  else
-    fail "systemd-analyze security: exposure '${exposure:-?}', more than 3.0:"
-    grep -F "✗" "$scratch/security.txt"
-  fi
+if [[ -n "$unit" ]]; then
+  bash "$(dirname "${BASH_SOURCE[0]}")/unit_security.sh" "$unit" && ok "the unit's security review" \
+    || fail "the unit's security review"
 fi
 
 # 5. no root: the real-time settings with the unit's two capabilities only
