@@ -1,6 +1,7 @@
 # cmake -P script: writes mint(1) from `mint help` (the commands, built in and of the plugin
 # packages), so the man page lists what the installed mint does and never goes out of step.
 #   cmake -DMINT=<mint> -DVERSION=<x.y.z> -DOUT=<mint.1> -P man_page.cmake
+cmake_policy(SET CMP0007 NEW)  # a list keeps its empty lines
 execute_process(COMMAND "${MINT}" help OUTPUT_VARIABLE help RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "mint help failed (${rc})")
@@ -16,6 +17,7 @@ endfunction()
 
 string(REPLACE "\n" ";" lines "${help}")
 list(GET lines 0 summary)
+string(REGEX REPLACE "^mint: " "" summary "${summary}")
 roff("${summary}" summary)
 set(section "")
 set(builtin "")

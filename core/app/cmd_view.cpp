@@ -3,6 +3,7 @@
 #include "commands.hpp"
 
 #include <mint/core/config.hpp>
+#include <mint/core/dashboard_access.hpp>
 #include <mint/core/loader.hpp>
 #include <mint/core/telemetry.hpp>
 #include <mint/sdk/csv.hpp>
@@ -57,11 +58,26 @@ nlohmann::json describe(const nlohmann::json& summary, const std::vector<std::st
   return meta;
 }
 
+// Off loopback a page asks for its token, as the live view does.
+std::string view_token(const std::string& host, const std::string& file) {
+  if (file.empty()) {
+    if (!core::is_loopback_host(host))
+      throw CLI::ValidationError("--host " + host +
+                                 " is not a loopback address: give --token-file FILE (the page's token, docs/live.md "
+                                 "\"Access\")");
+    return "";
+  }
+  std::string why;
+  std::string token = core::read_token_file(file, why);
+  if (!why.empty()) throw CLI::ValidationError("--token-file: " + why);
+  return token;
+}
+
 }  // namespace
 
 void add_view_command(CLI::App& app, Action& action) {
   struct ViewArgs {
-    std::string dir, host = "127.0.0.1", serve_for;
+    std::string dir, host = "127.0.0.1", serve_for, token_file, token;
     int port = 8080;
   };
   auto a = std::make_shared<ViewArgs>();
@@ -69,9 +85,12 @@ void add_view_command(CLI::App& app, Action& action) {
   cmd->add_option("RUN_DIR", a->dir, "a run's folder (run.csv, summary.json, metrics.json)")->required();
   cmd->add_option("--port", a->port, "TCP port (0: any free port)")->capture_default_str()->check(CLI::Range(0, 65535));
   cmd->add_option("--host", a->host, "address to listen on (0.0.0.0: every network)")->capture_default_str();
+  cmd->add_option("--token-file", a->token_file,
+                  "the page's token (required off loopback: docs/live.md \"Access\"; ?token= opens it)");
   cmd->add_option("--serve-for", a->serve_for, "stop serving after this long (default: until Ctrl-C)")
       ->check(duration_validator());
   cmd->callback([&action, a] {
+    a->token = view_token(a->host, a->token_file);  // a wrong one is a command-line error (exit 2)
     action = [a] {
       return reporting_errors([&] {
         const std::filesystem::path dir(a->dir);
@@ -88,6 +107,7 @@ void add_view_command(CLI::App& app, Action& action) {
         content.meta["summary"] = summary;
         content.meta["metrics"] = read_json(dir / "metrics.json");
         content.frames_json = core::recorded_frames_json(csv.names, rows, 25.0, 20000);
+        content.token = a->token;
         core::DashboardServer server(a->host, a->port, 8, std::move(content));
         fmt::print(stderr, "mint view: {} ({} rows) at http://{}:{}/ (Ctrl-C ends)\n", dir.string(), csv.rows(),
                    a->host == "0.0.0.0" ? "127.0.0.1" : a->host, server.port());

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <fstream>
+#include <sstream>
 
 namespace mint::core {
 
@@ -33,6 +35,20 @@ std::string host_of_header(std::string_view header) {
   std::string out(h);
   std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return std::tolower(c); });
   return out;
+}
+
+std::string read_token_file(const std::string& file, std::string& why) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string token = text.str();
+  while (!token.empty() && (token.back() == '\n' || token.back() == '\r' || token.back() == ' ')) token.pop_back();
+  const bool url_safe = token.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-._~") ==
+                        std::string::npos;
+  if (!in) why = file + " cannot be read";
+  else if (token.size() < 16) why = file + " holds fewer than 16 characters";
+  else if (!url_safe) why = file + " holds characters a URL changes (use letters, digits, - . _ ~)";
+  return why.empty() ? token : "";
 }
 
 bool is_loopback_host(std::string_view host) {

@@ -7,8 +7,6 @@
 #include <arpa/inet.h>
 
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 namespace mint::core {
@@ -56,19 +54,9 @@ std::string read_token(const LiveConfig& live, std::string& why) {
       why = "live view off: " + live.host + " is not a loopback address and live.token_file is not set";
     return "";
   }
-  std::ifstream in(live.token_file);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string token = text.str();
-  while (!token.empty() && (token.back() == '\n' || token.back() == '\r' || token.back() == ' ')) token.pop_back();
-  const bool url_safe = token.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-._~") ==
-                        std::string::npos;  // it travels in ?token= as it is
-  if (!in || token.size() < 16 || !url_safe)
-    why = "live view off: live.token_file " + live.token_file +
-          (!in                 ? " cannot be read"
-           : token.size() < 16 ? " holds fewer than 16 characters"
-                               : " holds characters a URL changes (use letters, digits, - . _ ~)");
-  return why.empty() ? token : "";
+  std::string token = read_token_file(live.token_file, why);
+  if (!why.empty()) why = "live view off: live.token_file " + why;
+  return token;
 }
 
 // The telemetry with what can be opened: a part that cannot is dropped with a warning.

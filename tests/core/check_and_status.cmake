@@ -59,6 +59,11 @@ expect_in("${err}" "mint: 3 errors" "three errors")
 
 # mint status of a finished run: "ended", its stop reason, exit 3 (not running).
 mint(0 run configs/prototype_sim.yaml --cycles 30 --quiet --out "${WORK_DIR}/run")
+expect_in("${out}" "cycles: 30  simulated: 0.360 s" "the end report of an offline run")
+# On the realtime clock: run time, and the real-time settings as the cycle thread got them.
+mint(0 run configs/prototype_sim.yaml --cycles 5 --quiet --clock realtime --out "${WORK_DIR}/rt")
+expect_in("${out}" "cycles: 5  run time: 0.060 s" "the end report on the realtime clock")
+expect_in("${out}" "realtime: SCHED_" "the end report on the realtime clock")
 mint(3 status "${WORK_DIR}/run")
 expect_in("${out}" "${WORK_DIR}/run: ended" "status")
 expect_in("${out}" "cycles:   30 at 12 ms" "status")
@@ -72,6 +77,12 @@ endif()
 mint(0 run configs/prototype_sim.yaml --cycles 30 --quiet --out "${WORK_DIR}/run2" --status-file "${WORK_DIR}/cell1/status.json")
 mint(3 status cell1 --status-dir "${WORK_DIR}")
 expect_in("${out}" "cell1: ended" "status of an instance")
+# A service run (--status-file elsewhere): its run folder has the status too (mint status RUN_DIR).
+mint(3 status "${WORK_DIR}/run2")
+expect_in("${out}" "${WORK_DIR}/run2: ended" "status of a service run's folder")
+# mint view off loopback asks for a token.
+mint(2 view "${WORK_DIR}/run" --host 0.0.0.0 --serve-for 1s)
+expect_in("${err}" "--host 0.0.0.0 is not a loopback address: give --token-file FILE" "view off loopback")
 mint(1 status cell2 --status-dir "${WORK_DIR}")
 expect_in("${err}" "cell2: no status" "status of a missing instance")
 message(STATUS "core.check_and_status: all steps passed")

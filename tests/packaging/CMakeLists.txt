@@ -4,9 +4,13 @@
 # to get the test packaging.check_packages (lintian, unpacked run without environment, unit).
 # Not in CI (.ci/run); scripts/package.sh runs the same script after building.
 # Always (no package build needed): the maintainer scripts against a scratch root with stand-ins
-# for adduser and systemd's tools, and the security review of the unit as configured (at most 3.0).
+# for adduser and systemd's tools, mint(1) from mint help, and the security review of the unit as
+# configured (at most 3.0).
 add_test(NAME packaging.maintainer_scripts
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/maintainer_scripts.sh ${PROJECT_SOURCE_DIR}/packaging/debian)
+add_test(NAME packaging.man_page
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/man_page.sh $<TARGET_FILE:mint> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/man)
 add_test(NAME packaging.unit_security
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/unit_security.sh ${PROJECT_BINARY_DIR}/packaging/mint@.service)
 

@@ -24,6 +24,9 @@ bool host_allowed(const DashboardAccess& access, std::string_view host_header);
 bool token_matches(const DashboardAccess& access, std::string_view query_token, std::string_view cookie_header,
                    std::string_view authorization_header);
 inline constexpr const char* kTokenCookie = "mint_live_token";
+// The token in `file` (trailing blanks and newlines cut): at least 16 characters, letters, digits
+// or -._~ (it travels in ?token= as it is). Else "" and `why` ("FILE cannot be read", ...).
+std::string read_token_file(const std::string& file, std::string& why);
 // Is `host` a loopback address (127.0.0.0/8, ::1) or "localhost"?
 bool is_loopback_host(std::string_view host);
 

@@ -53,6 +53,16 @@ TEST_F(KukaRsiTest, ConfigurationErrorsNameTheKey) {
   EXPECT_NE(creation_error(*this, params(", controller: \"robot\"")).find("controller"), std::string::npos);
   EXPECT_NE(creation_error(*this, params(", sen_type: \"Im Free\"")).find("sen_type"), std::string::npos);
   EXPECT_NE(creation_error(*this, params(", late_limit: 0")).find("late_limit"), std::string::npos);
+  const std::string early = creation_error(*this, params(", silent_after_ms: 200, new_session_after_ms: 100"));
+  EXPECT_NE(early.find("new_session_after_ms"), std::string::npos) << early;
+  EXPECT_NE(early.find("must be at least silent_after_ms (200): a session cannot be replaced while it is live"),
+            std::string::npos)
+      << early;
+  const std::string port0 = creation_error(*this, params(", controller: \"127.0.0.1:0\""));
+  EXPECT_NE(port0.find("port 0 pins nothing: give the controller's source port"), std::string::npos) << port0;
+  const std::string bad = creation_error(*this, params(", controller: \"127.0.0.1:99999\""));
+  EXPECT_NE(bad.find("expected the controller's IP address or IP:PORT"), std::string::npos) << bad;
+  EXPECT_EQ(creation_error(*this, params(", controller: \"[::1]:49152\"")), "");
 }
 
 TEST_F(KukaRsiTest, AnnouncesItsLimitsAndPacesTheCycle) {
