@@ -114,6 +114,7 @@ fi
 # 5. no root: the real-time settings with the unit's two capabilities only
 if [[ $(id -u) -eq 0 ]] && command -v setpriv > /dev/null; then
   out="$scratch/rt-run"
+  chmod 0755 "$scratch"  # the unprivileged user reaches the unpacked mint
   mkdir -p "$out" && chmod 0777 "$out"
   setpriv --reuid=nobody --regid=nogroup --clear-groups --inh-caps=-all,+sys_nice,+ipc_lock \
     --ambient-caps=-all,+sys_nice,+ipc_lock env -i "$mint" run "$cfg" --clock realtime --duration 4s --quiet \

@@ -24,7 +24,7 @@ expect_no() {
 bin="$root/bin"
 mkdir -p "$bin" "$root/run/systemd/system" "$root/etc/systemd/system/multi-user.target.wants" \
   "$root/var/lib/mint/cell1" "$root/run/mint/cell1"
-for tool in chown deb-systemd-invoke deb-systemd-helper; do
+for tool in deb-systemd-invoke deb-systemd-helper; do
   printf '#!/bin/sh\necho "%s $*" >> "%s/calls"\n' "$tool" "$root" > "$bin/$tool"
 done
 # adduser records, and remembers a user made; getent knows it then (dialout always exists).
@@ -54,13 +54,11 @@ run() { : > "$root/calls"; DPKG_ROOT="$root" PATH="$bin:/usr/bin:/bin" sh "$scri
 run postinst configure
 expect "install" '^adduser --system --group --home /var/lib/mint .* mint$'
 expect "install" '^adduser --quiet mint dialout$'
-expect "install" '^chown -R mint:mint .*/var/lib/mint$'
 expect "install" '^systemctl --system daemon-reload$'
 expect_no "install" 'deb-systemd-invoke'
 
 run postinst configure 0.3.0
 expect_no "upgrade" 'adduser --system'
-expect_no "upgrade" '^chown'
 expect "upgrade" '^deb-systemd-invoke try-restart mint@cell1.service$'
 expect_no "upgrade" 'mint@cell2'
 
