@@ -2,7 +2,7 @@
 # against the controller simulator (rsi_sim/) on a thread, and the whole runtime over 127.0.0.1.
 mint_add_test(mint_rsi_plugin_test
   SOURCES kuka_rsi_plugin_test.cpp
-  LIBRARIES mint_test_support mint_rsi_codec mint_rsi_udp Threads::Threads)
+  LIBRARIES mint_test_support mint_rsi_codec mint_rsi_udp mint_alloc_counter Threads::Threads)
 add_dependencies(mint_rsi_plugin_test mint_robot_kuka_rsi)
 
 mint_add_test(mint_rsi_world_test

@@ -1,6 +1,7 @@
 // The kuka_rsi plugin against a hand-driven controller socket on loopback.
 #include "rsi_test_support.hpp"
 
+#include <mint/alloc_counter.hpp>
 #include <mint/sdk/geometry.hpp>
 #include <mint/sdk/robot.hpp>
 #include <support/plugin_fixture.hpp>
@@ -251,6 +252,55 @@ TEST_F(KukaRsiTest, DuringASilenceAnotherPortIsRefusedUntilNewSessionAfter) {
   EXPECT_EQ(std::string(robot->stop_reason()), "link contested: packets from 127.0.0.1:" + port_text(impostor) +
                                                    " (the session) and 127.0.0.1:" + port_text(controller) +
                                                    ", both of the controller's host");
+}
+
+// receive() and send() run in the cycle: a foreign sender, a silence, a refused sender and a
+// contested link (their counting, their log lines, the Stop) allocate nothing. The packets are
+// queued before each counted call (making them allocates, in the test).
+TEST_F(KukaRsiTest, ForeignRefusedAndContestedSendersAllocateNothingInTheCycle) {
+  auto robot = make(params(", silent_after_ms: 20, new_session_after_ms: 1000"));
+  const auto target = rsi::testing::listening_on(*robot);
+  RawController controller(target), impostor(target), other_host(target, "127.0.0.2:0");
+  const std::string p100 = rob_packet(100), p112 = rob_packet(112), p124 = rob_packet(124), p136 = rob_packet(136);
+  const std::string p5 = rob_packet(5), p7 = rob_packet(7);
+  sdk::RobotState s;
+  controller.send(p100);
+  ASSERT_EQ(robot->receive(kWait, s), sdk::Result::ok);  // the session begins (outside the count)
+  robot->send(sdk::Correction::zero());
+  const auto counted = [&](const auto& cycle_step) {
+    mint::testing::AllocScope scope;
+    cycle_step();
+    return scope.count();
+  };
+  other_host.send(p112);
+  controller.send(p112);
+  EXPECT_EQ(counted([&] {
+              EXPECT_EQ(robot->receive(kWait, s), sdk::Result::ok);
+              robot->send(sdk::Correction::zero());
+            }),
+            0u)
+      << "a foreign sender";
+  EXPECT_EQ(counted([&] { EXPECT_EQ(robot->receive(40'000'000, s), sdk::Result::timeout); }), 0u) << "a silence";
+  impostor.send(p5);
+  EXPECT_EQ(counted([&] { EXPECT_EQ(robot->receive(30'000'000, s), sdk::Result::timeout); }), 0u) << "refused";
+  controller.send(p124);
+  EXPECT_EQ(counted([&] {
+              EXPECT_EQ(robot->receive(kWait, s), sdk::Result::ok);
+              robot->send(sdk::Correction::zero());
+            }),
+            0u)
+      << "the session resumes";
+  impostor.send(p7);
+  controller.send(p136);
+  EXPECT_EQ(counted([&] { EXPECT_EQ(robot->receive(kWait, s), sdk::Result::stopped); }), 0u) << "contested";
+  const auto r = report_of(*robot);
+  EXPECT_EQ(r.at("foreign_dropped"), 1.0);
+  EXPECT_EQ(r.at("refused_dropped"), 1.0);
+  EXPECT_EQ(r.at("contested_dropped"), 1.0);
+  // connected, foreign, silent, connected again, contested: the refused sender came within the
+  // second of the foreign one's line, so it waits for the next line (a line a second at most).
+  EXPECT_EQ(host.events.count, 5);
+  EXPECT_GT(counted([&] { report_of(*robot); }), 0u) << "the counter sees allocations in calls into the plugin";
 }
 
 // A pinned port: only that socket is the controller, in a session, in a silence and after it.
