@@ -12,6 +12,26 @@ install(DIRECTORY "${PROJECT_SOURCE_DIR}/configs/" DESTINATION "${MINT_DATA_DIR}
 install(FILES "${PROJECT_SOURCE_DIR}/README.md" "${PROJECT_SOURCE_DIR}/CHANGELOG.md"
         DESTINATION "${CMAKE_INSTALL_DATADIR}/doc/mint" COMPONENT data)
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/docs/" DESTINATION "${CMAKE_INSTALL_DATADIR}/doc/mint/docs" COMPONENT data)
+# The READMEs the documents point to, at their repository paths (docs/rsi.md names
+# plugins/robots/kuka_rsi/README.md and its rsi_sim/README.md).
+foreach(readme plugins/robots/kuka_rsi plugins/robots/kuka_rsi/rsi_sim)
+  install(FILES "${PROJECT_SOURCE_DIR}/${readme}/README.md" DESTINATION "${CMAKE_INSTALL_DATADIR}/doc/mint/${readme}"
+          COMPONENT data)
+endforeach()
+
+# mint(1), made from `mint help` at install time (then every command of the packages is built),
+# gzipped as Debian wants it.
+install(CODE "
+  execute_process(COMMAND \"${CMAKE_COMMAND}\" -DMINT=$<TARGET_FILE:mint> -DVERSION=${PROJECT_VERSION}
+                          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/mint.1 -P ${CMAKE_CURRENT_SOURCE_DIR}/man_page.cmake
+                  RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR \"mint.1: the man page could not be made from mint help\")
+  endif()
+  execute_process(COMMAND gzip -9nf ${CMAKE_CURRENT_BINARY_DIR}/mint.1)
+  file(INSTALL ${CMAKE_CURRENT_BINARY_DIR}/mint.1.gz
+       DESTINATION \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_MANDIR}/man1\")
+" COMPONENT mint)
 
 configure_file(systemd/mint@.service.in "${CMAKE_CURRENT_BINARY_DIR}/mint@.service" @ONLY)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/mint@.service" DESTINATION "${MINT_SYSTEMD_UNIT_DIR}" COMPONENT service)
@@ -19,9 +39,29 @@ install(FILES "${CMAKE_CURRENT_BINARY_DIR}/mint@.service" DESTINATION "${MINT_SY
 # --- Debian packages ---------------------------------------------------------------------------
 # Debian wants a copyright file and a compressed changelog in each package's doc folder (a native
 # package: changelog.gz).
-# The Maintainer field and the changelog's signature: who builds the packages (scripts/package.sh
-# passes git's user.name and user.email); lintian refuses the made-up default host.
-set(MINT_PACKAGE_CONTACT "the mint authors <mint@localhost>" CACHE STRING "Maintainer of the Debian packages: Name <email>")
+# The Maintainer field and the changelog's signature: who builds the packages, from the build's
+# configuration (-DMINT_PACKAGE_CONTACT="Name <email>"; else Debian's DEBFULLNAME and DEBEMAIL;
+# else git's user.name and user.email). scripts/package.sh refuses to build without one.
+set(MINT_PACKAGE_CONTACT "" CACHE STRING "Maintainer of the Debian packages: Name <email> (default: DEBFULLNAME <DEBEMAIL>, or git's user)")
+set(MINT_PACKAGE_MAINTAINER "${MINT_PACKAGE_CONTACT}")
+if(NOT MINT_PACKAGE_MAINTAINER AND DEFINED ENV{DEBFULLNAME} AND DEFINED ENV{DEBEMAIL})
+  set(MINT_PACKAGE_MAINTAINER "$ENV{DEBFULLNAME} <$ENV{DEBEMAIL}>")
+endif()
+if(NOT MINT_PACKAGE_MAINTAINER)
+  find_package(Git QUIET)
+  if(GIT_FOUND)
+    execute_process(COMMAND "${GIT_EXECUTABLE}" -C "${PROJECT_SOURCE_DIR}" config user.name OUTPUT_VARIABLE git_name
+                    OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    execute_process(COMMAND "${GIT_EXECUTABLE}" -C "${PROJECT_SOURCE_DIR}" config user.email OUTPUT_VARIABLE git_email
+                    OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    if(git_name AND git_email)
+      set(MINT_PACKAGE_MAINTAINER "${git_name} <${git_email}>")
+    endif()
+  endif()
+endif()
+if(NOT MINT_PACKAGE_MAINTAINER)
+  set(MINT_PACKAGE_MAINTAINER "unknown <unknown@invalid>")  # scripts/package.sh stops on it
+endif()
 string(TIMESTAMP MINT_CHANGELOG_DATE "%a, %d %b %Y %H:%M:%S +0000" UTC)
 configure_file(debian/changelog.in "${CMAKE_CURRENT_BINARY_DIR}/changelog" @ONLY)
 find_program(GZIP_PROGRAM gzip)
@@ -39,7 +79,7 @@ endif()
 
 set(CPACK_PACKAGE_NAME mint)
 set(CPACK_PACKAGE_VENDOR "the mint authors")
-set(CPACK_PACKAGE_CONTACT "${MINT_PACKAGE_CONTACT}")
+set(CPACK_PACKAGE_CONTACT "${MINT_PACKAGE_MAINTAINER}")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
 set(CPACK_PACKAGE_VERSION "${PROJECT_VERSION}")
 set(CPACK_RESOURCE_FILE_LICENSE "${PROJECT_SOURCE_DIR}/LICENSE")
@@ -64,9 +104,18 @@ their commands, configurations and patterns under /usr/share/mint, the
 systemd unit mint@.service and the documents.")
 set(CPACK_DEBIAN_DEV_DESCRIPTION "The SDK of mint: headers, CMake package (find_package(mint)) and contract
 test kits to build mint plugins and commands out of tree.")
-# libmint_sdk is a public shared library in /usr/lib: ldconfig runs from a trigger.
+# libmint_sdk is a public shared library in /usr/lib: ldconfig runs from a trigger. The
+# maintainer scripts create the service's user and follow the instances of mint@.service
+# (deb-systemd-invoke: stopped on remove, restarted on upgrade when they ran; no dangling link
+# after purge).
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/triggers" "activate-noawait ldconfig\n")
-set(CPACK_DEBIAN_RUNTIME_PACKAGE_CONTROL_EXTRA "${CMAKE_CURRENT_BINARY_DIR}/triggers")
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_CONTROL_EXTRA "${CMAKE_CURRENT_BINARY_DIR}/triggers"
+    "${CMAKE_CURRENT_SOURCE_DIR}/debian/postinst" "${CMAKE_CURRENT_SOURCE_DIR}/debian/prerm"
+    "${CMAKE_CURRENT_SOURCE_DIR}/debian/postrm")
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_CONTROL_STRICT_PERMISSION ON)
+# Besides the libraries (shlibdeps): adduser for the user, init-system-helpers for
+# deb-systemd-invoke and deb-systemd-helper.
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS "adduser, init-system-helpers (>= 1.54)")
 # The SDK's headers use Eigen and spdlog (mintConfig.cmake finds them); the test kits GoogleTest.
 set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS
     "mint (= ${PROJECT_VERSION}), libeigen3-dev (>= 3.4), libspdlog-dev, libfmt-dev, cmake (>= 3.25)")

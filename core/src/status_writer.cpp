@@ -15,8 +15,9 @@ double unix_now_s() {
 }
 }  // namespace
 
-StatusWriter::StatusWriter(std::filesystem::path file, RunStatus base, const LiveCounters& live)
-    : file_(std::move(file)), status_(std::move(base)), live_(live) {
+StatusWriter::StatusWriter(std::filesystem::path file, RunStatus base, const LiveCounters& live,
+                           std::filesystem::path also)
+    : file_(std::move(file)), also_(std::move(also)), status_(std::move(base)), live_(live) {
   status_.started_unix_s = unix_now_s();
   std::error_code ec;
   if (file_.has_parent_path()) std::filesystem::create_directories(file_.parent_path(), ec);  // write() says so
@@ -24,9 +25,12 @@ StatusWriter::StatusWriter(std::filesystem::path file, RunStatus base, const Liv
 }
 
 void StatusWriter::observe(const sdk::Event& e) {
-  const std::string line = "[" + std::to_string(static_cast<double>(e.stamp_ns) * 1e-9) + " s] " + e.source + ": " +
-                           EventQueue::format_message(e);
-  if (std::string_view(e.message).starts_with("link ")) status_.link = line;
+  // format_message() names the source already ("robot: link silent ...").
+  const std::string line =
+      fmt::format("[{:.3f} s] {}", static_cast<double>(e.stamp_ns) * 1e-9, EventQueue::format_message(e));
+  const std::string_view message(e.message ? e.message : "");
+  if (message.starts_with("link ")) status_.link = line;
+  if (message.starts_with("sender ")) status_.senders = line;  // foreign or refused, a line a second at most
   if (e.level == sdk::EventLevel::warn || e.level == sdk::EventLevel::error) status_.last_problem = line;
 }
 
@@ -49,7 +53,9 @@ void StatusWriter::write() {
   status_.last_core_fault = fault == 0 ? "" : to_string(static_cast<CoreFault>(fault));
   status_.last_fault_tick = live_.last_fault_tick.load(std::memory_order_relaxed);
   status_.updated_unix_s = unix_now_s();
-  if (!replace_file(file_, to_json(status_)) && !warned_) {
+  const std::string text = to_json(status_);
+  if (!also_.empty()) replace_file(also_, text);  // the run folder exists: prepare_output made it
+  if (!replace_file(file_, text) && !warned_) {
     warned_ = true;
     if (auto log = spdlog::get("mint"))
       log->warn("cannot write the status file {}; mint status will not see this run", file_.string());

@@ -1,6 +1,7 @@
 // The kuka_rsi plugin against a hand-driven controller socket on loopback.
 #include "rsi_test_support.hpp"
 
+#include <mint/alloc_counter.hpp>
 #include <mint/sdk/geometry.hpp>
 #include <mint/sdk/robot.hpp>
 #include <support/plugin_fixture.hpp>
@@ -53,6 +54,16 @@ TEST_F(KukaRsiTest, ConfigurationErrorsNameTheKey) {
   EXPECT_NE(creation_error(*this, params(", controller: \"robot\"")).find("controller"), std::string::npos);
   EXPECT_NE(creation_error(*this, params(", sen_type: \"Im Free\"")).find("sen_type"), std::string::npos);
   EXPECT_NE(creation_error(*this, params(", late_limit: 0")).find("late_limit"), std::string::npos);
+  const std::string early = creation_error(*this, params(", silent_after_ms: 200, new_session_after_ms: 100"));
+  EXPECT_NE(early.find("new_session_after_ms"), std::string::npos) << early;
+  EXPECT_NE(early.find("must be at least silent_after_ms (200): a session cannot be replaced while it is live"),
+            std::string::npos)
+      << early;
+  const std::string port0 = creation_error(*this, params(", controller: \"127.0.0.1:0\""));
+  EXPECT_NE(port0.find("port 0 pins nothing: give the controller's source port"), std::string::npos) << port0;
+  const std::string bad = creation_error(*this, params(", controller: \"127.0.0.1:99999\""));
+  EXPECT_NE(bad.find("expected the controller's IP address or IP:PORT"), std::string::npos) << bad;
+  EXPECT_EQ(creation_error(*this, params(", controller: \"[::1]:49152\"")), "");
 }
 
 TEST_F(KukaRsiTest, AnnouncesItsLimitsAndPacesTheCycle) {
@@ -114,10 +125,20 @@ TEST_F(KukaRsiTest, AutoIsForLoopbackOnly) {
   EXPECT_EQ(error_with("{listen: \"[::1]:0\", max_step_rotation_deg: 0.1, max_step_translation_mm: 0.5}"), "");
 }
 
+// The packet with `ipoc` is the one received (and answered); `other` is never answered.
+void expect_only_answered(sdk::RobotInterface& robot, std::uint64_t ipoc, RawController& other) {
+  sdk::RobotState s;
+  ASSERT_EQ(robot.receive(kWait, s), sdk::Result::ok);
+  EXPECT_EQ(s.ipoc, ipoc);
+  robot.send(sdk::Correction::zero());
+  EXPECT_FALSE(other.reply(20'000'000).has_value());
+}
+
 // The link: connected, silent after silent_after_ms, a new session from a new port (a restarted
-// RSI program) answered there; a second sender during a live session dropped and counted.
+// RSI program) answered there once the old sender was quiet for new_session_after_ms; a sender
+// of another host during the live session dropped and counted as foreign.
 TEST_F(KukaRsiTest, ANewSessionFromANewPortIsAnsweredAfterASilence) {
-  auto robot = make(params(", silent_after_ms: 20"));
+  auto robot = make(params(", silent_after_ms: 20, new_session_after_ms: 30"));
   const auto target = rsi::testing::listening_on(*robot);
   sdk::RobotState s;
   {
@@ -130,7 +151,7 @@ TEST_F(KukaRsiTest, ANewSessionFromANewPortIsAnsweredAfterASilence) {
   }
   EXPECT_EQ(robot->receive(40'000'000, s), sdk::Result::timeout);  // the first program ended
   EXPECT_EQ(report_of(*robot).texts.at("link_state"), "silent");
-  RawController restarted(target), intruder(target);
+  RawController restarted(target), other_host(target, "127.0.0.2:0");
   restarted.send(rob_packet(12));  // its IPOC from its start value, from a new port
   ASSERT_EQ(robot->receive(kWait, s), sdk::Result::ok);
   EXPECT_EQ(s.ipoc, 12u);
@@ -138,18 +159,176 @@ TEST_F(KukaRsiTest, ANewSessionFromANewPortIsAnsweredAfterASilence) {
   const auto reply = restarted.reply();
   ASSERT_TRUE(reply.has_value());
   EXPECT_EQ(reply->ipoc, 12u);
-  intruder.send(rob_packet(24));  // while the new session is live
+  other_host.send(rob_packet(24));  // while the new session is live
   restarted.send(rob_packet(24));
-  ASSERT_EQ(robot->receive(kWait, s), sdk::Result::ok);
-  EXPECT_EQ(s.ipoc, 24u);
-  robot->send(sdk::Correction::zero());
-  EXPECT_FALSE(intruder.reply(20'000'000).has_value());
+  expect_only_answered(*robot, 24, other_host);
   const auto r = report_of(*robot);
   EXPECT_EQ(r.at("link_sessions"), 2.0);
   EXPECT_EQ(r.at("link_silences"), 1.0);
   EXPECT_EQ(r.at("foreign_dropped"), 1.0);
+  EXPECT_EQ(r.at("contested_dropped"), 0.0);
   EXPECT_EQ(r.at("stale"), 0.0);  // the new base is no reordering
   EXPECT_EQ(r.texts.at("link_state"), "connected");
+  EXPECT_EQ(host.channels.get(host.channels.find("robot.foreign_packets")), 1.0);
+}
+
+std::string port_text(const RawController& c) { return std::to_string(c.socket.local_endpoint().port()); }
+
+// Takeover during a live session: a second sender of the controller's host (another port) is a
+// contested link: the session's packet is answered with zero and Stop, the run's reason names
+// both senders, the impostor is never answered.
+TEST_F(KukaRsiTest, ASecondPortOfTheControllersHostDuringASessionIsAContestedLinkAndStops) {
+  auto robot = make();
+  ASSERT_EQ(robot->activate(), sdk::Result::ok);  // moving: the contest turns a correction to zero
+  const auto target = rsi::testing::listening_on(*robot);
+  RawController controller(target), impostor(target);
+  controller.send(rob_packet(100));
+  sdk::RobotState s;
+  ASSERT_EQ(robot->receive(kWait, s), sdk::Result::ok);
+  sdk::Correction c = sdk::Correction::zero();
+  c.delta.translation() = sdk::Vec3(0.1, 0, 0);
+  robot->send(c);
+  const auto first = controller.reply();
+  ASSERT_TRUE(first.has_value());
+  EXPECT_DOUBLE_EQ(first->rkorr[0], 0.1);
+  impostor.send(rob_packet(112));
+  controller.send(rob_packet(112));
+  EXPECT_EQ(robot->receive(kWait, s), sdk::Result::stopped);
+  const auto stop = controller.reply();
+  ASSERT_TRUE(stop.has_value());
+  EXPECT_EQ(stop->ipoc, 112u);
+  EXPECT_TRUE(stop->stop);
+  for (double v : stop->rkorr) EXPECT_EQ(v, 0.0);
+  EXPECT_FALSE(impostor.reply(20'000'000).has_value());
+  const std::string reason = "link contested: packets from 127.0.0.1:" + port_text(controller) +
+                             " (the session) and 127.0.0.1:" + port_text(impostor) + ", both of the controller's host";
+  ASSERT_NE(robot->stop_reason(), nullptr);
+  EXPECT_EQ(std::string(robot->stop_reason()), reason);
+  const auto r = report_of(*robot);
+  EXPECT_EQ(r.texts.at("stop_reason"), "contested");
+  EXPECT_EQ(r.at("contested_dropped"), 1.0);
+  EXPECT_EQ(r.at("stop_replies"), 1.0);
+}
+
+// Takeover during a silence: another port of the controller's host is refused until the session's
+// sender has been quiet for new_session_after_ms, and the real controller resumes; after that
+// silence the other port may begin a session (the documented trade-off), and the real controller
+// coming back contests it at once: Stop, never a silent choice.
+TEST_F(KukaRsiTest, DuringASilenceAnotherPortIsRefusedUntilNewSessionAfter) {
+  auto robot = make(params(", silent_after_ms: 20, new_session_after_ms: 150"));
+  const auto target = rsi::testing::listening_on(*robot);
+  RawController controller(target), impostor(target);
+  sdk::RobotState s;
+  controller.send(rob_packet(1000));
+  ASSERT_EQ(robot->receive(kWait, s), sdk::Result::ok);
+  robot->send(sdk::Correction::zero());
+  ASSERT_TRUE(controller.reply().has_value());
+  EXPECT_EQ(robot->receive(40'000'000, s), sdk::Result::timeout);  // silent now (20 ms < 40 ms < 150 ms)
+  impostor.send(rob_packet(5));
+  EXPECT_EQ(robot->receive(30'000'000, s), sdk::Result::timeout);
+  EXPECT_FALSE(impostor.reply(10'000'000).has_value());
+  EXPECT_EQ(report_of(*robot).at("refused_dropped"), 1.0);
+  EXPECT_EQ(host.channels.get(host.channels.find("robot.refused_packets")), 1.0);
+  controller.send(rob_packet(1012));  // the controller resumes its session
+  ASSERT_EQ(robot->receive(kWait, s), sdk::Result::ok);
+  EXPECT_EQ(s.ipoc, 1012u);
+  robot->send(sdk::Correction::zero());
+  ASSERT_TRUE(controller.reply().has_value());
+  EXPECT_EQ(report_of(*robot).at("link_sessions"), 1.0);
+
+  EXPECT_EQ(robot->receive(200'000'000, s), sdk::Result::timeout);  // quiet for more than 150 ms
+  impostor.send(rob_packet(17));
+  ASSERT_EQ(robot->receive(kWait, s), sdk::Result::ok);
+  EXPECT_EQ(s.ipoc, 17u);
+  robot->send(sdk::Correction::zero());
+  ASSERT_TRUE(impostor.reply().has_value());
+  EXPECT_EQ(report_of(*robot).at("link_sessions"), 2.0);
+  controller.send(rob_packet(1024));  // locked out: said at once
+  impostor.send(rob_packet(29));
+  EXPECT_EQ(robot->receive(kWait, s), sdk::Result::stopped);
+  const auto stop = impostor.reply();
+  ASSERT_TRUE(stop.has_value());
+  EXPECT_TRUE(stop->stop);
+  EXPECT_EQ(std::string(robot->stop_reason()), "link contested: packets from 127.0.0.1:" + port_text(impostor) +
+                                                   " (the session) and 127.0.0.1:" + port_text(controller) +
+                                                   ", both of the controller's host");
+}
+
+// receive() and send() run in the cycle: a foreign sender, a silence, a refused sender and a
+// contested link (their counting, their log lines, the Stop) allocate nothing. The packets are
+// queued before each counted call (making them allocates, in the test).
+TEST_F(KukaRsiTest, ForeignRefusedAndContestedSendersAllocateNothingInTheCycle) {
+  auto robot = make(params(", silent_after_ms: 20, new_session_after_ms: 1000"));
+  const auto target = rsi::testing::listening_on(*robot);
+  RawController controller(target), impostor(target), other_host(target, "127.0.0.2:0");
+  const std::string p100 = rob_packet(100), p112 = rob_packet(112), p124 = rob_packet(124), p136 = rob_packet(136);
+  const std::string p5 = rob_packet(5), p7 = rob_packet(7);
+  sdk::RobotState s;
+  controller.send(p100);
+  ASSERT_EQ(robot->receive(kWait, s), sdk::Result::ok);  // the session begins (outside the count)
+  robot->send(sdk::Correction::zero());
+  const auto counted = [&](const auto& cycle_step) {
+    mint::testing::AllocScope scope;
+    cycle_step();
+    return scope.count();
+  };
+  other_host.send(p112);
+  controller.send(p112);
+  EXPECT_EQ(counted([&] {
+              EXPECT_EQ(robot->receive(kWait, s), sdk::Result::ok);
+              robot->send(sdk::Correction::zero());
+            }),
+            0u)
+      << "a foreign sender";
+  EXPECT_EQ(counted([&] { EXPECT_EQ(robot->receive(40'000'000, s), sdk::Result::timeout); }), 0u) << "a silence";
+  impostor.send(p5);
+  EXPECT_EQ(counted([&] { EXPECT_EQ(robot->receive(30'000'000, s), sdk::Result::timeout); }), 0u) << "refused";
+  controller.send(p124);
+  EXPECT_EQ(counted([&] {
+              EXPECT_EQ(robot->receive(kWait, s), sdk::Result::ok);
+              robot->send(sdk::Correction::zero());
+            }),
+            0u)
+      << "the session resumes";
+  impostor.send(p7);
+  controller.send(p136);
+  EXPECT_EQ(counted([&] { EXPECT_EQ(robot->receive(kWait, s), sdk::Result::stopped); }), 0u) << "contested";
+  const auto r = report_of(*robot);
+  EXPECT_EQ(r.at("foreign_dropped"), 1.0);
+  EXPECT_EQ(r.at("refused_dropped"), 1.0);
+  EXPECT_EQ(r.at("contested_dropped"), 1.0);
+  // connected, foreign, silent, connected again, contested: the refused sender came within the
+  // second of the foreign one's line, so it waits for the next line (a line a second at most).
+  EXPECT_EQ(host.events.count, 5);
+  EXPECT_GT(counted([&] { report_of(*robot); }), 0u) << "the counter sees allocations in calls into the plugin";
+}
+
+// A pinned port: only that socket is the controller, in a session, in a silence and after it.
+TEST_F(KukaRsiTest, APinnedPortIsTheOnlyController) {
+  const auto probe = rsi::testing::endpoint("127.0.0.1:0");
+  rsi::UdpSocket placeholder(probe);  // a free port to pin, known before the plugin exists
+  const std::string pinned = "127.0.0.1:" + std::to_string(placeholder.local_endpoint().port());
+  placeholder = rsi::UdpSocket();
+  auto robot = make(params(", silent_after_ms: 20, new_session_after_ms: 20, controller: \"" + pinned + "\""));
+  const auto target = rsi::testing::listening_on(*robot);
+  RawController impostor(target), controller(target, pinned);
+  sdk::RobotState s;
+  impostor.send(rob_packet(1));  // before any session
+  controller.send(rob_packet(500));
+  ASSERT_EQ(robot->receive(kWait, s), sdk::Result::ok);
+  EXPECT_EQ(s.ipoc, 500u);
+  robot->send(sdk::Correction::zero());
+  ASSERT_TRUE(controller.reply().has_value());
+  impostor.send(rob_packet(2));                                    // during the session: foreign, not contested
+  EXPECT_EQ(robot->receive(60'000'000, s), sdk::Result::timeout);  // and then a silence of 60 ms
+  impostor.send(rob_packet(3));                                    // after the silence
+  controller.send(rob_packet(512));
+  expect_only_answered(*robot, 512, impostor);
+  const auto r = report_of(*robot);
+  EXPECT_EQ(r.at("foreign_dropped"), 3.0);
+  EXPECT_EQ(r.at("contested_dropped"), 0.0);
+  EXPECT_EQ(r.at("link_sessions"), 1.0);
+  EXPECT_EQ(robot->stop_reason(), nullptr);
 }
 
 // The end policy: a silence of end_after_silence_ms ends with the reason in words.
@@ -304,7 +483,7 @@ TEST_F(KukaRsiTest, DropsDuplicatesAndReorderedPacketsAndCountsGaps) {
 TEST_F(KukaRsiTest, AnswersOnlyTheFirstSenderInAutoMode) {
   auto robot = make();
   const auto target = rsi::testing::listening_on(*robot);
-  RawController controller(target), intruder(target);
+  RawController controller(target), intruder(target, "127.0.0.2:0");
   controller.send(rob_packet(1));
   sdk::RobotState s;
   ASSERT_EQ(robot->receive(kWait, s), sdk::Result::ok);
@@ -313,7 +492,7 @@ TEST_F(KukaRsiTest, AnswersOnlyTheFirstSenderInAutoMode) {
   intruder.send(rob_packet(13));
   EXPECT_EQ(robot->receive(100'000'000, s), sdk::Result::timeout);
   EXPECT_FALSE(intruder.reply(50'000'000).has_value());
-  EXPECT_EQ(report_of(*robot).at("foreign_dropped"), 1.0);
+  EXPECT_EQ(report_of(*robot).at("foreign_dropped"), 1.0);  // another host, while the session is live
 }
 
 TEST_F(KukaRsiTest, AnswersOnlyTheConfiguredControllerAddress) {
