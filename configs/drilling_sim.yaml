@@ -1,8 +1,9 @@
 # Drilling with the compact DFP in simulation: the perpendicularity module squares the
 # end-effector to a plate tilted 1.5 deg about y and -1 deg about x; once it has been square for
 # 25 cycles, drilling_feed feeds the drill 8 mm along its axis (4 mm/s, ramp 20 mm/s^2), dwells
-# 0.3 s, retracts at 8 mm/s and asks the robot to stop. The perpendicularity correction stays
-# active during the feed (modules are composed in this order; see docs/architecture.md).
+# 0.3 s, retracts at 8 mm/s and asks the robot to stop. While the drill is in the material the
+# interlock holds the perpendicularity correction: the tool is not turned with the bit in the
+# hole (docs/safety.md, "Interlocks").
 #
 #   mint run configs/drilling_sim.yaml --out runs/drilling
 mint: 1
@@ -50,6 +51,10 @@ modules:
       retract_speed_mm_s: 8.0
       on_square_lost: retract
       stop_when_done: true
+# Evaluated by the core every tick after the modules, on this tick's channels: perp's increments
+# are held (core.held.perp = 1) while drill.in_material is 1.
+interlocks:
+  - { when: "drill.in_material == 1", hold: [perp] }
 # The simulated world (plugins/worlds/sim_plane): created before the robot, the sensors and the
 # modules; advanced every cycle from the robot's reported flange pose. It writes the truth (the
 # true tilt) in the module frame: report_frames reuses the module's mount (the YAML alias).

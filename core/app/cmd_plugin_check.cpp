@@ -9,6 +9,7 @@
 #include <mint/core/loader.hpp>
 #include <mint/core/plugin_host.hpp>
 #include <mint/core/runtime.hpp>
+#include <mint/sdk/channel_host.hpp>
 #include <mint/sdk/geometry.hpp>
 #include <mint/testkit/compensator_checks.hpp>
 #include <mint/testkit/estimator_checks.hpp>
@@ -253,7 +254,7 @@ struct ModuleContext {
         throw sdk::ConfigError("--channel", 0, 0, text, "expected NAME=VALUE (a number), e.g. upstream.ready=1");
       sdk::ChannelId id = host.channels().find(name);
       if (id == sdk::kNoChannel) id = host.channels().add(name);
-      host.channels().set(id, value);
+      sdk::ChannelHost::set(host.channels(), id, value);  // the checking host sets what the context gives
     }
   }
 };

@@ -1,6 +1,7 @@
 #include <mint/core/config.hpp>
 
 #include <mint/core/arbitration.hpp>
+#include <mint/core/interlocks.hpp>
 
 #include <mint/sdk/geometry.hpp>
 
@@ -136,8 +137,8 @@ RunConfig build(const Params& root, const std::string& file, sdk::ConfigErrorCol
   if (!root.is_map()) root.fail("", "expected a map at the top level");
   // Each part is checked even when an earlier one failed: one pass reports every error.
   errors.collect([&] {
-    root.reject_unknown_keys(
-        {"mint", "description", "cycle", "limits", "world", "robot", "modules", "record", "plugin_path", "live"});
+    root.reject_unknown_keys({"mint", "description", "cycle", "limits", "world", "robot", "modules", "interlocks",
+                              "record", "plugin_path", "live"});
   });
   errors.collect([&] {
     const auto version = root.integer("mint");
@@ -149,6 +150,9 @@ RunConfig build(const Params& root, const std::string& file, sdk::ConfigErrorCol
   errors.collect([&] { read_limits(root.child("limits"), cfg.limits); });
   errors.collect([&] { cfg.robot = read_entry(root.child("robot"), "robot"); });
   read_plugins(root, cfg, errors);
+  errors.collect([&] {
+    if (root.has("interlocks")) cfg.interlocks = read_interlocks(root.child("interlocks"), cfg.modules);
+  });
   errors.collect([&] { read_record(root.child_or_empty("record"), cfg); });
   errors.collect([&] { read_plugin_path(root, file, cfg); });
   errors.collect([&] {

@@ -39,6 +39,31 @@ constexpr std::int64_t kReceiveBackstopNs = 1'000'000'000;
 
 double period_s_of(const RunConfig& cfg) { return static_cast<double>(cfg.cycle.period_ns) * 1e-9; }
 
+// Motion, as arbitration counts it: above its thresholds (below is rounding).
+bool moves(const sdk::Pose& delta) noexcept {
+  return delta.translation().norm() > kMaskCountMm || sdk::rotation_angle_rad(delta.linear()) > kMaskCountRad;
+}
+
+// What the limits left of a request: the ratio of the sent to the requested translation and
+// rotation (the larger of the two that moved; one factor for both when the step limit scaled it).
+double factor_left(const sdk::Pose& requested, const sdk::Pose& sent) noexcept {
+  const double tr = requested.translation().norm(), rr = sdk::rotation_angle_rad(requested.linear());
+  double f = 0.0;
+  if (tr > kMaskCountMm) f = sent.translation().norm() / tr;
+  if (rr > kMaskCountRad) f = std::max(f, sdk::rotation_angle_rad(sent.linear()) / rr);
+  return tr > kMaskCountMm || rr > kMaskCountRad ? f : 1.0;
+}
+
+// The increment with its rotation vector and translation scaled by f.
+sdk::Pose scaled(const sdk::Pose& delta, double f) noexcept {
+  if (f == 1.0) return delta;
+  const Eigen::AngleAxisd aa(delta.linear());
+  sdk::Pose out = sdk::Pose::Identity();
+  out.linear() = Eigen::AngleAxisd(aa.angle() * f, aa.axis()).toRotationMatrix();
+  out.translation() = delta.translation() * f;
+  return out;
+}
+
 // A module without budget_us gets one period on a real clock and none offline (there wall time
 // says nothing about the run, and results must not depend on it).
 std::int64_t budget_of(const RunConfig& cfg, std::size_t i) {
@@ -73,7 +98,11 @@ Cycle::Cycle(const CycleParts& parts, const CoreChannels& channels, const RunOpt
       limiter_(cfg_.limits),
       row_(1 + parts.channels.size() + kTelemetryExtraColumns, sdk::kNaN),
       outputs_(parts.modules.size()),
-      contributes_(parts.modules.size(), 0) {
+      contributes_(parts.modules.size(), 0),
+      held_(parts.modules.size(), 0),
+      moved_(parts.modules.size(), 0),
+      masked_bits_(parts.modules.size(), 0),
+      told_(parts.modules.size()) {
   const std::size_t n = parts.modules.size();
   stage_names_.reserve(n + 2);
   stage_names_.push_back(cfg_.robot.instance + ".receive");
@@ -109,10 +138,12 @@ std::uint64_t Cycle::run() {
     }
     if (world() == Flow::end) break;
     if (modules() == Flow::end) break;
+    interlocks();
     arbitration();
     compose();
     limit();
     if (send() == Flow::end) break;
+    tell();
     record();
     if (supervise() == Flow::end) {
       ++tick_;  // this tick was recorded: it counts
@@ -199,6 +230,7 @@ Cycle::Flow Cycle::modules() noexcept {
     if (!module_active_[i]) continue;
     sdk::ModuleOutput& out = outputs_[i];
     out = sdk::ModuleOutput{};
+    ctx_.own = told_[i];  // what became of its command of the previous tick
     watchdog_.arm(stage_names_[1 + i].c_str(), cfg_.cycle.watchdog_ns);
     const sdk::Result r = parts_.modules[i]->update(ctx_, out);
     const sdk::TimeNs tn = mono_.now_ns();
@@ -267,10 +299,23 @@ void Cycle::on_module_fault(std::size_t i, CoreFault f, sdk::Result r, sdk::Time
   }
 }
 
+void Cycle::interlocks() noexcept {
+  // On this tick's channels, every module's written (docs/safety.md, "Interlocks").
+  parts_.interlocks.evaluate(parts_.channels, held_);
+  for (std::size_t i = 0; i < parts_.modules.size(); ++i) {
+    moved_[i] = contributes_[i] && moves(outputs_[i].correction.delta) ? 1 : 0;
+    parts_.channels.set(ch_.held[i], held_[i] ? 1.0 : 0.0);
+    if (!held_[i]) continue;
+    ++arbitration_[i].held_ticks;
+    outputs_[i].correction.delta.setIdentity();  // a stop request stays: holding is no motion
+  }
+}
+
 void Cycle::arbitration() noexcept {
   // Only what each module claims, named in its pivot frame (docs/architecture.md).
   for (std::size_t i = 0; i < parts_.modules.size(); ++i) {
     parts_.channels.set(ch_.masked[i], 0.0);
+    masked_bits_[i] = 0;
     if (!contributes_[i]) continue;
     sdk::ModuleOutput& out = outputs_[i];
     const Masked mk = mask_to_claims(out.correction.delta, out.pivot, parts_.claims[i]);
@@ -279,6 +324,7 @@ void Cycle::arbitration() noexcept {
     ++a.masked_ticks;
     a.max_removed_mm = std::max(a.max_removed_mm, mk.translation_mm);
     a.max_removed_deg = std::max(a.max_removed_deg, sdk::rad2deg(mk.rotation_rad));
+    masked_bits_[i] = mk.removed.bits();
     parts_.channels.set(ch_.masked[i], static_cast<double>(mk.removed.bits()));
   }
 }
@@ -298,7 +344,9 @@ void Cycle::compose() noexcept {
 }
 
 void Cycle::limit() noexcept {
+  requested_ = merged_;
   limited_ = limiter_.apply(merged_);
+  limit_factor_ = limited_ == LimitOutcome::within ? 1.0 : factor_left(requested_, merged_);
   if (limited_ != LimitOutcome::within) ++res_.limited_steps;
 }
 
@@ -311,7 +359,8 @@ Cycle::Flow Cycle::send() noexcept {
   const sdk::Result sr = parts_.robot.send(cmd);
   watchdog_.disarm();
   if (watchdog_.tripped()) return Flow::end;
-  if (sdk::failed(sr)) {
+  sent_ok_ = !sdk::failed(sr);
+  if (!sent_ok_) {
     ++res_.robot_errors;
     ctx_.last_sent.setIdentity();
     limiter_.not_sent();
@@ -321,6 +370,25 @@ Cycle::Flow Cycle::send() noexcept {
   }
   t_sent_ = mono_.now_ns();
   return Flow::next;
+}
+
+void Cycle::tell() noexcept {
+  const bool went = sent_ok_ && tick_fault_ == CoreFault::none;
+  const bool limited = limited_ != LimitOutcome::within;
+  for (std::size_t i = 0; i < parts_.modules.size(); ++i) {
+    sdk::CommandOutcome& o = told_[i];
+    o.held = held_[i] != 0;
+    o.masked = masked_bits_[i];
+    o.sent = went;
+    o.limited = limited;
+    o.limit_factor = went ? limit_factor_ : 0.0;
+    o.applied = went && contributes_[i] ? scaled(outputs_[i].correction.delta, limit_factor_) : sdk::Pose::Identity();
+    if (!moved_[i]) continue;
+    ModuleArbitration& a = arbitration_[i];
+    ++a.moved_ticks;
+    if (limited) ++a.limited_ticks;
+    if (!moves(o.applied)) ++a.removed_ticks;
+  }
 }
 
 void Cycle::record() noexcept {

@@ -1,13 +1,15 @@
 #pragma once
 // The cycle, stage by stage (docs/architecture.md, "The cycle"):
 //
-//   receive → [world] → modules → arbitration → compose → limit → send → record → supervise
+//   receive → [world] → modules → interlocks → arbitration → compose → limit → send → tell → record
+//   → supervise
 //
 // Runtime::run sets a run up (run_setup.hpp), hands it to a Cycle, and writes the summary
 // (run_summary.hpp) when the loop has ended. A Cycle allocates everything its stages touch in
 // its constructor: no stage allocates, takes a lock or throws.
 #include <mint/core/clock.hpp>
 #include <mint/core/event_queue.hpp>
+#include <mint/core/interlocks.hpp>
 #include <mint/core/limits.hpp>
 #include <mint/core/recorder.hpp>
 #include <mint/core/run_status.hpp>
@@ -38,6 +40,7 @@ struct CycleParts {
   const std::vector<sdk::Owned<sdk::Module>>& modules;
   const std::vector<std::string>& module_names;
   const std::vector<sdk::DofSet>& claims;
+  Interlocks& interlocks;  // `interlocks:` resolved against the channels (none: no rules)
   sdk::Channels& channels;
   EventQueue& events;
   spdlog::logger& log;
@@ -45,12 +48,15 @@ struct CycleParts {
 
 // The core's own channels in run.csv (run_setup.hpp adds them).
 struct CoreChannels {
-  sdk::ChannelId cycle_us{}, limited{}, robot_valid{};
-  sdk::ChannelId fault{};               // CoreFault of this tick
-  sdk::ChannelId fault_module{};        // 1-based, 0 = none
-  std::array<sdk::ChannelId, 6> cmd{};  // x, y, z in mm, rx, ry, rz in deg
+  sdk::OwnedChannel cycle_us, limited, robot_valid;
+  sdk::OwnedChannel fault;                 // CoreFault of this tick
+  sdk::OwnedChannel fault_module;          // 1-based, 0 = none
+  std::array<sdk::OwnedChannel, 6> cmd{};  // x, y, z in mm, rx, ry, rz in deg
   // Per module: the DOFs removed from its increment this tick (bits x=1 .. rz=32; arbitration.hpp).
-  std::vector<sdk::ChannelId> masked;
+  std::vector<sdk::OwnedChannel> masked;
+  // Per module: 1 while an interlock holds it. Added for the modules an interlock names (the
+  // others' handles write nothing).
+  std::vector<sdk::OwnedChannel> held;
 };
 
 // How long a run is: the tick count to stop at (~0 when unbounded) and how often it reports progress.
@@ -88,6 +94,7 @@ class Cycle {
   const PeriodicScheduler& scheduler() const noexcept { return scheduler_; }
   const std::vector<ModuleFaults>& faults() const noexcept { return faults_; }
   const std::vector<ModuleArbitration>& arbitration() const noexcept { return arbitration_; }
+  const std::vector<Interlocks::Rule>& interlock_rules() const noexcept { return parts_.interlocks.rules(); }
   // Where the cycle publishes its counters for status.json (relaxed atomic stores, every tick).
   void publish_to(LiveCounters* live) noexcept { live_ = live; }
 
@@ -100,10 +107,12 @@ class Cycle {
   Flow receive();               // the robot's state; the tick's time
   Flow world();                 // the simulated world follows the robot's reported state
   Flow modules() noexcept;      // every active module's update(), checked and supervised
+  void interlocks() noexcept;   // the held modules' increments replaced by the identity
   void arbitration() noexcept;  // each increment masked to its module's claims
   void compose() noexcept;      // the increments composed in configuration order
   void limit() noexcept;        // the core's limits (limits.hpp)
   Flow send() noexcept;         // the command to the robot
+  void tell() noexcept;         // what became of each module's command (CycleContext::own, counters)
   void record() noexcept;       // the core's channels and the row of run.csv
   void publish() noexcept;      // the counters for status.json
   Flow supervise();             // stop requests, on_fault: stop, progress
@@ -148,9 +157,16 @@ class Cycle {
   sdk::TimeNs t_start_ = 0, t_received_ = 0, t_module_ = 0, t_sending_ = 0, t_sent_ = 0;
   std::vector<sdk::ModuleOutput> outputs_;  // per module
   std::vector<char> contributes_;           // per module: its output goes into the command
+  std::vector<char> held_;                  // per module: an interlock holds it this tick
+  std::vector<char> moved_;                 // per module: it asked for motion this tick
+  std::vector<std::uint8_t> masked_bits_;   // per module: the DOFs arbitration removed this tick
+  std::vector<sdk::CommandOutcome> told_;   // per module: given to it with the next tick's context
   CoreFault tick_fault_ = CoreFault::none;
   std::size_t fault_module_ = 0;
   sdk::Pose merged_ = sdk::Pose::Identity();
+  sdk::Pose requested_ = sdk::Pose::Identity();  // merged_ before the limits
+  double limit_factor_ = 1.0;                    // what the limits left of requested_
+  bool sent_ok_ = false;
   bool stop_requested_ = false;
   LimitOutcome limited_ = LimitOutcome::within;
 };

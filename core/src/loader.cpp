@@ -1,5 +1,6 @@
 // Plugin loader: Boost.DLL underneath, every failure turned into a sentence that names the file.
 #include <mint/core/loader.hpp>
+#include <mint/sdk/channel_host.hpp>
 #include <mint/sdk/names.hpp>
 
 #include <boost/dll/shared_library.hpp>
@@ -440,6 +441,7 @@ sdk::Owned<sdk::Plugin> PluginLoader::create(const sdk::PluginInfo& info, const 
   char error[16384] = {0};  // room for every error of a module and of the plugins it creates
   sdk::Plugin* object = nullptr;
   try {
+    const sdk::ChannelHost::Scope owner(ctx.channels, ctx.instance_name);  // its channels are "<instance>.*"
     object = info.create(with_schema, error, sizeof error);
   } catch (const std::exception& ex) {  // a hand-written factory that lets an exception out
     throw LoadError(who.lines(ex.what()));

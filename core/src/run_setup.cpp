@@ -10,7 +10,8 @@
 
 namespace mint::core {
 
-CoreChannels add_core_channels(sdk::Channels& channels, const std::vector<std::string>& module_names) {
+CoreChannels add_core_channels(sdk::Channels& channels, const std::vector<std::string>& module_names,
+                               const Interlocks& interlocks) {
   CoreChannels c;
   c.cycle_us = channels.add("core.cycle_us");
   c.limited = channels.add("core.limited");
@@ -27,6 +28,10 @@ CoreChannels add_core_channels(sdk::Channels& channels, const std::vector<std::s
   c.cmd = {channels.add("core.cmd_x_mm"),   channels.add("core.cmd_y_mm"),   channels.add("core.cmd_z_mm"),
            channels.add("core.cmd_rx_deg"), channels.add("core.cmd_ry_deg"), channels.add("core.cmd_rz_deg")};
   for (const auto& n : module_names) c.masked.push_back(channels.add("core.masked." + n));
+  c.held.resize(module_names.size());
+  for (const auto& rule : interlocks.rules())
+    for (std::size_t i : rule.modules)
+      if (c.held[i].id() == sdk::kNoChannel) c.held[i] = channels.add("core.held." + module_names[i]);
   channels.freeze();
   return c;
 }

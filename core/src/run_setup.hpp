@@ -12,9 +12,11 @@
 
 namespace mint::core {
 
-// Adds the core's channels (core.cycle_us, core.limited, ..., core.masked.<module>) and freezes
-// the table: from here on nothing is added.
-CoreChannels add_core_channels(sdk::Channels& channels, const std::vector<std::string>& module_names);
+// Adds the core's channels (core.cycle_us, core.limited, ..., core.masked.<module>, and
+// core.held.<module> for each module an interlock holds) and freezes the table: from here on
+// nothing is added.
+CoreChannels add_core_channels(sdk::Channels& channels, const std::vector<std::string>& module_names,
+                               const Interlocks& interlocks);
 
 // Creates the output folder, names run.csv and summary.json in `result`; returns run.csv's
 // columns: time_s, then every channel.

@@ -44,6 +44,8 @@ void collect(const Cycle& cycle, const Recorder& recorder, const EventQueue& eve
   res.jitter_max_us = jit.max;
   res.module_faults = cycle.faults();
   res.arbitration = cycle.arbitration();
+  res.interlocks.clear();
+  for (const auto& rule : cycle.interlock_rules()) res.interlocks.push_back({rule.when, rule.hold, rule.active_ticks});
 }
 
 nlohmann::json counters_json(const RunConfig& cfg, const RunResult& res) {
@@ -74,11 +76,21 @@ nlohmann::json counters_json(const RunConfig& cfg, const RunResult& res) {
                                   {"deactivated", f.deactivated},
                                   {"ticks", f.ticks},
                                   {"faulty_ticks", f.faulty_ticks}};
-  for (const auto& a : res.arbitration)
-    j["arbitration"][a.name] = {{"claims", a.claims},
-                                {"masked_ticks", a.masked_ticks},
-                                {"max_removed_mm", a.max_removed_mm},
-                                {"max_removed_deg", a.max_removed_deg}};
+  for (const auto& a : res.arbitration) {
+    nlohmann::json& one = j["arbitration"][a.name];
+    one = {{"claims", a.claims},
+           {"masked_ticks", a.masked_ticks},
+           {"max_removed_mm", a.max_removed_mm},
+           {"max_removed_deg", a.max_removed_deg},
+           {"moved_ticks", a.moved_ticks},
+           {"held_ticks", a.held_ticks},
+           {"limited_ticks", a.limited_ticks},
+           {"removed_ticks", a.removed_ticks}};
+    if (a.motion_never_sent()) one["warning"] = motion_never_sent_text(a);
+  }
+  j["interlocks"] = nlohmann::json::array();
+  for (const auto& il : res.interlocks)
+    j["interlocks"].push_back({{"when", il.when}, {"hold", il.hold}, {"active_ticks", il.active_ticks}});
   j["rows_written"] = res.rows_written;
   j["rows_dropped"] = res.rows_dropped;
   j["events_dropped"] = res.events_dropped;
@@ -157,6 +169,13 @@ void write_effective_config(const RunConfig& cfg, const std::vector<std::string>
       << " (summary.json: config).\n# seed: " << cfg.cycle.seed << "\n# plugins:\n";
   for (const auto& p : plugins) out << "#   " << p << "\n";
   out << cfg.root.to_yaml() << "\n";
+}
+
+std::string motion_never_sent_text(const ModuleArbitration& a) {
+  return "module '" + a.name + "' asked for motion on " + std::to_string(a.moved_ticks) +
+         " ticks and none of it was sent (masked " + std::to_string(a.masked_ticks) + ", held " +
+         std::to_string(a.held_ticks) + ", limited " + std::to_string(a.limited_ticks) +
+         " ticks): what it believes it did never happened";
 }
 
 const ModuleFaults* mostly_faulty_module(const std::vector<ModuleFaults>& modules) noexcept {

@@ -13,6 +13,7 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <optional>
 
 #include <unistd.h>
 
@@ -61,7 +62,8 @@ struct Runtime::Impl {
   sdk::Owned<sdk::RobotInterface> robot{nullptr, sdk::PluginDeleter{}};
   std::vector<sdk::Owned<sdk::Module>> modules;
   std::vector<std::string> module_names;
-  std::vector<sdk::DofSet> claims;  // per module: its `claims:` or its own declaration
+  std::vector<sdk::DofSet> claims;       // per module: its `claims:` or its own declaration
+  std::optional<Interlocks> interlocks;  // `interlocks:` on the channels every plugin added
 
   static sdk::CycleInfo cycle_info(const RunConfig& c) {
     sdk::CycleInfo ci;
@@ -91,9 +93,12 @@ struct Runtime::Impl {
     for (std::size_t i = 0; i < modules.size(); ++i)
       claims.push_back(cfg.modules[i].claims.value_or(modules[i]->claims()));
     check_claims(cfg.modules, claims);
+    interlocks.emplace(cfg.interlocks, channels, module_names);
   }
 
-  CycleParts parts() { return {cfg, world.get(), *robot, modules, module_names, claims, channels, events, *log}; }
+  CycleParts parts() {
+    return {cfg, world.get(), *robot, modules, module_names, claims, *interlocks, channels, events, *log};
+  }
 
   template <class T>
   sdk::Owned<T> create(const PluginEntry& e) {
@@ -187,7 +192,7 @@ RunResult Runtime::run(const RunOptions& options) {
   }
   if (opt.quiet) m.log->set_level(spdlog::level::warn);
   const CycleParts parts = m.parts();
-  const CoreChannels core_channels = add_core_channels(m.channels, m.module_names);
+  const CoreChannels core_channels = add_core_channels(m.channels, m.module_names, *m.interlocks);
   std::vector<std::string> columns = prepare_output(opt.out_dir, m.channels, res);
   write_effective_config(m.cfg, m.host.created(), opt.out_dir);
   std::unique_ptr<Telemetry> telemetry = start_telemetry(m.cfg, opt, columns, m.loader, *m.log);

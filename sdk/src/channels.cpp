@@ -5,12 +5,16 @@
 
 namespace mint::sdk {
 
-ChannelId Channels::add(std::string_view name) {
+OwnedChannel Channels::add(std::string_view name) {
   if (frozen_) throw std::logic_error("channel '" + std::string(name) + "' added after the run started");
+  if (!owner_.empty() && !(name.size() > owner_.size() && name.starts_with(owner_) && name[owner_.size()] == '.'))
+    throw std::logic_error("channel '" + std::string(name) + "' is not " + owner_ + "'s to add: a plugin adds only " +
+                           "channels named '" + owner_ + ".<signal>' (another plugin's channels are read, never " +
+                           "written)");
   if (find(name) != kNoChannel) throw std::logic_error("channel '" + std::string(name) + "' exists already");
   names_.emplace_back(name);
   values_.push_back(kNaN);
-  return static_cast<ChannelId>(names_.size() - 1);
+  return OwnedChannel(static_cast<ChannelId>(names_.size() - 1));
 }
 
 void Channels::name_codes(ChannelId id, std::vector<CodeName> codes) {

@@ -44,6 +44,15 @@ foreach(kind module estimator compensator filter)
                                              CXX_VISIBILITY_PRESET hidden)
   list(APPEND fault_plugin_targets ${target})
 endforeach()
+# Modules of the interplay tests (module_interplay_test.cpp): one takes another's channel, one
+# records what the core told it of its command.
+foreach(name channel_thief told)
+  add_library(mint_fault_test_${name} MODULE faulty_plugins/${name}_module.cpp)
+  target_link_libraries(mint_fault_test_${name} PRIVATE mint::sdk mint_warnings)
+  set_target_properties(mint_fault_test_${name} PROPERTIES PREFIX "" OUTPUT_NAME "mint_module_${name}"
+                                                         LIBRARY_OUTPUT_DIRECTORY "${MINT_FAULT_PLUGIN_DIR}"
+                                                         CXX_VISIBILITY_PRESET hidden)
+endforeach()
 add_library(mint_fault_test_chaos MODULE faulty_plugins/chaos_module.cpp)
 target_link_libraries(mint_fault_test_chaos PRIVATE mint::sdk mint_warnings)
 set_target_properties(mint_fault_test_chaos PROPERTIES PREFIX "" OUTPUT_NAME "mint_module_chaos"
@@ -61,11 +70,12 @@ add_dependencies(mint_runtime_tests mint_robot_sim_kuka mint_robot_kuka_rsi mint
 mint_add_test(mint_runtime_world_tests SOURCES world_test.cpp LIBRARIES mint_core mint_sim_world mint_test_support)
 add_dependencies(mint_runtime_world_tests mint_robot_sim_kuka mint_world_sim_plane mint_module_noop)
 
-# Arbitration between modules: masking, the perpendicularity pivot frame, claims in a config and a run.
-mint_add_test(mint_arbitration_tests SOURCES arbitration_test.cpp
+# Arbitration between modules: masking, the perpendicularity pivot frame, claims in a config and a run;
+# channel owners, interlocks and what each module is told of its command (module_interplay_test.cpp).
+mint_add_test(mint_arbitration_tests SOURCES arbitration_test.cpp module_interplay_test.cpp
               LIBRARIES mint_core mint_perpendicularity_core mint_alloc_counter mint_test_support)
 target_compile_definitions(mint_arbitration_tests PRIVATE MINT_FAULT_PLUGIN_DIR="${MINT_FAULT_PLUGIN_DIR}")
-add_dependencies(mint_arbitration_tests mint_fault_test_module mint_robot_sim_kuka mint_world_sim_plane mint_module_perpendicularity
+add_dependencies(mint_arbitration_tests mint_fault_test_module mint_fault_test_channel_thief mint_fault_test_told mint_robot_sim_kuka mint_world_sim_plane mint_module_perpendicularity
                  mint_module_drilling_feed mint_module_noop mint_sensor_wenglor_cp08 mint_sensor_leuze_odsl8
                  mint_sensor_banner_q50 mint_filter_kalman mint_estimator_vectorial mint_compensator_deadbeat
                  mint_compensator_unity_saturation)

@@ -3,7 +3,7 @@
 # (installed, with the examples and every new-plugin skeleton built out of tree). The
 # transports (sdk/src/transport) are in transport/.
 mint_add_test(mint_sdk_tests SOURCES params_test.cpp csv_test.cpp step_limit_test.cpp history_test.cpp
-                              run_directory_test.cpp LIBRARIES mint::sdk)
+                              run_directory_test.cpp channels_test.cpp LIBRARIES mint::sdk)
 
 mint_add_test(mint_sdk_sources_tests SOURCES sources_test.cpp LIBRARIES mint_test_support mint_alloc_counter)
 target_include_directories(mint_sdk_sources_tests PRIVATE ${PROJECT_SOURCE_DIR}/sdk/testkit/include)

@@ -2,6 +2,7 @@
 // Test support: open a built plugin file directly (no search path) and create objects from it
 // with a self-contained CreateContext. For plugin unit and contract tests; the product's loader
 // lives in core/.
+#include <mint/sdk/channel_host.hpp>
 #include <mint/sdk/plugin.hpp>
 
 #include <boost/dll/shared_library.hpp>
@@ -52,6 +53,7 @@ struct PluginHost : sdk::PluginFactory {
     sdk::CreateContext ctx{instance, *kept_params.back(), *logger, events, services, channels, *this,
                            cycle,    cycle.seed};
     char error[1024] = {0};
+    const sdk::ChannelHost::Scope owner(channels, instance);  // as the loader: its channels are "<instance>.*"
     sdk::Plugin* p = info->create(ctx, error, sizeof error);
     if (!p) throw std::runtime_error(std::string(error));
     libraries.push_back(lib);

@@ -27,6 +27,14 @@ void print_run_result(const core::RunResult& r) {
   else fmt::print("jitter: n/a (offline clock: simulated time)\n");
   for (const auto& s : r.stages)
     fmt::print("  {:<28} p50 {:>8.2f} us  p99 {:>8.2f} us  max {:>9.2f} us\n", s.name, s.p50_us, s.p99_us, s.max_us);
+  // What became of each module's motion (summary.json arbitration.<module>), when anything did.
+  for (const auto& a : r.arbitration)
+    if (a.masked_ticks + a.held_ticks + a.limited_ticks > 0)
+      fmt::print("module {}: moved on {} ticks: masked {}, held {}, limited {}, nothing sent {}\n", a.name,
+                 a.moved_ticks, a.masked_ticks, a.held_ticks, a.limited_ticks, a.removed_ticks);
+  for (const auto& il : r.interlocks) fmt::print("interlock \"{}\": active on {} ticks\n", il.when, il.active_ticks);
+  for (const auto& a : r.arbitration)
+    if (a.motion_never_sent()) fmt::print("WARNING: {}\n", core::motion_never_sent_text(a));
   fmt::print("rows: {} written, {} dropped\n", r.rows_written, r.rows_dropped);
   if (r.recording_stopped)
     fmt::print("RECORDING STOPPED: {}; {} rows not recorded\n", r.recording_stop_reason, r.rows_not_recorded);

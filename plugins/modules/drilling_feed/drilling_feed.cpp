@@ -101,6 +101,7 @@ class DrillingFeed final : public sdk::Module {
     ch_depth_ = ctx.channels.add(prefix + ".depth_mm");
     ch_speed_ = ctx.channels.add(prefix + ".speed_mm_s");
     ch_square_run_ = ctx.channels.add(prefix + ".square_run");
+    ch_in_material_ = ctx.channels.add(prefix + ".in_material");  // what an interlock holds the tilt on
     ctx.log.info(
         "{}: feed {} mm at {} mm/s (ramp {} mm/s^2) after {} square cycles of {}, dwell {} s, on square lost: {}",
         prefix, depth_mm_, feed_.speed_mm_s, feed_.accel_mm_s2, square_cycles_, square_name, dwell_s_,
@@ -162,6 +163,8 @@ class DrillingFeed final : public sdk::Module {
     channels_.set(ch_depth_, have_start_ ? depth_now_mm_ : sdk::kNaN);
     channels_.set(ch_speed_, profile_.speed_mm_s());
     channels_.set(ch_square_run_, static_cast<double>(square_run_));
+    // In the material from the first feed step until the retract is back at the start.
+    channels_.set(ch_in_material_, profile_.position_mm() > 0.0 ? 1.0 : 0.0);
     return sdk::Result::ok;
   }
 
@@ -254,7 +257,7 @@ class DrillingFeed final : public sdk::Module {
   double feed_start_s_ = sdk::kNaN, depth_reached_s_ = sdk::kNaN, done_s_ = sdk::kNaN;
   std::uint64_t square_losses_ = 0;
 
-  sdk::ChannelId ch_phase_{}, ch_state_{}, ch_setpoint_{}, ch_depth_{}, ch_speed_{}, ch_square_run_{};
+  sdk::OwnedChannel ch_phase_, ch_state_, ch_setpoint_, ch_depth_, ch_speed_, ch_square_run_, ch_in_material_;
 };
 
 }  // namespace mint::drilling_feed

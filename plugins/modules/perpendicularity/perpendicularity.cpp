@@ -45,7 +45,7 @@ SubPlugin read_sub(const sdk::Params& e, const std::string& default_prefix) {
 
 // Channels of one estimator's output.
 struct EstimateChannels {
-  ChannelId rx = sdk::kNoChannel, ry = sdk::kNoChannel, quality = sdk::kNoChannel;
+  sdk::OwnedChannel rx, ry, quality;
   void add(sdk::Channels& ch, const std::string& prefix) {
     rx = ch.add(prefix + "theta_rx_deg");
     ry = ch.add(prefix + "theta_ry_deg");
@@ -515,10 +515,10 @@ class Perpendicularity final : public sdk::Module {
 
   EstimateChannels est_ch_, raw_ch_;
   std::vector<EstimateChannels> shadow_ch_;
-  ChannelId ch_fault_{}, ch_fault_sensor_{};
-  ChannelId ch_valid_{}, ch_square_{}, ch_state_{}, ch_err_rx_{}, ch_err_ry_{}, ch_inc_rx_{}, ch_inc_ry_{};
-  std::array<ChannelId, 3> ch_spot_{};
-  std::vector<ChannelId> ch_filtered_;
+  sdk::OwnedChannel ch_fault_, ch_fault_sensor_;
+  sdk::OwnedChannel ch_valid_, ch_square_, ch_state_, ch_err_rx_, ch_err_ry_, ch_inc_rx_, ch_inc_ry_;
+  std::array<sdk::OwnedChannel, 3> ch_spot_{};
+  std::vector<sdk::OwnedChannel> ch_filtered_;
 };
 
 }  // namespace mint::perpendicularity

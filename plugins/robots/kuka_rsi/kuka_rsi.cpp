@@ -378,8 +378,8 @@ class KukaRsi final : public sdk::RobotInterface {
   const char* source_;
   std::int64_t period_ns_;
   std::int64_t start_ns_;
-  sdk::ChannelId ch_ipoc_ = sdk::kNoChannel, ch_late_ = sdk::kNoChannel;
-  sdk::ChannelId ch_rejected_ = sdk::kNoChannel, ch_latency_ = sdk::kNoChannel, ch_sessions_ = sdk::kNoChannel;
+  sdk::OwnedChannel ch_ipoc_, ch_late_;
+  sdk::OwnedChannel ch_rejected_, ch_latency_, ch_sessions_;
 
   std::array<char, rsi::kMaxPacketBytes + 1> rx_{};  // +1: a cut datagram is seen as too large
   std::array<char, rsi::kMaxPacketBytes> tx_{};

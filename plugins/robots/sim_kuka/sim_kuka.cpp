@@ -224,7 +224,7 @@ class SimKuka final : public sdk::RobotInterface {
   }
 
   struct ChannelIds {
-    sdk::ChannelId step_rotation, step_clipped, clipped_steps;
+    sdk::OwnedChannel step_rotation, step_clipped, clipped_steps;
   };
 
   std::string instance_;

@@ -88,13 +88,13 @@ class WorldChannels {
 
  private:
   struct FrameIds {
-    sdk::ChannelId true_rx, true_ry, a, b, c;
+    sdk::OwnedChannel true_rx, true_ry, a, b, c;
   };
   sdk::Channels& channels_;
   const std::vector<ReportFrame>& frames_;
-  sdk::ChannelId plane_a_, plane_b_, plane_c_, pattern_a_, pattern_b_, pattern_c_, pattern_segment_;
-  sdk::ChannelId flange_x_, flange_y_, flange_z_, flange_a_, flange_b_, flange_c_;
-  sdk::ChannelId fsoll_a_, fsoll_b_, fsoll_c_, time_s_;
+  sdk::OwnedChannel plane_a_, plane_b_, plane_c_, pattern_a_, pattern_b_, pattern_c_, pattern_segment_;
+  sdk::OwnedChannel flange_x_, flange_y_, flange_z_, flange_a_, flange_b_, flange_c_;
+  sdk::OwnedChannel fsoll_a_, fsoll_b_, fsoll_c_, time_s_;
   std::vector<FrameIds> frame_ids_;
 };
 

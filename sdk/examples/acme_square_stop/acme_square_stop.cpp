@@ -51,7 +51,8 @@ class SquareStop final : public Module {
 
  private:
   Channels& channels_;
-  ChannelId square_ = kNoChannel, run_ch_ = kNoChannel, acted_ch_ = kNoChannel;
+  ChannelId square_ = kNoChannel;   // another module's: read only
+  OwnedChannel run_ch_, acted_ch_;  // its own: add() gave them
   std::int64_t cycles_ = 1, run_ = 0;
 };
 

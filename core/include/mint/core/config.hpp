@@ -32,6 +32,13 @@ struct PluginEntry {
   std::optional<sdk::DofSet> claims;  // `claims:` of a module entry; absent = the module's own
 };
 
+// One `interlocks:` entry: while `when` holds, the modules in `hold` are held (interlocks.hpp).
+struct InterlockEntry {
+  std::string when;               // "drill.in_material == 1"
+  std::vector<std::string> hold;  // module instance names
+  sdk::Params entry;              // for locating errors
+};
+
 struct RealtimeConfig {
   int priority = 0;  // SCHED_FIFO priority, 0 = leave the scheduler alone
   int cpu = -1;      // CPU to pin the cycle thread to, -1 = any
@@ -98,9 +105,10 @@ struct RunConfig {
   std::optional<PluginEntry> world;  // `world:` (optional): a simulated world, created first
   PluginEntry robot;
   std::vector<PluginEntry> modules;
-  std::string record_dir;       // record.dir: the run's fixed folder; empty: not set in the file
-  std::string record_root;      // record.root: a new folder <root>/<UTC time>/ per run; empty: not set
-  std::size_t record_keep = 0;  // record.keep: run folders kept under record_root; 0 = all
+  std::vector<InterlockEntry> interlocks;  // `interlocks:` (optional)
+  std::string record_dir;                  // record.dir: the run's fixed folder; empty: not set in the file
+  std::string record_root;                 // record.root: a new folder <root>/<UTC time>/ per run; empty: not set
+  std::size_t record_keep = 0;             // record.keep: run folders kept under record_root; 0 = all
   // `record.max_bytes`: run.csv stops growing there (the loop goes on); nullopt: half the free
   // space of the output folder's file system at the start (Recorder::default_max_bytes).
   std::optional<std::uint64_t> record_max_bytes;

@@ -69,11 +69,29 @@ const ModuleFaults* mostly_faulty_module(const std::vector<ModuleFaults>& module
 
 // What the core removed from one module's increments because it lay outside the module's
 // claims (counted when above arbitration.hpp's thresholds).
+// With what each module was told (sdk::CommandOutcome): the ticks it asked for motion, and of
+// them the ticks its motion was held by an interlock, limited, or removed altogether.
 struct ModuleArbitration {
   std::string name;
   std::string claims;  // as `mint check` prints them, e.g. "rx, ry"
   std::uint64_t masked_ticks = 0;
   double max_removed_mm = 0, max_removed_deg = 0;
+  std::uint64_t moved_ticks = 0;    // it asked for motion (above arbitration.hpp's thresholds)
+  std::uint64_t held_ticks = 0;     // an interlock held it (whatever it asked)
+  std::uint64_t limited_ticks = 0;  // it moved and the limits changed the command
+  std::uint64_t removed_ticks = 0;  // it moved and nothing of it was sent (masked, held, fault, refused)
+  // Its motion was removed on every tick it moved: what it believes it did never happened.
+  bool motion_never_sent() const noexcept { return moved_ticks > 0 && removed_ticks == moved_ticks; }
+};
+
+// The warning for such a module, as the end-of-run report and summary.json give it.
+std::string motion_never_sent_text(const ModuleArbitration& a);
+
+// One `interlocks:` entry and the ticks it was active.
+struct InterlockResult {
+  std::string when;
+  std::vector<std::string> hold;
+  std::uint64_t active_ticks = 0;
 };
 
 // The `core.fault` channel: why the core commanded a zero correction on a tick.
@@ -115,6 +133,7 @@ struct RunResult {
   double watchdog_detect_ms = 0;  // from the stalled stage's start to the trip (when tripped)
   std::vector<ModuleFaults> module_faults;
   std::vector<ModuleArbitration> arbitration;  // per module, in configuration order
+  std::vector<InterlockResult> interlocks;     // per `interlocks:` entry, in file order
   double wall_time_s = 0;
   double sim_time_s = 0;
   double jitter_p50_us = 0, jitter_p99_us = 0, jitter_max_us = 0;

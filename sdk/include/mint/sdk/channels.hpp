@@ -1,7 +1,12 @@
 #pragma once
 // Named signals every plugin can publish and read. Channels are added while plugins are created
 // (never in the cycle); then the table is frozen and each tick's values are recorded as one row
-// of run.csv. Modules also read each other's channels (e.g. "perpendicularity.square").
+// of run.csv. Modules also read each other's channels (e.g. "perp.square").
+//
+// Channels have owners: add() hands the plugin an OwnedChannel, and only an OwnedChannel can be
+// written. find() gives a ChannelId, which reads (get) but does not write: a module that tries to
+// set another plugin's channel does not compile. While a plugin is created the host lets it add
+// only channels named "<its instance>.<signal>", so no plugin can take another's name either.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -15,17 +20,37 @@ namespace mint::sdk {
 using ChannelId = std::uint32_t;
 inline constexpr ChannelId kNoChannel = 0xFFFFFFFFu;
 
+class Channels;
+struct ChannelHost;
+
+// A channel its holder added: the only handle that writes. It reads as its ChannelId; one made
+// by default writes nothing. No plugin can make one from a ChannelId.
+class OwnedChannel {
+ public:
+  constexpr OwnedChannel() noexcept = default;
+  constexpr ChannelId id() const noexcept { return id_; }
+  constexpr operator ChannelId() const noexcept { return id_; }  // NOLINT(google-explicit-constructor): reads as any
+
+ private:
+  friend class Channels;
+  friend struct ChannelHost;
+  constexpr explicit OwnedChannel(ChannelId id) noexcept : id_(id) {}
+  ChannelId id_ = kNoChannel;
+};
+
 class Channels {
  public:
   // Adds a channel; names are unique ("<instance>.<signal>[_unit]"), e.g. "perp.theta_rx_deg".
-  // Throws std::logic_error when frozen or when the name exists.
-  ChannelId add(std::string_view name);
+  // Throws std::logic_error when frozen, when the name exists, or (while a plugin is created)
+  // when the name is not "<that plugin's instance>.<signal>".
+  OwnedChannel add(std::string_view name);
   ChannelId find(std::string_view name) const noexcept;  // kNoChannel if absent
   void freeze() noexcept { frozen_ = true; }
   bool frozen() const noexcept { return frozen_; }
 
-  void set(ChannelId id, double value) noexcept {
-    if (id < values_.size()) values_[id] = value;
+  // Writes a channel this plugin added. There is no set(ChannelId, ...): another's channel is read only.
+  void set(OwnedChannel channel, double value) noexcept {
+    if (channel.id_ < values_.size()) values_[channel.id_] = value;
   }
   double get(ChannelId id) const noexcept { return id < values_.size() ? values_[id] : kNaN; }
   std::size_t size() const noexcept { return values_.size(); }
@@ -54,7 +79,9 @@ class Channels {
   std::vector<std::string> names_;
   std::vector<double> values_;
   bool frozen_ = false;
-  std::vector<NamedCodes> code_names_;  // last: the members before it keep their place
+  std::vector<NamedCodes> code_names_;
+  std::string owner_;  // while a plugin is created: its instance name (ChannelHost::Scope); empty: the host
+  friend struct ChannelHost;
 };
 
 }  // namespace mint::sdk

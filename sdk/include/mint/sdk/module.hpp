@@ -10,6 +10,22 @@
 
 namespace mint::sdk {
 
+// What the core did with this module's command of the previous tick (docs/architecture.md, "What a
+// module is told"): the module sees when its motion was masked away, held by an interlock or
+// scaled by the limits, instead of believing it happened.
+struct CommandOutcome {
+  // Its increment as it went out: after the mask to its claims, the interlocks and the limits
+  // (the limits act on the composed command; `applied` is this module's increment scaled by the
+  // one factor they took off the command, exact when it is the only module moving). The identity
+  // when nothing of it was sent (held, a fault tick, a failed send).
+  Pose applied = Pose::Identity();
+  std::uint8_t masked = 0;  // the DOFs the core removed, bits x = 1 .. rz = 32 (core.masked.<module>)
+  bool held = false;        // an interlock held it (core.held.<module>)
+  bool limited = false;     // the core's limits changed the command it went into (core.limited)
+  bool sent = false;        // a command went to the robot (false: a fault tick, a failed send, tick 0)
+  double limit_factor = 1;  // what the limits left of the command: 1 within, 0 refused
+};
+
 struct CycleContext {
   std::uint64_t tick = 0;
   TimeNs now_ns = 0;
@@ -20,6 +36,9 @@ struct CycleContext {
   // and applying the limits (identity on the first tick). A module that predicts where the robot
   // is heading (Eq. 8) keeps its own history of these.
   Pose last_sent = Pose::Identity();
+  // This module's own: what became of its command of the previous tick. The core fills it for
+  // each module before its update().
+  CommandOutcome own{};
 };
 
 enum class ModuleState : std::uint8_t { idle, working, holding, done, fault };

@@ -13,7 +13,7 @@
 
 namespace mint::sdk {
 
-inline constexpr std::uint32_t kAbiVersion = 5;
+inline constexpr std::uint32_t kAbiVersion = 6;
 inline constexpr const char* kSdkVersion = MINT_SDK_VERSION_STRING;
 
 }  // namespace mint::sdk

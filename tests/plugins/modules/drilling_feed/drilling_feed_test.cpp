@@ -89,7 +89,7 @@ TEST(FeedProfile, BrakeStopsAtTheRampsDeceleration) {
 // perpendicularity module's `square` channel written by the test.
 struct Bench {
   mint::testing::PluginHost host;
-  sdk::ChannelId square = host.channels.add("perp.square");
+  sdk::OwnedChannel square = host.channels.add("perp.square");  // the test host owns it here
   sdk::Owned<sdk::Module> drill{nullptr, sdk::PluginDeleter{}};
   sdk::RobotState state;
   sdk::CycleContext ctx;

@@ -1,11 +1,13 @@
 // configs/drilling_sim.yaml offline: the perpendicularity module squares the DFP to a tilted
-// plate, then drilling_feed drills 8 mm and retracts, with the tilt held within tolerance.
+// plate, then drilling_feed drills 8 mm and retracts, with the tilt held within tolerance and the
+// perpendicularity correction held by the interlock while the drill is in the material.
 #include <mint/core/config.hpp>
 #include <mint/core/runtime.hpp>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -74,22 +76,38 @@ TEST(DrillingSim, FeedStartsAfterSquareReachesDepthRetractsWithTheTiltInToleranc
   EXPECT_LT(max_tilt_feeding, 0.15);
 
   // Arbitration: perp commands rx, ry about the spot, drill z along the tool axis; neither
-  // increment has anything outside its claims (nothing masked), and perp keeps correcting while
-  // the drill is in: its increments are non-zero during the feed.
+  // increment has anything outside its claims (nothing masked).
   ASSERT_EQ(res.arbitration.size(), 2u);
   EXPECT_EQ(res.arbitration[0].claims, "rx, ry");
   EXPECT_EQ(res.arbitration[1].claims, "z");
   EXPECT_EQ(res.arbitration[0].masked_ticks, 0u);
   EXPECT_EQ(res.arbitration[1].masked_ticks, 0u);
-  const auto c_inc_rx = t.col("perp.inc_rx_deg"), c_inc_ry = t.col("perp.inc_ry_deg"),
-             c_masked_perp = t.col("core.masked.perp"), c_masked_drill = t.col("core.masked.drill");
-  int correcting = 0;
-  for (std::size_t r = feed_start; r < done; ++r) {
-    correcting += t.rows[r][c_inc_rx] != 0.0 || t.rows[r][c_inc_ry] != 0.0;
+  const auto c_masked_perp = t.col("core.masked.perp"), c_masked_drill = t.col("core.masked.drill");
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
     EXPECT_EQ(t.rows[r][c_masked_perp], 0.0) << r;
     EXPECT_EQ(t.rows[r][c_masked_drill], 0.0) << r;
   }
-  EXPECT_GT(correcting, static_cast<int>(done - feed_start) / 2) << "perp stopped correcting during the feed";
+
+  // The interlock: while the drill is in the material perp is held, and the robot is not turned
+  // on a single one of those ticks (core.cmd_r*_deg exactly 0); out of it perp corrects again.
+  const auto c_in = t.col("drill.in_material"), c_held = t.col("core.held.perp"), c_rx_cmd = t.col("core.cmd_rx_deg"),
+             c_ry_cmd = t.col("core.cmd_ry_deg"), c_rz_cmd = t.col("core.cmd_rz_deg");
+  std::uint64_t in_material = 0, turned_in_material = 0;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    EXPECT_EQ(t.rows[r][c_held], t.rows[r][c_in]) << r;
+    if (t.rows[r][c_in] != 1.0) continue;
+    ++in_material;
+    turned_in_material += t.rows[r][c_rx_cmd] != 0.0 || t.rows[r][c_ry_cmd] != 0.0 || t.rows[r][c_rz_cmd] != 0.0;
+  }
+  EXPECT_GT(in_material, 300u) << "feed, dwell and retract";
+  EXPECT_EQ(turned_in_material, 0u);
+  ASSERT_EQ(res.interlocks.size(), 1u);
+  EXPECT_EQ(res.interlocks[0].when, "drill.in_material == 1");
+  EXPECT_EQ(res.interlocks[0].active_ticks, in_material);
+  EXPECT_EQ(res.arbitration[0].held_ticks, in_material);
+  EXPECT_FALSE(res.arbitration[0].motion_never_sent()) << "perp squared the tool before the feed";
+  EXPECT_EQ(t.rows[feed_start - 1][c_in], 0.0);
+  EXPECT_EQ(t.rows[feed_start][c_in], 1.0) << "in from the first feed step";
 }
 
 }  // namespace

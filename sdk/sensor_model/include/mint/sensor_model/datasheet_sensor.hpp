@@ -98,10 +98,10 @@ class DatasheetSensor : public sdk::DistanceSensor {
   std::unique_ptr<DatasheetModel> model_;
   FaultInjector injector_;
   sdk::Channels& channels_;
-  sdk::ChannelId ch_raw_ = sdk::kNoChannel;
-  sdk::ChannelId ch_true_ = sdk::kNoChannel;
-  sdk::ChannelId ch_status_ = sdk::kNoChannel;
-  sdk::ChannelId ch_signal_ = sdk::kNoChannel;
+  sdk::OwnedChannel ch_raw_;
+  sdk::OwnedChannel ch_true_;
+  sdk::OwnedChannel ch_status_;
+  sdk::OwnedChannel ch_signal_;
   double max_sample_time_us_ = 50.0;
   double calibration_offset_mm_ = 0.0;  // `calibration:` corrected = offset + gain * reading
   double calibration_gain_ = 1.0;

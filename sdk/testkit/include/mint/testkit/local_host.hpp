@@ -14,6 +14,7 @@
 //
 // make_class<T>() creates an object of a plugin class directly, without its MINT_PLUGIN record:
 // several plugin classes can be tested in one program (e.g. variants of one sensor).
+#include <mint/sdk/channel_host.hpp>
 #include <mint/sdk/plugin.hpp>
 
 #include <spdlog/sinks/null_sink.h>
@@ -44,6 +45,7 @@ class LocalHost final : public sdk::PluginFactory {
                                       const std::string& instance) {
     const sdk::CreateContext ctx = context(info.params, info.param_count, yaml_params, instance);
     char error[1024] = {0};
+    const sdk::ChannelHost::Scope owner(channels, instance);  // as the loader: its channels are "<instance>.*"
     sdk::Plugin* p = info.create(ctx, error, sizeof error);
     if (!p) throw std::runtime_error(std::string(info.name) + " failed to create: " + error);
     return sdk::Owned<sdk::Plugin>(p, sdk::PluginDeleter{nullptr, info.destroy});
@@ -55,6 +57,7 @@ class LocalHost final : public sdk::PluginFactory {
   sdk::Owned<T> make_class(const std::string& yaml_params = "{}", const std::string& instance = "under_test") {
     const sdk::CreateContext ctx =
         context(sdk::detail::param_table<T>(), sdk::detail::param_count<T>(), yaml_params, instance);
+    const sdk::ChannelHost::Scope owner(channels, instance);
     return sdk::Owned<T>(new T(ctx), sdk::PluginDeleter{nullptr, [](sdk::Plugin* p) { delete p; }});
   }
 

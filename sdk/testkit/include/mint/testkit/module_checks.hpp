@@ -7,6 +7,7 @@
 // robot state for `cycles` cycles gives finite rigid corrections and does not throw, and what it
 // commands stays within its claims (named in its pivot frame, as the core masks them); update()
 // allocates nothing (when a probe is given); deactivate/activate works.
+#include <mint/sdk/channel_host.hpp>
 #include <mint/sdk/channels.hpp>
 #include <mint/sdk/module.hpp>
 #include <mint/testkit/check.hpp>
@@ -206,7 +207,7 @@ inline CheckReport module_checks(const ModuleUnderTest& mut, const ModuleContrac
     for (const auto& [name, value] : opt.inputs) {
       ChannelId id = mut.channels->find(name);
       if (id == kNoChannel) id = mut.channels->add(name);
-      mut.channels->set(id, value);
+      sdk::ChannelHost::set(*mut.channels, id, value);  // the kit is the host: it may set another's channel
     }
     c.note(str(opt.inputs.size(), " input channels set"));
   }
