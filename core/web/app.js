@@ -207,7 +207,8 @@ function corePanels() {
 function layoutPanels(inst) {
   const lay = inst.layout;
   const title = (t) => (t || inst.plugin) + ' · ' + inst.name;
-  const short = (c) => c.slice(inst.name.length + 1);
+  // Its own channels without the instance; another's (an absolute '/perp.square') in full.
+  const short = (c) => (c.startsWith(inst.name + '.') ? c.slice(inst.name.length + 1) : c);
   if (!lay || !Array.isArray(lay.panels)) {
     const chans = state.meta.columns.filter((c) => c.startsWith(inst.name + '.')).slice(0, 40);
     if (chans.length) panel(title(inst.kind ? inst.kind + ' ' + inst.plugin : ''),
