@@ -1,7 +1,9 @@
 # cmake -P script behind the sdk_new_plugin_kinds test (see CMakeLists.txt): installs this build
 # into a prefix, has the installed `mint new-plugin` write a skeleton of every kind, builds them
 # all out of tree against the installed package with warnings as errors, runs each skeleton's
-# own contract test and `mint plugin-check` on each built plugin.
+# own contract test and `mint plugin-check` on each built plugin with the parameters the skeleton's
+# printed line gives; the command skeleton (`mint new-plugin command`) builds, passes its own tests
+# and runs through the installed `mint` on a run directory.
 include("${CMAKE_CURRENT_LIST_DIR}/installed_mint.cmake")
 set(skeletons "${WORK_DIR}/skeletons")
 set(build "${WORK_DIR}/skeletons-build")
@@ -9,16 +11,32 @@ file(MAKE_DIRECTORY "${skeletons}")
 install_mint(mint plugins tools sdk)
 
 set(kinds sensor filter estimator compensator robot module world)
+# The params each skeleton requires: its printed `mint plugin-check` line must give them.
+set(params_sensor "{source: {kind: fixed, distance_mm: 100}}")
+set(params_filter "")
+set(params_estimator "")
+set(params_compensator "{max_step_deg: 0.1}")
+set(params_robot "{max_step_rotation_deg: 0.5, max_step_translation_mm: 8}")
+set(params_module "{gain: 0.5}")
+set(params_world "{plane_z_mm: 700}")
 # One folder per skeleton, as `mint new-plugin` writes it, and a parent project that builds all
-# seven in one go (each keeps its own project() and find_package(mint)).
+# seven and the command in one go (each keeps its own project() and find_package(mint)).
 set(parent "cmake_minimum_required(VERSION 3.25)\nproject(skeletons LANGUAGES CXX)\nenable_testing()\n")
 foreach(kind IN LISTS kinds)
+  set(printed "mint plugin-check ${skeletons}/acme_${kind}/build/mint_${kind}_acme_${kind}.so")
+  if(NOT params_${kind} STREQUAL "")
+    string(APPEND printed " --params '${params_${kind}}'")
+  endif()
   step("mint new-plugin ${kind} acme_${kind}" COMMAND "${mint}" new-plugin ${kind} acme_${kind}
-       --dir "${skeletons}/acme_${kind}" EXPECT "wrote" "acme_${kind}.cpp")
+       --dir "${skeletons}/acme_${kind}" EXPECT "wrote" "acme_${kind}.cpp" "${printed}\n")
   expect_files("${skeletons}/acme_${kind}" CMakeLists.txt acme_${kind}.cpp README.md
                test/acme_${kind}_contract_test.cpp)
   string(APPEND parent "add_subdirectory(acme_${kind})\n")
 endforeach()
+step("mint new-plugin command acme-report" COMMAND "${mint}" new-plugin command acme-report
+     --dir "${skeletons}/acme-report" EXPECT "wrote" "acme-report.cpp" "mint acme-report RUN_DIR")
+expect_files("${skeletons}/acme-report" CMakeLists.txt acme-report.cpp README.md)
+string(APPEND parent "add_subdirectory(acme-report)\n")
 file(WRITE "${skeletons}/CMakeLists.txt" "${parent}")
 
 step("configure the seven skeletons against the installed package"
@@ -27,19 +45,16 @@ step("configure the seven skeletons against the installed package"
              "-DCMAKE_CXX_FLAGS=-Wall -Wextra -Wpedantic -Werror" ${sanitize_args})
 step("build them" COMMAND ${CMAKE_COMMAND} --build "${build}" -j2)
 step("each skeleton's own contract test" COMMAND ${CMAKE_CTEST_COMMAND} --test-dir "${build}" --output-on-failure
-     EXPECT "100% tests passed, 0 tests failed out of 7")
+     EXPECT "100% tests passed, 0 tests failed out of 10")
 
-# `mint plugin-check` on every built file, with the params each skeleton requires.
-set(params_sensor "{source: {kind: fixed, distance_mm: 100}}")
-set(params_filter "{}")
-set(params_estimator "{}")
-set(params_compensator "{max_step_deg: 0.1}")
-set(params_robot "{max_step_rotation_deg: 0.5, max_step_translation_mm: 8}")
-set(params_module "{gain: 0.5}")
-set(params_world "{plane_z_mm: 700}")
+# `mint plugin-check` on every built file, with the params of its printed line.
 foreach(kind IN LISTS kinds)
+  set(params "${params_${kind}}")
+  if(params STREQUAL "")
+    set(params "{}")
+  endif()
   step("mint plugin-check mint_${kind}_acme_${kind}.so"
-       COMMAND "${mint}" plugin-check "${build}/acme_${kind}/mint_${kind}_acme_${kind}.so" --params "${params_${kind}}"
+       COMMAND "${mint}" plugin-check "${build}/acme_${kind}/mint_${kind}_acme_${kind}.so" --params "${params}"
        EXPECT "plugin-check: ${kind} 'acme_${kind}'" " 0 failed")
 endforeach()
 # The sensor skeleton in a run, read through Modbus TCP from the SDK's test server
@@ -100,4 +115,13 @@ foreach(sensor S1 S2 S3)
     message(FATAL_ERROR "${sensor}: ${valid} valid + ${empty} before the first value of ${ticks} ticks")
   endif()
 endforeach()
+# The command skeleton through the installed mint, on that run's folder (its events.jsonl too).
+set(ENV{MINT_PLUGIN_PATH} "${build}/acme-report")
+step("mint acme-report modbus-run" COMMAND "${mint}" acme-report modbus-run --events EXPECT "modbus-run: " " events")
+# Installed, both are found by the mint they were built against without MINT_PLUGIN_PATH.
+step("cmake --install the module skeleton" COMMAND ${CMAKE_COMMAND} --install "${build}/acme_module")
+step("cmake --install the command skeleton" COMMAND ${CMAKE_COMMAND} --install "${build}/acme-report")
+unset(ENV{MINT_PLUGIN_PATH})
+step("mint plugins lists the installed module" COMMAND "${mint}" plugins EXPECT "acme_module")
+step("mint acme-report --help, installed" COMMAND "${mint}" acme-report --help EXPECT "usage: mint acme-report RUN_DIR")
 message(STATUS "sdk_new_plugin_kinds: all steps passed")

@@ -239,11 +239,8 @@ TEST(DrillingFeed, ClaimsZAlongTheToolAxisInItsPivotFrame) {
       << "named in the flange frame the same feed would be x, outside the claim";
 }
 
-TEST(DrillingFeed, MeetsTheModuleContract) {
-  mint::testing::PluginHost host;
-  testkit::ModuleContractOptions opt;
-  opt.allocations = testkit::alloc_counter_probe();
-  opt.inputs = {{"perp.square", 1.0}};  // square: the feed runs during the checks
+// The module kit on a 2 mm hole, square after one cycle.
+void check_drill_contract(mint::testing::PluginHost& host, const testkit::ModuleContractOptions& opt) {
   testkit::check_module_contract({[&] {
                                     return host.make<sdk::Module>(
                                         "drilling_feed",
@@ -253,8 +250,27 @@ TEST(DrillingFeed, MeetsTheModuleContract) {
                                   },
                                   &host.channels, "drill"},
                                  opt);
+}
+
+TEST(DrillingFeed, MeetsTheModuleContract) {
+  mint::testing::PluginHost host;
+  testkit::ModuleContractOptions opt;
+  opt.allocations = testkit::alloc_counter_probe();
+  opt.inputs = {{"perp.square", 1.0}};  // square: the feed runs during the checks
+  check_drill_contract(host, opt);
   // The input was the kit's, held at 1 for the whole check; the module only read it.
   EXPECT_EQ(host.channels.get(host.channels.find("perp.square")), 1.0);
+}
+
+// Square lost mid-way through the feed (the kit's script): the module retracts and its
+// commands stay within its claims; the scripted value is what it read last.
+TEST(DrillingFeed, MeetsTheModuleContractWhenSquareIsLostMidWay) {
+  mint::testing::PluginHost host;
+  testkit::ModuleContractOptions opt;
+  opt.inputs = {{"perp.square", 1.0}};
+  opt.script = {{"perp.square", 50, 0.0}};
+  check_drill_contract(host, opt);
+  EXPECT_EQ(host.channels.get(host.channels.find("perp.square")), 0.0);
 }
 
 }  // namespace

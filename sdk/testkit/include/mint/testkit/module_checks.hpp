@@ -33,6 +33,16 @@ struct ModuleContractOptions {
   // the channel table before the module is created and held for the whole check, as
   // `mint plugin-check --channel perp.square=1` does. They are not the module's own channels.
   std::vector<std::pair<std::string, double>> inputs;
+  // Inputs that change over time, during the drive with a valid robot state (its cycles
+  // 0 .. cycles - 1): from `cycle` on, `channel` reads `value`. E.g. square lost mid-way:
+  //   opt.inputs = {{"perp.square", 1.0}};  opt.script = {{"perp.square", 50, 0.0}};
+  // A channel not among the inputs is created like them.
+  struct Step {
+    std::string channel;
+    int cycle = 0;
+    double value = 0.0;
+  };
+  std::vector<Step> script;
 };
 
 // Makes the module under test. `channels` is the table the factory's CreateContext uses (the
@@ -129,8 +139,16 @@ inline void check_commands_nothing_without_state(CheckReport& report, sdk::Modul
   }
 }
 
+// The options' script resolved to channel ids (the channels exist by then).
+struct ScriptedInput {
+  sdk::ChannelId channel;
+  int cycle;
+  double value;
+};
+
 inline void check_corrections_with_valid_state(CheckReport& report, sdk::Module& m, ModuleDriver& drv,
-                                               const ModuleContractOptions& opt) {
+                                               const ModuleContractOptions& opt, sdk::Channels* channels,
+                                               const std::vector<ScriptedInput>& script) {
   using namespace mint::sdk;
   Check c(report, "with a valid state its corrections are finite rigid transforms");
   drv.ctx.robot = &drv.state;
@@ -138,6 +156,8 @@ inline void check_corrections_with_valid_state(CheckReport& report, sdk::Module&
   double worst = 0.0;
   const DofSet claims = m.claims();
   for (int i = 0; i < opt.cycles; ++i, ++drv.k) {
+    for (const ScriptedInput& s : script)
+      if (s.cycle == i && channels) ChannelHost::set(*channels, s.channel, s.value);
     drv.tick(drv.k);
     ModuleOutput out;
     const Result r = m.update(drv.ctx, out);
@@ -200,16 +220,19 @@ inline CheckReport module_checks(const ModuleUnderTest& mut, const ModuleContrac
   using namespace mint::sdk;
   CheckReport report;
   Owned<Module> m(nullptr, PluginDeleter{});
-  if (!opt.inputs.empty()) {
+  std::vector<detail::ScriptedInput> script;
+  if (!opt.inputs.empty() || !opt.script.empty()) {
     Check c(report, "its input channels are there");
     if (!c.expect(mut.channels != nullptr, "inputs given but no channel table (ModuleUnderTest::channels)"))
       return report;
-    for (const auto& [name, value] : opt.inputs) {
-      ChannelId id = mut.channels->find(name);
-      if (id == kNoChannel) id = mut.channels->add(name);
-      sdk::ChannelHost::set(*mut.channels, id, value);  // the kit is the host: it may set another's channel
-    }
-    c.note(str(opt.inputs.size(), " input channels set"));
+    const auto id_of = [&](const std::string& name) {
+      const ChannelId id = mut.channels->find(name);
+      return id == kNoChannel ? mut.channels->add(name).id() : id;
+    };
+    for (const auto& [name, value] : opt.inputs)
+      sdk::ChannelHost::set(*mut.channels, id_of(name), value);  // the kit is the host: it may set another's channel
+    for (const auto& step : opt.script) script.push_back({id_of(step.channel), step.cycle, step.value});
+    c.note(str(opt.inputs.size(), " input channels set, ", opt.script.size(), " scripted steps"));
   }
   const std::size_t channels_before = mut.channels ? mut.channels->size() : 0;
   {
@@ -230,7 +253,7 @@ inline CheckReport module_checks(const ModuleUnderTest& mut, const ModuleContrac
   }
   detail::ModuleDriver drv(opt);
   detail::check_commands_nothing_without_state(report, *m, drv);
-  detail::check_corrections_with_valid_state(report, *m, drv, opt);
+  detail::check_corrections_with_valid_state(report, *m, drv, opt, mut.channels, script);
   detail::check_update_does_not_allocate(report, *m, drv, opt);
   detail::check_reactivation(report, *m, drv);
   return report;
