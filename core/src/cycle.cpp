@@ -302,6 +302,13 @@ void Cycle::on_module_fault(std::size_t i, CoreFault f, sdk::Result r, sdk::Time
 void Cycle::interlocks() noexcept {
   // On this tick's channels, every module's written (docs/safety.md, "Interlocks").
   parts_.interlocks.evaluate(parts_.channels, held_);
+  for (const Interlocks::Rule& rule : parts_.interlocks.rules()) {
+    if (!rule.changed) continue;
+    sdk::Event e{ctx_.now_ns, sdk::EventLevel::info, "core",
+                 rule.active ? "interlock \"{text}\" holds its modules" : "interlock \"{text}\" released"};
+    e.set_text(rule.when);
+    parts_.events.post(e);
+  }
   for (std::size_t i = 0; i < parts_.modules.size(); ++i) {
     moved_[i] = contributes_[i] && moves(outputs_[i].correction.delta) ? 1 : 0;
     parts_.channels.set(ch_.held[i], held_[i] ? 1.0 : 0.0);

@@ -61,6 +61,16 @@ bool EventQueue::try_pop(sdk::Event& out) noexcept {
   return true;
 }
 
+const char* EventQueue::level_name(sdk::EventLevel l) noexcept {
+  switch (l) {
+    case sdk::EventLevel::debug: return "debug";
+    case sdk::EventLevel::info: return "info";
+    case sdk::EventLevel::warn: return "warn";
+    case sdk::EventLevel::error: return "error";
+  }
+  return "info";
+}
+
 std::string EventQueue::format_message(const sdk::Event& e) {
   const char* source = e.source ? e.source : "";
   std::string message = e.message ? e.message : "";

@@ -169,6 +169,8 @@ void Interlocks::evaluate(const sdk::Channels& channels, std::span<char> held) n
   for (Rule& r : rules_) {
     bool active = true;
     for (const Rule::Term& t : r.terms) active = active && holds(t.op, channels.get(t.channel), t.value);
+    r.changed = active != r.active;
+    r.active = active;
     if (!active) continue;
     ++r.active_ticks;
     for (std::size_t i : r.modules)

@@ -62,19 +62,24 @@ Recorder::Limits recorder_limits(const RunConfig& cfg, const std::filesystem::pa
   return l;
 }
 
-Housekeeping::Housekeeping(EventQueue& events, spdlog::logger& log, StatusWriter* status, LogLines* live_log)
-    : events_(events), log_(log), status_(status), live_log_(live_log) {
+Housekeeping::Housekeeping(EventQueue& events, spdlog::logger& log, StatusWriter* status, LogLines* live_log,
+                           EventFile* file)
+    : events_(events), log_(log), status_(status), live_log_(live_log), file_(file) {
   thread_ = std::thread([this] {
     const auto seen = [this](const sdk::Event& e) {
       if (status_) status_->observe(e);
       if (live_log_) live_log_->add(e);
+      if (file_) file_->write(e);
+    };
+    const auto drain = [&] {
+      if (events_.drain(log_, seen) > 0 && file_) file_->flush();
     };
     while (run_.load(std::memory_order_acquire)) {
-      events_.drain(log_, seen);
+      drain();
       if (status_) status_->write_if_due();
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
-    events_.drain(log_, seen);
+    drain();
   });
 }
 

@@ -2,6 +2,7 @@
 // Setting a run up and taking it down, around the cycle (cycle.hpp): the core's channels, the
 // output files, the housekeeping thread, the watchdog's actions, activation and shutdown.
 #include "cycle.hpp"
+#include "event_file.hpp"
 #include "status_writer.hpp"
 
 #include <atomic>
@@ -36,8 +37,10 @@ Recorder::Limits recorder_limits(const RunConfig& cfg, const std::filesystem::pa
 // With a status writer it also keeps status.json current (about once a second).
 class Housekeeping {
  public:
-  // `live_log`: the live view's log, handed every event too (null: no live view).
-  Housekeeping(EventQueue& events, spdlog::logger& log, StatusWriter* status = nullptr, LogLines* live_log = nullptr);
+  // `live_log`: the live view's log, handed every event too (null: no live view); `file`:
+  // events.jsonl (null: none).
+  Housekeeping(EventQueue& events, spdlog::logger& log, StatusWriter* status = nullptr, LogLines* live_log = nullptr,
+               EventFile* file = nullptr);
   ~Housekeeping() { stop(); }
   Housekeeping(const Housekeeping&) = delete;
   Housekeeping& operator=(const Housekeeping&) = delete;
@@ -48,6 +51,7 @@ class Housekeeping {
   spdlog::logger& log_;
   StatusWriter* status_;
   LogLines* live_log_;
+  EventFile* file_;
   std::atomic<bool> run_{true};
   std::thread thread_;
 };

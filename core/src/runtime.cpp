@@ -137,6 +137,11 @@ std::vector<std::string> Runtime::describe() const {
   for (std::size_t i = 0; i < impl_->modules.size(); ++i)
     out.push_back(fmt::format("claims:  {}: {}{}", impl_->module_names[i], to_string(impl_->claims[i]),
                               c.modules[i].claims ? " (claims: in the file)" : ""));
+  for (const auto& il : c.interlocks) {
+    std::string held;
+    for (const auto& m : il.hold) held += (held.empty() ? "" : ", ") + m;
+    out.push_back(fmt::format("interlock: while {} hold {}", il.when, held));
+  }
   out.push_back(fmt::format("record:  {} channels", impl_->channels.size()));
   if (!c.live || !c.live->enabled()) {
     out.push_back("live:    off (mint run --live [HOST:]PORT serves the dashboard)");
@@ -204,7 +209,8 @@ RunResult Runtime::run(const RunOptions& options) {
   LiveCounters live;
   StatusWriter status(opt.status_file.empty() ? opt.out_dir / "status.json" : opt.status_file,
                       status_base(m.cfg, opt.out_dir), live);
-  Housekeeping housekeeping(m.events, *m.log, &status, telemetry ? &telemetry->log_lines() : nullptr);
+  EventFile event_file(opt.out_dir / kEventsFile);
+  Housekeeping housekeeping(m.events, *m.log, &status, telemetry ? &telemetry->log_lines() : nullptr, &event_file);
   Watchdog watchdog(watchdog_poll_ns(m.cfg), 1'000'000'000, watchdog_trip(parts, res), watchdog_no_return(*m.log));
   activate_plugins(parts);
   apply_cycle_realtime(parts);

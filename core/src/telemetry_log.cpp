@@ -6,25 +6,14 @@
 
 namespace mint::core {
 
-namespace {
-const char* level_name(sdk::EventLevel l) {
-  switch (l) {
-    case sdk::EventLevel::debug: return "debug";
-    case sdk::EventLevel::info: return "info";
-    case sdk::EventLevel::warn: return "warn";
-    case sdk::EventLevel::error: return "error";
-  }
-  return "info";
-}
-}  // namespace
-
 LogLines::LogLines(std::size_t capacity) : capacity_(std::max<std::size_t>(capacity, 1)) {}
 
 void LogLines::add(const sdk::Event& e) {
   if (e.level == sdk::EventLevel::debug) return;
   std::string text = EventQueue::format_message(e);
   std::lock_guard lock(mutex_);
-  lines_.push_back({++latest_, static_cast<double>(e.stamp_ns) * 1e-9, level_name(e.level), std::move(text)});
+  lines_.push_back(
+      {++latest_, static_cast<double>(e.stamp_ns) * 1e-9, EventQueue::level_name(e.level), std::move(text)});
   if (lines_.size() > capacity_) lines_.pop_front();
 }
 

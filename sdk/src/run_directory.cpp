@@ -3,6 +3,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <fstream>
 #include <optional>
 
 namespace mint::sdk {
@@ -119,6 +120,24 @@ std::vector<std::string> RunDirectory::summary_keys(std::initializer_list<std::s
   std::vector<std::string> out;
   if (node.IsMap())
     for (const auto& kv : node) out.push_back(kv.first.as<std::string>());
+  return out;
+}
+
+std::vector<RunEvent> RunDirectory::events() const {
+  std::vector<RunEvent> out;
+  std::ifstream in(events_jsonl());
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (line.empty()) continue;
+    try {
+      const YAML::Node e = YAML::Load(line);  // a JSON object is YAML
+      out.push_back({e["t_s"].as<double>(), e["level"].as<std::string>(), e["source"].as<std::string>(),
+                     e["message"].as<std::string>()});
+    } catch (const YAML::Exception& bad) {
+      throw RunDirectoryError(events_jsonl().string() + ":" + std::to_string(n) +
+                              ": not an event {t_s, level, source, message}: " + bad.msg);
+    }
+  }
   return out;
 }
 

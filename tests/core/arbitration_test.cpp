@@ -2,6 +2,7 @@
 // to its module's claims in its pivot frame, the perpendicularity pivot frame against the closed
 // form, `claims:` parsing, the refusal of two modules claiming one DOF, and masking in a run.
 #include "correction_law.hpp"
+#include "support/config_text.hpp"
 
 #include <mint/alloc_counter.hpp>
 #include <mint/core/arbitration.hpp>
@@ -34,29 +35,9 @@ Vec3 rotation_vector(const Pose& p) {
   return aa.axis() * aa.angle();
 }
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// The message of the ConfigError `fn` throws ("" when it throws none).
-template <class F>
-std::string config_error(F fn) {
-  try {
-    fn();
-  } catch (const sdk::ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-int line_of(const std::string& text, const std::string& needle) {
-  const auto at = text.find(needle);
-  if (at == std::string::npos) return -1;
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
-}
+using test_support::config_error;
+using test_support::line_of;
+using test_support::read_file;
 
 core::PluginLoader& loader() {
   static core::PluginLoader l({MINT_BUILD_PLUGIN_DIR, MINT_FAULT_PLUGIN_DIR});

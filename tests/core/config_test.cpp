@@ -61,7 +61,7 @@ TEST(Config, UnknownTopLevelKey) {
   EXPECT_EQ(
       error_of(std::string(kGood) + "recrod: { dir: x }\n"),
       "cfg.yaml:13:1: recrod: unknown key (allowed here: mint, description, cycle, limits, world, robot, modules, "
-      "record, plugin_path, live)");
+      "interlocks, record, plugin_path, live)");
 }
 
 TEST(Config, WrongSchemaVersion) {

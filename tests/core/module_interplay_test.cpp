@@ -4,6 +4,7 @@
 #include <mint/core/config.hpp>
 #include <mint/core/interlocks.hpp>
 #include <mint/core/runtime.hpp>
+#include <mint/sdk/run_directory.hpp>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -13,34 +14,16 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "support/config_text.hpp"
 #include "support/run_csv.hpp"
 
 using namespace mint;
 
 namespace {
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-template <class F>
-std::string config_error(F fn) {
-  try {
-    fn();
-  } catch (const sdk::ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-int line_of(const std::string& text, const std::string& needle) {
-  const auto at = text.find(needle);
-  if (at == std::string::npos) return -1;
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
-}
+using test_support::config_error;
+using test_support::line_of;
+using test_support::read_file;
 
 core::PluginLoader& loader() {
   static core::PluginLoader l({MINT_BUILD_PLUGIN_DIR, MINT_FAULT_PLUGIN_DIR});
@@ -49,7 +32,7 @@ core::PluginLoader& loader() {
 
 std::string drilling_text() { return read_file(std::string(MINT_SOURCE_DIR) + "/configs/drilling_sim.yaml"); }
 
-// The drilling configuration with `entry` added as one more module, after `after` (a line of the file).
+// The drilling configuration with `entry` (a module entry) inserted before the line `before_line`.
 std::string with_module(const std::string& entry, const std::string& before_line) {
   std::string text = drilling_text();
   const auto at = text.find(before_line);
@@ -148,6 +131,10 @@ TEST(Interlocks, AnUnknownChannelASyntaxErrorAndAnUnknownModuleAreLocated) {
     EXPECT_NE(e.find("il.yaml:" + std::to_string(line) + ":"), std::string::npos) << e;
     EXPECT_NE(e.find(c.message), std::string::npos) << e;
   }
+  // As shipped it is accepted, and `mint check` names it.
+  core::Runtime ok(core::parse_config(shipped, "drilling_sim.yaml"), loader());
+  const auto lines = ok.describe();
+  EXPECT_NE(std::find(lines.begin(), lines.end(), "interlock: while drill.in_material == 1 hold perp"), lines.end());
 }
 
 namespace {
@@ -197,6 +184,14 @@ TEST(Interlocks, AHeldModuleCommandsNothingIsToldAndCounted) {
   EXPECT_EQ(j["interlocks"][0]["active_ticks"], 30);
   EXPECT_EQ(j["arbitration"]["mod"]["held_ticks"], 30);
   EXPECT_FALSE(j["arbitration"]["mod"].contains("warning"));
+  // The hold is an event of the run: events.jsonl in the run folder, read through RunDirectory.
+  const auto events = sdk::RunDirectory(r.csv.parent_path()).events();
+  const auto held = std::find_if(events.begin(), events.end(), [](const sdk::RunEvent& e) {
+    return e.message == "interlock \"world.time_s > 0.594\" holds its modules";
+  });
+  ASSERT_NE(held, events.end());
+  EXPECT_EQ(held->source, "core");
+  EXPECT_NEAR(held->t_s, 0.6, 1e-9) << "tick 50";
 }
 
 // --- What a module is told of its command.

@@ -76,3 +76,24 @@ TEST_F(RunDirectoryTest, ErrorsNameTheFileAndTheKey) {
 }
 
 }  // namespace
+
+namespace {
+TEST_F(RunDirectoryTest, ReadsTheRunsEventsAndNamesABadLine) {
+  EXPECT_TRUE(RunDirectory(dir_).events().empty()) << "no events.jsonl: a run without events";
+  std::ofstream(dir_ / "events.jsonl")
+      << R"({"t_s":0.6,"level":"info","source":"core","message":"interlock \"drill.in_material == 1\" holds its modules"})"
+      << "\n"
+      << R"({"t_s":1.236,"level":"warn","source":"perp","message":"sensor S2: stale, {} ms old"})"
+      << "\n";
+  const auto events = RunDirectory(dir_).events();
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[0].t_s, 0.6);
+  EXPECT_EQ(events[0].source, "core");
+  EXPECT_EQ(events[0].message, "interlock \"drill.in_material == 1\" holds its modules");
+  EXPECT_EQ(events[1].level, "warn");
+  EXPECT_EQ(events[1].message, "sensor S2: stale, {} ms old");
+  std::ofstream(dir_ / "events.jsonl", std::ios::app) << "{\"t_s\": 2}\n";
+  const std::string e = error_of([&] { (void)RunDirectory(dir_).events(); });
+  EXPECT_EQ(e.rfind((dir_ / "events.jsonl").string() + ":3: not an event {t_s, level, source, message}", 0), 0u) << e;
+}
+}  // namespace

@@ -43,6 +43,8 @@ class EventQueue final : public sdk::EventSink {
 
   // The text drain() logs for one event (without level and time).
   static std::string format_message(const sdk::Event& e);
+  // "debug", "info", "warn", "error": an event's level as the live view and events.jsonl name it.
+  static const char* level_name(sdk::EventLevel l) noexcept;
 
  private:
   struct Cell {

@@ -60,6 +60,8 @@ class Interlocks {
     std::vector<Term> terms;
     std::vector<std::size_t> modules;  // indices of the held modules
     std::uint64_t active_ticks = 0;
+    bool active = false;   // on the last evaluated tick
+    bool changed = false;  // it became active or was released on that tick
   };
   const std::vector<Rule>& rules() const noexcept { return rules_; }
 

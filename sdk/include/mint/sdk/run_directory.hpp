@@ -4,6 +4,8 @@
 // a package ships (`mint acme-stats RUN_DIR`) and for tools that compare runs. Off the cycle: it
 // allocates and throws.
 //
+// events.jsonl (optional) holds the run's events, one JSON object a line (events()).
+//
 // Example, compiled by the test docs.snippets (in a function):
 //   const mint::sdk::RunDirectory run("runs/acme");
 //   const std::vector<double>& acted = run.columns().column("stop.acted");
@@ -23,6 +25,15 @@
 #include <vector>
 
 namespace mint::sdk {
+
+// One line of events.jsonl: an event of the run (the robot's link, a fault, an interlock's hold,
+// what a plugin posted through CreateContext::events), its message as the log prints it.
+struct RunEvent {
+  double t_s = 0;      // the event's stamp, s
+  std::string level;   // debug, info, warn, error
+  std::string source;  // instance name ("core" for the core's own)
+  std::string message;
+};
 
 // A folder that is not a run directory, or a summary.json key that is not there; the message
 // names the file and the key.
@@ -51,6 +62,11 @@ class RunDirectory {
   std::string summary_text(std::initializer_list<std::string_view> keys) const;
   // The keys of an object in summary.json ({} : the top level).
   std::vector<std::string> summary_keys(std::initializer_list<std::string_view> keys = {}) const;
+
+  // events.jsonl, in order; empty when the run has none (or a mint before it wrote one). A line
+  // that is not such an object throws RunDirectoryError naming the file and the line.
+  std::filesystem::path events_jsonl() const { return dir_ / "events.jsonl"; }
+  std::vector<RunEvent> events() const;
 
  private:
   struct Data;
