@@ -118,6 +118,7 @@ class DrillingFeed final : public sdk::Module {
     sink.number("done_s", done_s_);
     sink.number("max_depth_mm", max_depth_mm_);
     sink.number("square_losses", static_cast<double>(square_losses_));
+    sink.number("feed_lost_mm", feed_lost_mm_);
   }
 
  protected:
@@ -129,11 +130,14 @@ class DrillingFeed final : public sdk::Module {
     square_run_ = 0;
     dwell_left_s_ = dwell_s_;
     have_start_ = false;
+    last_step_mm_ = 0.0;
     return sdk::Result::ok;
   }
 
   sdk::Result on_update(const sdk::CycleContext& ctx, sdk::ModuleOutput& out) override {
     out = sdk::ModuleOutput{};
+    // What of the last step the core did not send (masked, held by an interlock, limited).
+    feed_lost_mm_ += std::abs(last_step_mm_ - ctx.own.applied.translation().dot(tool_axis_in_flange_));
     const bool robot_ok = ctx.robot && ctx.robot->valid;
     const bool square = robot_ok && channels_.get(ch_square_) == 1.0;
     square_run_ = square ? square_run_ + 1 : 0;
@@ -153,6 +157,7 @@ class DrillingFeed final : public sdk::Module {
       }
     }
     out.correction.delta.translation() = step * tool_axis_in_flange_;
+    last_step_mm_ = step;
     out.pivot = flange_T_tool_;  // the claim `z` is along the tool axis, at the tool tip
     out.correction.stop_requested = stop_when_done_ && (phase_ == Phase::done || phase_ == Phase::aborted);
     out.state = module_state(phase_);
@@ -256,6 +261,8 @@ class DrillingFeed final : public sdk::Module {
   double depth_now_mm_ = 0.0, max_depth_mm_ = 0.0;
   double feed_start_s_ = sdk::kNaN, depth_reached_s_ = sdk::kNaN, done_s_ = sdk::kNaN;
   std::uint64_t square_losses_ = 0;
+  double last_step_mm_ = 0.0;  // this module's step of the previous tick, to compare with ctx.own
+  double feed_lost_mm_ = 0.0;  // the sum of what the core did not send of its steps
 
   sdk::OwnedChannel ch_phase_, ch_state_, ch_setpoint_, ch_depth_, ch_speed_, ch_square_run_, ch_in_material_;
 };

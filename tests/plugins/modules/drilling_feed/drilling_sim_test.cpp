@@ -5,6 +5,7 @@
 #include <mint/core/runtime.hpp>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdint>
@@ -108,6 +109,39 @@ TEST(DrillingSim, FeedStartsAfterSquareReachesDepthRetractsWithTheTiltInToleranc
   EXPECT_FALSE(res.arbitration[0].motion_never_sent()) << "perp squared the tool before the feed";
   EXPECT_EQ(t.rows[feed_start - 1][c_in], 0.0);
   EXPECT_EQ(t.rows[feed_start][c_in], 1.0) << "in from the first feed step";
+  std::ifstream sj(res.summary);
+  EXPECT_LT(nlohmann::json::parse(sj)["plugins"]["drill"]["feed_lost_mm"].get<double>(), 1e-9)
+      << "every feed step was sent (to the round-off of the mask in the tool frame)";
+}
+
+// The drill itself held while in the material (a wrong interlock): none of its feed is sent, it
+// is told so and counts it (8 mm in and 8 mm out lost), the robot never moves it, and the run
+// warns that its motion was removed on every tick it moved.
+TEST(DrillingSim, ADrillHeldOnEveryFeedStepKnowsNoneOfItHappened) {
+  core::PluginLoader loader({MINT_BUILD_PLUGIN_DIR});
+  core::Runtime rt(core::load_config(std::string(MINT_SOURCE_DIR) + "/configs/drilling_sim.yaml",
+                                     {{"interlocks", "[{ when: \"drill.in_material == 1\", hold: [drill] }]"}}),
+                   loader);
+  core::RunOptions opt;
+  opt.out_dir = std::filesystem::path(MINT_BINARY_DIR) / "test-output" / "modules" / "drilling_held";
+  std::filesystem::remove_all(opt.out_dir);
+  opt.quiet = true;
+  opt.stop_after.cycles = 3000;
+  const core::RunResult res = rt.run(opt);
+  EXPECT_EQ(res.stop_reason, "a module requested stop");
+  std::ifstream sj(res.summary);
+  const auto j = nlohmann::json::parse(sj);
+  // 8 mm in and 8 out, less the retract's last step: it ends the hole (the run's last tick), so
+  // the module is never told of it.
+  const double lost = j["plugins"]["drill"]["feed_lost_mm"].get<double>();
+  EXPECT_GT(lost, 15.99);
+  EXPECT_LE(lost, 16.0 + 1e-9);
+  EXPECT_LT(j["plugins"]["drill"]["max_depth_mm"].get<double>(), 0.01) << "the robot never fed";
+  ASSERT_EQ(res.arbitration.size(), 2u);
+  EXPECT_TRUE(res.arbitration[1].motion_never_sent());
+  EXPECT_EQ(res.arbitration[1].removed_ticks, res.arbitration[1].moved_ticks);
+  EXPECT_EQ(res.arbitration[1].held_ticks, res.interlocks[0].active_ticks);
+  EXPECT_TRUE(j["arbitration"]["drill"].contains("warning"));
 }
 
 }  // namespace
