@@ -2,6 +2,7 @@
 // Setting a run up and taking it down, around the cycle (cycle.hpp): the core's channels, the
 // output files, the housekeeping thread, the watchdog's actions, activation and shutdown.
 #include "cycle.hpp"
+#include "event_file.hpp"
 #include "status_writer.hpp"
 
 #include <atomic>
@@ -12,9 +13,11 @@
 
 namespace mint::core {
 
-// Adds the core's channels (core.cycle_us, core.limited, ..., core.masked.<module>) and freezes
-// the table: from here on nothing is added.
-CoreChannels add_core_channels(sdk::Channels& channels, const std::vector<std::string>& module_names);
+// Adds the core's channels (core.cycle_us, core.limited, ..., core.masked.<module>, and
+// core.held.<module> for each module an interlock holds) and freezes the table: from here on
+// nothing is added.
+CoreChannels add_core_channels(sdk::Channels& channels, const std::vector<std::string>& module_names,
+                               const Interlocks& interlocks);
 
 // Creates the output folder, names run.csv and summary.json in `result`; returns run.csv's
 // columns: time_s, then every channel.
@@ -34,8 +37,10 @@ Recorder::Limits recorder_limits(const RunConfig& cfg, const std::filesystem::pa
 // With a status writer it also keeps status.json current (about once a second).
 class Housekeeping {
  public:
-  // `live_log`: the live view's log, handed every event too (null: no live view).
-  Housekeeping(EventQueue& events, spdlog::logger& log, StatusWriter* status = nullptr, LogLines* live_log = nullptr);
+  // `live_log`: the live view's log, handed every event too (null: no live view); `file`:
+  // events.jsonl (null: none).
+  Housekeeping(EventQueue& events, spdlog::logger& log, StatusWriter* status = nullptr, LogLines* live_log = nullptr,
+               EventFile* file = nullptr);
   ~Housekeeping() { stop(); }
   Housekeeping(const Housekeeping&) = delete;
   Housekeeping& operator=(const Housekeeping&) = delete;
@@ -46,6 +51,7 @@ class Housekeeping {
   spdlog::logger& log_;
   StatusWriter* status_;
   LogLines* live_log_;
+  EventFile* file_;
   std::atomic<bool> run_{true};
   std::thread thread_;
 };

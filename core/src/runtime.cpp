@@ -14,6 +14,7 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <optional>
 
 #include <unistd.h>
 
@@ -63,7 +64,8 @@ struct Runtime::Impl {
   sdk::Owned<sdk::RobotInterface> robot{nullptr, sdk::PluginDeleter{}};
   std::vector<sdk::Owned<sdk::Module>> modules;
   std::vector<std::string> module_names;
-  std::vector<sdk::DofSet> claims;  // per module: its `claims:` or its own declaration
+  std::vector<sdk::DofSet> claims;       // per module: its `claims:` or its own declaration
+  std::optional<Interlocks> interlocks;  // `interlocks:` on the channels every plugin added
 
   static sdk::CycleInfo cycle_info(const RunConfig& c) {
     sdk::CycleInfo ci;
@@ -94,9 +96,12 @@ struct Runtime::Impl {
     for (std::size_t i = 0; i < modules.size(); ++i)
       claims.push_back(cfg.modules[i].claims.value_or(modules[i]->claims()));
     check_claims(cfg.modules, claims);
+    interlocks.emplace(cfg.interlocks, channels, module_names);
   }
 
-  CycleParts parts() { return {cfg, world.get(), *robot, modules, module_names, claims, channels, events, *log}; }
+  CycleParts parts() {
+    return {cfg, world.get(), *robot, modules, module_names, claims, *interlocks, channels, events, *log};
+  }
 
   template <class T>
   sdk::Owned<T> create(const PluginEntry& e) {
@@ -135,6 +140,11 @@ std::vector<std::string> Runtime::describe() const {
   for (std::size_t i = 0; i < impl_->modules.size(); ++i)
     out.push_back(fmt::format("claims:  {}: {}{}", impl_->module_names[i], to_string(impl_->claims[i]),
                               c.modules[i].claims ? " (claims: in the file)" : ""));
+  for (const auto& il : c.interlocks) {
+    std::string held;
+    for (const auto& m : il.hold) held += (held.empty() ? "" : ", ") + m;
+    out.push_back(fmt::format("interlock: while {} hold {}", il.when, held));
+  }
   out.push_back(fmt::format("record:  {} channels", impl_->channels.size()));
   if (!c.live || !c.live->enabled()) {
     out.push_back("live:    off (mint run --live [HOST:]PORT serves the dashboard)");
@@ -190,7 +200,7 @@ RunResult Runtime::run(const RunOptions& options) {
   }
   if (opt.quiet) m.log->set_level(spdlog::level::warn);
   const CycleParts parts = m.parts();
-  const CoreChannels core_channels = add_core_channels(m.channels, m.module_names);
+  const CoreChannels core_channels = add_core_channels(m.channels, m.module_names, *m.interlocks);
   std::vector<std::string> columns = prepare_output(opt.out_dir, m.channels, res);
   write_effective_config(m.cfg, m.host.created(), opt.out_dir);
   std::string monitoring_off;  // a live view or PlotJuggler stream that could not be opened
@@ -206,7 +216,8 @@ RunResult Runtime::run(const RunOptions& options) {
   const std::filesystem::path run_status = opt.out_dir / "status.json";
   StatusWriter status(opt.status_file.empty() ? run_status : opt.status_file, std::move(base), live,
                       opt.status_file.empty() ? std::filesystem::path() : run_status);
-  Housekeeping housekeeping(m.events, *m.log, &status, telemetry ? &telemetry->log_lines() : nullptr);
+  EventFile event_file(opt.out_dir / kEventsFile);
+  Housekeeping housekeeping(m.events, *m.log, &status, telemetry ? &telemetry->log_lines() : nullptr, &event_file);
   Watchdog watchdog(watchdog_poll_ns(m.cfg), 1'000'000'000, watchdog_trip(parts, res), watchdog_no_return(*m.log));
   activate_plugins(parts);
   apply_cycle_realtime(parts, res);

@@ -3,7 +3,7 @@
 # (installed, with the examples and every new-plugin skeleton built out of tree). The
 # transports (sdk/src/transport) are in transport/.
 mint_add_test(mint_sdk_tests SOURCES params_test.cpp csv_test.cpp step_limit_test.cpp history_test.cpp
-                              run_directory_test.cpp LIBRARIES mint::sdk)
+                              run_directory_test.cpp channels_test.cpp LIBRARIES mint::sdk)
 
 # sdk/local_ports.hpp against sockets bound on loopback (mint check's "port taken" note).
 mint_add_test(mint_sdk_local_ports_tests SOURCES local_ports_test.cpp LIBRARIES mint::sdk)

@@ -483,9 +483,9 @@ class KukaRsi final : public sdk::RobotInterface {
   const char* source_;
   std::int64_t period_ns_;
   std::int64_t start_ns_;
-  sdk::ChannelId ch_ipoc_ = sdk::kNoChannel, ch_late_ = sdk::kNoChannel;
-  sdk::ChannelId ch_rejected_ = sdk::kNoChannel, ch_latency_ = sdk::kNoChannel, ch_sessions_ = sdk::kNoChannel;
-  sdk::ChannelId ch_foreign_ = sdk::kNoChannel, ch_refused_ = sdk::kNoChannel;
+  sdk::OwnedChannel ch_ipoc_, ch_late_;
+  sdk::OwnedChannel ch_rejected_, ch_latency_, ch_sessions_;
+  sdk::OwnedChannel ch_foreign_, ch_refused_;
   static constexpr std::int64_t kSenderLogIntervalNs = 1'000'000'000;
   bool sender_logged_ = false, unsaid_senders_ = false;
   std::int64_t last_sender_log_ns_ = 0;

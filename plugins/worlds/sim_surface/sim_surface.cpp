@@ -159,8 +159,7 @@ class SimSurface final : public sim::TargetWorld {
   spdlog::logger& log_;
   std::optional<sim::HoleRunner> holes_;
   std::size_t hole_frame_ = 0;
-  sdk::ChannelId ch_hole_ = sdk::kNoChannel, ch_result_ = sdk::kNoChannel, ch_total_ = sdk::kNoChannel,
-                 ch_done_ = sdk::kNoChannel, ch_timeout_ = sdk::kNoChannel;
+  sdk::OwnedChannel ch_hole_, ch_result_, ch_total_, ch_done_, ch_timeout_;
   sdk::Pose nominal_flange_ = sdk::Pose::Identity();
   sdk::Pose hole_target_ = sdk::Pose::Identity();
   bool have_nominal_ = false, last_row_written_ = false, ended_ = false;

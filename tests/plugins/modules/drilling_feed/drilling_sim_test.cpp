@@ -1,11 +1,14 @@
 // configs/drilling_sim.yaml offline: the perpendicularity module squares the DFP to a tilted
-// plate, then drilling_feed drills 8 mm and retracts, with the tilt held within tolerance.
+// plate, then drilling_feed drills 8 mm and retracts, with the tilt held within tolerance and the
+// perpendicularity correction held by the interlock while the drill is in the material.
 #include <mint/core/config.hpp>
 #include <mint/core/runtime.hpp>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -74,22 +77,71 @@ TEST(DrillingSim, FeedStartsAfterSquareReachesDepthRetractsWithTheTiltInToleranc
   EXPECT_LT(max_tilt_feeding, 0.15);
 
   // Arbitration: perp commands rx, ry about the spot, drill z along the tool axis; neither
-  // increment has anything outside its claims (nothing masked), and perp keeps correcting while
-  // the drill is in: its increments are non-zero during the feed.
+  // increment has anything outside its claims (nothing masked).
   ASSERT_EQ(res.arbitration.size(), 2u);
   EXPECT_EQ(res.arbitration[0].claims, "rx, ry");
   EXPECT_EQ(res.arbitration[1].claims, "z");
   EXPECT_EQ(res.arbitration[0].masked_ticks, 0u);
   EXPECT_EQ(res.arbitration[1].masked_ticks, 0u);
-  const auto c_inc_rx = t.col("perp.inc_rx_deg"), c_inc_ry = t.col("perp.inc_ry_deg"),
-             c_masked_perp = t.col("core.masked.perp"), c_masked_drill = t.col("core.masked.drill");
-  int correcting = 0;
-  for (std::size_t r = feed_start; r < done; ++r) {
-    correcting += t.rows[r][c_inc_rx] != 0.0 || t.rows[r][c_inc_ry] != 0.0;
+  const auto c_masked_perp = t.col("core.masked.perp"), c_masked_drill = t.col("core.masked.drill");
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
     EXPECT_EQ(t.rows[r][c_masked_perp], 0.0) << r;
     EXPECT_EQ(t.rows[r][c_masked_drill], 0.0) << r;
   }
-  EXPECT_GT(correcting, static_cast<int>(done - feed_start) / 2) << "perp stopped correcting during the feed";
+
+  // The interlock: while the drill is in the material perp is held, and the robot is not turned
+  // on a single one of those ticks (core.cmd_r*_deg exactly 0); out of it perp corrects again.
+  const auto c_in = t.col("drill.in_material"), c_held = t.col("core.held.perp"), c_rx_cmd = t.col("core.cmd_rx_deg"),
+             c_ry_cmd = t.col("core.cmd_ry_deg"), c_rz_cmd = t.col("core.cmd_rz_deg");
+  std::uint64_t in_material = 0, turned_in_material = 0;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    EXPECT_EQ(t.rows[r][c_held], t.rows[r][c_in]) << r;
+    if (t.rows[r][c_in] != 1.0) continue;
+    ++in_material;
+    turned_in_material += t.rows[r][c_rx_cmd] != 0.0 || t.rows[r][c_ry_cmd] != 0.0 || t.rows[r][c_rz_cmd] != 0.0;
+  }
+  EXPECT_GT(in_material, 300u) << "feed, dwell and retract";
+  EXPECT_EQ(turned_in_material, 0u);
+  ASSERT_EQ(res.interlocks.size(), 1u);
+  EXPECT_EQ(res.interlocks[0].when, "drill.in_material == 1");
+  EXPECT_EQ(res.interlocks[0].active_ticks, in_material);
+  EXPECT_EQ(res.arbitration[0].held_ticks, in_material);
+  EXPECT_FALSE(res.arbitration[0].motion_never_sent()) << "perp squared the tool before the feed";
+  EXPECT_EQ(t.rows[feed_start - 1][c_in], 0.0);
+  EXPECT_EQ(t.rows[feed_start][c_in], 1.0) << "in from the first feed step";
+  std::ifstream sj(res.summary);
+  EXPECT_LT(nlohmann::json::parse(sj)["plugins"]["drill"]["feed_lost_mm"].get<double>(), 1e-9)
+      << "every feed step was sent (to the round-off of the mask in the tool frame)";
+}
+
+// The drill itself held while in the material (a wrong interlock): none of its feed is sent, it
+// is told so and counts it (8 mm in and 8 mm out lost), the robot never moves it, and the run
+// warns that its motion was removed on every tick it moved.
+TEST(DrillingSim, ADrillHeldOnEveryFeedStepKnowsNoneOfItHappened) {
+  core::PluginLoader loader({MINT_BUILD_PLUGIN_DIR});
+  core::Runtime rt(core::load_config(std::string(MINT_SOURCE_DIR) + "/configs/drilling_sim.yaml",
+                                     {{"interlocks", "[{ when: \"drill.in_material == 1\", hold: [drill] }]"}}),
+                   loader);
+  core::RunOptions opt;
+  opt.out_dir = std::filesystem::path(MINT_BINARY_DIR) / "test-output" / "modules" / "drilling_held";
+  std::filesystem::remove_all(opt.out_dir);
+  opt.quiet = true;
+  opt.stop_after.cycles = 3000;
+  const core::RunResult res = rt.run(opt);
+  EXPECT_EQ(res.stop_reason, "a module requested stop");
+  std::ifstream sj(res.summary);
+  const auto j = nlohmann::json::parse(sj);
+  // 8 mm in and 8 out, less the retract's last step: it ends the hole (the run's last tick), so
+  // the module is never told of it.
+  const double lost = j["plugins"]["drill"]["feed_lost_mm"].get<double>();
+  EXPECT_GT(lost, 15.99);
+  EXPECT_LE(lost, 16.0 + 1e-9);
+  EXPECT_LT(j["plugins"]["drill"]["max_depth_mm"].get<double>(), 0.01) << "the robot never fed";
+  ASSERT_EQ(res.arbitration.size(), 2u);
+  EXPECT_TRUE(res.arbitration[1].motion_never_sent());
+  EXPECT_EQ(res.arbitration[1].removed_ticks, res.arbitration[1].moved_ticks);
+  EXPECT_EQ(res.arbitration[1].held_ticks, res.interlocks[0].active_ticks);
+  EXPECT_TRUE(j["arbitration"]["drill"].contains("warning"));
 }
 
 }  // namespace
