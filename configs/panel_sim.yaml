@@ -33,9 +33,6 @@ modules:
         - { name: S4, plugin: wenglor_cp08, pose: { xyz_mm: [0, -20, 0] }, params: { source: sim } }
       filter: { plugin: kalman }
       estimator: { plugin: surface_fit, params: { model: cylinder, radius_mm: 2000, axis: y } }
-      shadow_estimators:
-        - { plugin: surface_fit, name: plane, params: { model: plane } }
-        - { plugin: plane_fit }
       compensator: { plugin: deadbeat, params: { max_step_deg: 0.5, gain: 0.3 } }
       inflight: all
       square_tolerance_deg: [0.1, 0.1]
