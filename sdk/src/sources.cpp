@@ -208,6 +208,11 @@ std::unique_ptr<DistanceSource> make_sim(const Params& source, const CreateConte
 }  // namespace
 
 std::unique_ptr<DistanceSource> make_source(const Params& source, const CreateContext& ctx) {
+  return make_source(source, ctx, {});
+}
+
+std::unique_ptr<DistanceSource> make_source(const Params& source, const CreateContext& ctx,
+                                            std::span<const SerialFramingEntry> framings) {
   std::string kind;
   if (source.is_scalar()) {
     kind = source.as_string();
@@ -229,7 +234,7 @@ std::unique_ptr<DistanceSource> make_source(const Params& source, const CreateCo
   if (kind == "fixed") return make_fixed(source);
   if (kind == "replay") return make_replay(source, ctx);
   if (kind == "modbus_tcp") return transport::make_modbus_tcp_source(source);
-  if (kind == "serial") return transport::make_serial_source(source);
+  if (kind == "serial") return transport::make_serial_source(source, framings);
   source.fail("kind", "unknown source kind '" + kind + "' (expected sim, fixed, replay, modbus_tcp or serial)");
 }
 

@@ -55,6 +55,27 @@ OutputStage digital_counts(double count_mm, double near_mm, double far_mm, std::
   return s;
 }
 
+OutputStage digital_output(const DigitalScale& d, double near_mm, double far_mm) {
+  OutputStage s = digital_counts(d.count_mm, near_mm, far_mm, d.max_code);
+  const double zero = static_cast<double>(d.zero_code) - d.zero_mm / d.count_mm;
+  s.signal_at_near += zero;
+  s.signal_at_far += zero;
+  s.codes = d.codes;
+  bool below = false, above = false;
+  for (const auto& c : d.codes) {
+    if (c.code < 0) continue;
+    if (c.status == sdk::Validity::below_range && !below) s.below_level = static_cast<double>(c.code), below = true;
+    if (c.status == sdk::Validity::above_range && !above) s.above_level = static_cast<double>(c.code), above = true;
+  }
+  if (below || above) {  // error codes of its own: a code beyond the measuring codes is out of range
+    s.physical_min = s.signal_at_near;
+    s.physical_max = s.signal_at_far;
+    s.below_threshold = s.signal_at_near - 0.5;
+    s.above_threshold = s.signal_at_far + 0.5;
+  }
+  return s;
+}
+
 namespace {
 
 void require(bool ok, const std::string& what) {
@@ -116,6 +137,8 @@ double DatasheetModel::response_alpha(sdk::TimeNs dt_ns) const noexcept {
 }
 
 sdk::Validity DatasheetModel::decode(double signal) const noexcept {
+  for (const auto& c : output_.codes)
+    if (c.code >= 0 && signal == static_cast<double>(c.code)) return c.status;
   if (signal <= output_.below_threshold) return sdk::Validity::below_range;
   if (signal >= output_.above_threshold) return sdk::Validity::above_range;
   return sdk::Validity::valid;

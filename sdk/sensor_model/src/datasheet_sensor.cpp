@@ -50,8 +50,11 @@ OutputStage choose_output(const sdk::Params& p, const DeviceDescription& d, cons
   switch (kind) {
     case OutputKind::voltage: return voltage_0_10(d.rail_tolerance_v, bits);
     case OutputKind::current: return current_4_20_ne43(bits);
-    case OutputKind::digital:
-      return digital_counts(d.digital_count_mm, f.range_near_mm, f.range_far_mm, d.digital_max_code);
+    case OutputKind::digital: {
+      const DigitalScale scale{d.digital_count_mm, d.digital_max_code, d.digital_zero_code, d.digital_zero_mm,
+                               d.digital_codes};
+      return digital_output(scale, f.range_near_mm, f.range_far_mm);
+    }
   }
   return voltage_0_10(d.rail_tolerance_v, bits);
 }
@@ -71,7 +74,7 @@ DatasheetSensor::DatasheetSensor(const sdk::CreateContext& ctx, const DeviceDesc
   } catch (const std::invalid_argument& e) {
     p.fail("", e.what());
   }
-  source_ = sdk::make_source(p.child("source"), ctx);
+  source_ = sdk::make_source(p.child("source"), ctx, device.serial_framings);
   // A wire signal must be in the unit of the output this sensor is configured with.
   if (const std::string unit = source_->signal_unit(); !unit.empty() && unit != out.unit)
     p.child("source").fail("signal_range_" + unit, "the source delivers " + unit + " but this " + device.model +
@@ -199,6 +202,15 @@ sdk::Result DatasheetSensor::on_sample(sdk::TimeNs now_ns, sdk::DistanceSample& 
   if (calibrate && out.status == sdk::Validity::valid) {  // the gauge-block calibration (docs/calibration.md)
     out.distance_mm = calibration_offset_mm_ + calibration_gain_ * out.distance_mm;
     out.variance_mm2 *= calibration_gain_ * calibration_gain_;
+  }
+  // One range check, the one the modules apply to the spec: a reading delivered outside the
+  // measuring range is out of range here too (noise and the linearity error carry a reading at a
+  // range end past it, and the output saturates beyond the end, e.g. 20.5 mA).
+  const Figures& f = model_->figures();
+  if (out.status == sdk::Validity::valid && (out.distance_mm < f.range_near_mm || out.distance_mm > f.range_far_mm)) {
+    out.status = out.distance_mm < f.range_near_mm ? sdk::Validity::below_range : sdk::Validity::above_range;
+    out.distance_mm = sdk::kNaN;
+    out.variance_mm2 = sdk::kNaN;
   }
 
   sdk::Result result = sdk::Result::error;

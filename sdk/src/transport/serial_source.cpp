@@ -1,6 +1,8 @@
 // source: { kind: serial, ... }: a sensor's digital output on a serial line (RS 232, or RS 422 /
 // RS 485 through a converter), read with termios in an I/O thread of its own. The device sends
-// its readings by itself (continuous output); each complete line is one reading (serial_framing.hpp).
+// its readings by itself (continuous output); its framing turns the bytes into readings: a line a
+// reading for the SDK's protocols (serial_framing.hpp here), or a sensor plugin's own framing
+// (<mint/sdk/serial_framing.hpp>), binary ones included.
 #include "transports.hpp"
 
 #include "io_thread.hpp"
@@ -13,6 +15,7 @@
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <string_view>
 
 #include <fcntl.h>
 #include <poll.h>
@@ -27,9 +30,33 @@ struct SerialConfig {
   std::string device;
   speed_t speed = B9600;
   bool two_stop_bits = false;
-  SerialProtocol protocol = SerialProtocol::ascii_mm;
+  std::unique_ptr<SerialFraming> framing;
   TimeNs max_age_ns = 0;
 };
+
+// The SDK's line protocols as a framing: a reading a complete line.
+class LineProtocolFraming final : public SerialFraming {
+ public:
+  explicit LineProtocolFraming(SerialProtocol p) : protocol_(p) {}
+  const char* unit() const noexcept override { return "mm"; }
+  FrameResult feed(std::uint8_t byte, double& value) noexcept override {
+    if (!framer_.feed(static_cast<char>(byte)))
+      return framer_.take_overflow() ? FrameResult::framing_error : FrameResult::incomplete;
+    switch (parse_line(protocol_, framer_.line(), value)) {
+      case LineResult::distance: return FrameResult::value;
+      case LineResult::no_object: return FrameResult::no_object;
+      case LineResult::framing_error: return FrameResult::framing_error;
+    }
+    return FrameResult::framing_error;
+  }
+  void reset() noexcept override { framer_ = LineFramer(); }
+
+ private:
+  SerialProtocol protocol_;
+  LineFramer framer_;
+};
+
+bool counts_unit(const SerialFraming& f) { return std::string_view(f.unit()) == "counts"; }
 
 struct BaudName {
   std::int64_t baud;
@@ -58,7 +85,9 @@ bool configure_line(int fd, const SerialConfig& c) {
 
 class SerialSource final : public DistanceSource {
  public:
-  explicit SerialSource(SerialConfig c) : c_(std::move(c)), hand_off_(SourceKind::measured_distance, c_.max_age_ns) {}
+  explicit SerialSource(SerialConfig c)
+      : c_(std::move(c)),
+        hand_off_(counts_unit(*c_.framing) ? SourceKind::signal : SourceKind::measured_distance, c_.max_age_ns) {}
   ~SerialSource() override { stop(); }
 
   Result mount(const SensorMount&) override { return Result::ok; }
@@ -69,6 +98,7 @@ class SerialSource final : public DistanceSource {
   void stop() noexcept override { io_.stop(); }
 
   Result read(TimeNs, SourceReading& out) noexcept override { return hand_off_.read(latest_, out); }
+  const char* signal_unit() const noexcept override { return counts_unit(*c_.framing) ? "counts" : ""; }
 
   void report(ReportSink& sink) const override {
     auto n = [&](const char* key, double v) { sink.number(key, v); };
@@ -80,7 +110,7 @@ class SerialSource final : public DistanceSource {
     n("source_open_failures", static_cast<double>(open_failures_.load()));
     hand_off_.report(sink);
     const int e = last_errno_.load();
-    sink.text("source_last_error", e == 0 ? "none" : std::strerror(e));
+    sink.text("source_last_error", e == 0 ? "none" : c_.device + ": " + std::strerror(e));
   }
 
  private:
@@ -105,8 +135,9 @@ class SerialSource final : public DistanceSource {
 
   // Reads until the line fails (hang-up, read error) or a stop request.
   void listen(int fd) {
-    LineFramer framer;
-    char buf[256];
+    SerialFraming& framing = *c_.framing;
+    framing.reset();
+    unsigned char buf[256];
     while (!io_.stop_requested()) {
       pollfd pfd{fd, POLLIN, 0};
       const int pr = ::poll(&pfd, 1, 50);  // short, so that a stop request is seen promptly
@@ -131,22 +162,19 @@ class SerialSource final : public DistanceSource {
       }
       const TimeNs t = steady_now_ns();
       for (ssize_t i = 0; i < n; ++i) {
-        if (!framer.feed(buf[i])) {
-          if (framer.take_overflow()) ++framing_errors_;
-          continue;
-        }
-        double mm = kNaN;
-        switch (parse_line(c_.protocol, framer.line(), mm)) {
-          case LineResult::distance:
+        double value = kNaN;
+        switch (framing.feed(buf[i], value)) {
+          case FrameResult::incomplete: break;
+          case FrameResult::value:
             ++lines_;
-            latest_.publish(mm, t);
+            latest_.publish(value, t);
             break;
-          case LineResult::no_object:
+          case FrameResult::no_object:
             ++lines_;
             ++no_object_;
             latest_.publish(kNaN, t);
             break;
-          case LineResult::framing_error: ++framing_errors_; break;
+          case FrameResult::framing_error: ++framing_errors_; break;
         }
       }
     }
@@ -162,7 +190,7 @@ class SerialSource final : public DistanceSource {
 
 }  // namespace
 
-std::unique_ptr<DistanceSource> make_serial_source(const Params& p) {
+std::unique_ptr<DistanceSource> make_serial_source(const Params& p, std::span<const SerialFramingEntry> framings) {
   p.reject_unknown_keys({"kind", "device", "baud", "stop_bits", "protocol", "max_age_ms"});
   SerialConfig c;
   c.device = p.string("device");
@@ -182,9 +210,18 @@ std::unique_ptr<DistanceSource> make_serial_source(const Params& p) {
   if (stop_bits != 1 && stop_bits != 2) p.fail("stop_bits", "expected 1 or 2");
   c.two_stop_bits = stop_bits == 2;
   const std::string proto = p.string("protocol");
-  const auto sp = parse_serial_protocol(proto);
-  if (!sp) p.fail("protocol", "expected ascii_mm, leuze_ascii_mm or leuze_ascii_0.1mm, got '" + proto + "'");
-  c.protocol = *sp;
+  std::string known_protocols;
+  for (const auto& f : framings) {
+    known_protocols += std::string(f.protocol) + ", ";
+    if (proto == f.protocol && f.make) c.framing = f.make();
+  }
+  if (!c.framing) {
+    const auto sp = parse_serial_protocol(proto);
+    if (!sp)
+      p.fail("protocol",
+             "expected " + known_protocols + "ascii_mm, leuze_ascii_mm or leuze_ascii_0.1mm, got '" + proto + "'");
+    c.framing = std::make_unique<LineProtocolFraming>(*sp);
+  }
   if (!p.has("max_age_ms"))
     p.fail("max_age_ms",
            "missing key 'max_age_ms': how old a reading may be before it is stale "

@@ -1,5 +1,5 @@
 # Tests of sdk/src/transport: sensor transports (source: modbus_tcp, serial): the register codec, the lock-free hand-off,
-# the serial framing, both sources against a loopback Modbus TCP test server and a
+# the serial framing (a plugin's own binary one too), both sources against a loopback Modbus TCP test server and a
 # pseudo-terminal pair, the sensors decoding their wire signal, and a closed loop through Modbus.
 # The Modbus TCP test server (mint_modbus_test_server) is the SDK's, in sdk/tools/modbus_test_server.
 
@@ -11,8 +11,8 @@ mint_add_test(mint_transport_unit_tests
 target_include_directories(mint_transport_unit_tests PRIVATE ${transport_src})
 
 mint_add_test(mint_sensor_io_tests
-  SOURCES modbus_source_test.cpp serial_source_test.cpp
-  LIBRARIES mint_test_support mint_alloc_counter mint_modbus_test_server)
+  SOURCES modbus_source_test.cpp serial_source_test.cpp binary_framing_test.cpp
+  LIBRARIES mint_test_support mint_alloc_counter mint_modbus_test_server mint::sensor_model)
 target_include_directories(mint_sensor_io_tests PRIVATE ${transport_src})
 add_dependencies(mint_sensor_io_tests mint_sensor_banner_q50 mint_sensor_leuze_odsl8 mint_sensor_wenglor_cp08)
 mint_add_test(mint_modbus_closed_loop_tests

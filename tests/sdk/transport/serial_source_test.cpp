@@ -151,7 +151,9 @@ TEST(SerialSource, AMissingDeviceIsRetriedNotFatal) {
   sdk::SourceReading r;
   EXPECT_EQ(s->read(0, r), Result::no_data);
   s->stop();
-  EXPECT_EQ(report_of(*s).texts.at("source_last_error"), std::string(std::strerror(ENOENT)));
+  // The device is named: a cell with three serial sensors says which one is missing.
+  EXPECT_EQ(report_of(*s).texts.at("source_last_error"),
+            "/dev/mint-no-such-tty: " + std::string(std::strerror(ENOENT)));
 }
 
 TEST(SerialSource, ConfigErrorsNameTheFileLineAndKey) {

@@ -25,7 +25,7 @@ int run_budget(const BudgetArgs& a) {
   return reporting_errors([&]() -> int {
     std::vector<core::Override> overrides;
     for (const auto& s : a.cfg.sets) overrides.push_back(core::parse_override(s));
-    PerpTools tools(a.cfg.config, overrides, a.module);
+    PerpTools tools(a.cfg.config, overrides, a.module, a.cfg.plugin_dirs);
     const auto& s = tools.layout.sensors;
     if (s.size() != 3) {
       fmt::print(std::cerr, "mint: error: the budget of Eq. 2 and 3 is for three sensors; {} has {}\n",

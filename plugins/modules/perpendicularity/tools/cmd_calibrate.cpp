@@ -63,10 +63,11 @@ struct ModuleGeometry {
   std::vector<sdk::SensorSpec> specs;
 };
 
-ModuleGeometry geometry_of(const std::string& config, const std::vector<std::string>& sets, const std::string& module) {
+ModuleGeometry geometry_of(const std::string& config, const std::vector<std::string>& sets, const std::string& module,
+                           const std::vector<std::string>& plugin_dirs) {
   std::vector<core::Override> overrides;
   for (const auto& s : sets) overrides.push_back(core::parse_override(s));
-  PerpTools tools(config, overrides, module);
+  PerpTools tools(config, overrides, module, plugin_dirs);
   ModuleGeometry g;
   g.flange_T_module = tools.layout.flange_T_module;
   for (const auto& s : tools.layout.sensors) {
@@ -118,6 +119,7 @@ int run_offsets(const OffsetsArgs& a) {
 struct PosesArgs {
   std::string file, config, module, out, zeros = "first";
   std::vector<std::string> sets;
+  std::vector<std::string> plugin_dirs;  // --plugin-path
   double noise_mm = -1;
   double max_std_deg = 0.05, max_std_mm = 0.05;
   bool skip_checks = false;
@@ -125,7 +127,7 @@ struct PosesArgs {
 
 int run_poses(const PosesArgs& a) {
   return guarded([&] {
-    const ModuleGeometry g = geometry_of(a.config, a.sets, a.module);
+    const ModuleGeometry g = geometry_of(a.config, a.sets, a.module, a.plugin_dirs);
     const auto readings = cal::read_plate_csv(a.file, g.names);
 
     const auto report = cal::check_pose_set(g.names, readings, g.flange_T_module.linear(), cal::PoseSetLimits{});
@@ -223,6 +225,7 @@ int run_poses(const PosesArgs& a) {
 struct SimPosesArgs {
   std::string config, module, out, truth;
   std::vector<std::string> sets;
+  std::vector<std::string> plugin_dirs;  // --plugin-path
   std::string home = "1200,0,0,0,0,0";
   std::string standoff_offsets = "-20,0,20";
   double standoff_mm = -1;
@@ -235,7 +238,7 @@ struct SimPosesArgs {
 
 int run_sim_poses(const SimPosesArgs& a) {
   return guarded([&] {
-    const ModuleGeometry g = geometry_of(a.config, a.sets, a.module);
+    const ModuleGeometry g = geometry_of(a.config, a.sets, a.module, a.plugin_dirs);
     const auto home = parse_numbers("--home", a.home);
     if (home.size() != 6) throw std::runtime_error("--home: expected X,Y,Z,A,B,C (6 numbers)");
     cal::PlateSimulation sim;
@@ -352,6 +355,7 @@ void add_calibrate_command(CLI::App& app, Action& action) {
         ->required()
         ->check(CLI::ExistingFile);
     cmd->add_option("--set", a->sets, "override a configuration value: key.path=value (repeatable)");
+    cmd->add_option("--plugin-path", a->plugin_dirs, "extra plugin directory (repeatable)")->type_name("DIR");
     cmd->add_option("--module", a->module, "module instance (default: the first perpendicularity module)");
     cmd->add_option("--out", a->out, "write the YAML snippet here (default: print it)");
     cmd->add_option("--zeros", a->zeros,
@@ -371,6 +375,7 @@ void add_calibrate_command(CLI::App& app, Action& action) {
         ->required()
         ->check(CLI::ExistingFile);
     cmd->add_option("--set", a->sets, "override a configuration value: key.path=value (repeatable)");
+    cmd->add_option("--plugin-path", a->plugin_dirs, "extra plugin directory (repeatable)")->type_name("DIR");
     cmd->add_option("--module", a->module, "module instance (default: the first perpendicularity module)");
     cmd->add_option("--out", a->out, "CSV to write")->required();
     cmd->add_option("--truth", a->truth, "also write the true sensor poses (YAML)");

@@ -42,8 +42,9 @@ struct CompareArgs {
   bool run_plots = false;  // each run's own figures (implies keep_runs)
   std::vector<std::string> plot_metrics;
   std::string rank;
-  std::string plan;     // write the command lines here, run nothing
-  std::string collect;  // merge the finished runs of a plan's directory
+  std::string plan;                      // write the command lines here, run nothing
+  std::string collect;                   // merge the finished runs of a plan's directory
+  std::vector<std::string> plugin_dirs;  // --plugin-path, for the check and every run
   bool no_progress = false;
 };
 
@@ -52,6 +53,25 @@ std::uint64_t config_seed(const Variant& v) {
   std::vector<core::Override> overrides;
   for (const auto& s : v.sets) overrides.push_back(core::parse_override(s));
   return core::load_config(v.config, overrides).cycle.seed;
+}
+
+// Every variant loaded as its runs will load it (its --set values, the offline clock, every plugin
+// created), before anything runs: one that does not load stops the comparison with its located
+// error (docs/experiment.md "Runs"). Returns kExitOk or kExitConfigError.
+int load_every_variant(const std::vector<Variant>& variants, const CompareArgs& a) {
+  SessionTweaks offline;
+  offline.clock = sdk::ClockKind::offline;
+  std::vector<std::string> refused;
+  for (const auto& v : variants) {
+    const ConfigOptions o{v.config, v.sets, a.plugin_dirs};
+    if (with_runtime(o, offline, [](core::Runtime&) { return kExitOk; }) != kExitOk) refused.push_back(v.name);
+  }
+  if (refused.empty()) return kExitOk;
+  std::string names;
+  for (const auto& n : refused) names += (names.empty() ? "" : ", ") + n;
+  fmt::print(std::cerr, "mint: error: compare: {} of {} variants do not load ({}): nothing was run\n", refused.size(),
+             variants.size(), names);
+  return kExitConfigError;
 }
 
 std::vector<Job> jobs_of(const std::vector<Variant>& variants, const std::vector<std::vector<std::uint64_t>>& seeds,
@@ -68,7 +88,7 @@ std::vector<Job> jobs_of(const std::vector<Variant>& variants, const std::vector
       std::vector<std::string> sets = variants[i].sets;
       if (use_seed_sets) sets.push_back("cycle.seed=" + std::to_string(seed));
       j.label = variants[i].name;
-      j.argv = experiment_argv(program, config, j.dir, sets, a.duration, !a.run_plots, a.keep_runs);
+      j.argv = experiment_argv(program, config, j.dir, sets, a.duration, !a.run_plots, a.keep_runs, a.plugin_dirs);
       j.identity = run_identity(config, sets, a.duration);
       jobs.push_back(std::move(j));
     }
@@ -76,8 +96,11 @@ std::vector<Job> jobs_of(const std::vector<Variant>& variants, const std::vector
   return jobs;
 }
 
-// plan.json: the variants, their coordinates and seeds, and each run's directory and command.
+// plan.json: the variants, their coordinates and seeds, and each run's directory (relative to the
+// plan's, so a copy of the directory is collected from itself) and command (absolute paths: the
+// lines run anywhere).
 void write_plan(const fs::path& out, const std::vector<Variant>& variants, const std::vector<Job>& jobs) {
+  const fs::path base = fs::absolute(out).lexically_normal();
   nlohmann::json j;
   j["schema"] = "mint.compare-plan/1";
   for (std::size_t i = 0; i < variants.size(); ++i) {
@@ -92,7 +115,7 @@ void write_plan(const fs::path& out, const std::vector<Variant>& variants, const
     nlohmann::json r;
     r["variant"] = variants[job.variant].name;
     r["seed"] = job.seed;
-    r["dir"] = job.dir.string();
+    r["dir"] = job.dir.lexically_relative(base).generic_string();
     r["identity"] = job.identity;
     r["argv"] = job.argv;
     j["runs"].push_back(r);
@@ -105,9 +128,21 @@ experiment::FlatMetrics read_metrics(const fs::path& dir) {
   return experiment::flatten_metrics_json(read_text(dir / "metrics.json"), (dir / "metrics.json").string());
 }
 
-// The finished runs of the plan, as the comparison takes them.
+// Why a job did not finish: the errors its log holds, else the exit code the pool saw; empty when
+// nothing says it ran (a plan's line not run yet).
+std::string failure_of(const Job& j, const std::vector<std::pair<const Job*, int>>& failures) {
+  std::string error = run_error(j.dir);
+  for (const auto& [job, code] : failures)
+    if (job == &j && error.empty())
+      error = fmt::format("exit code {}, no error line; see {}", code, (j.dir / "log.txt").string());
+  return error;
+}
+
+// The finished runs of the plan, as the comparison takes them; the runs that failed kept with
+// their errors.
 std::vector<experiment::VariantRuns> gather(const std::vector<Variant>& variants, const std::vector<Job>& jobs,
-                                            std::size_t& missing) {
+                                            std::size_t& missing,
+                                            const std::vector<std::pair<const Job*, int>>& failures = {}) {
   std::vector<experiment::VariantRuns> out(variants.size());
   for (std::size_t i = 0; i < variants.size(); ++i) {
     out[i].name = variants[i].name;
@@ -117,12 +152,14 @@ std::vector<experiment::VariantRuns> gather(const std::vector<Variant>& variants
   for (const auto& j : jobs) {
     if (!finished(j)) {
       ++missing;
+      if (std::string error = failure_of(j, failures); !error.empty())
+        out[j.variant].failed.push_back({j.seed, std::move(error)});
       continue;
     }
     out[j.variant].seeds.push_back(j.seed);
     out[j.variant].runs.push_back(read_metrics(j.dir));
   }
-  std::erase_if(out, [](const auto& v) { return v.runs.empty(); });
+  std::erase_if(out, [](const auto& v) { return v.runs.empty() && v.failed.empty(); });
   return out;
 }
 
@@ -136,8 +173,10 @@ experiment::GridComparisonOptions comparison_options(const CompareArgs& a, std::
 
 int write_result(const std::vector<experiment::VariantRuns>& runs, const fs::path& out, const CompareArgs& a,
                  std::vector<std::string> notes) {
-  if (runs.empty()) {
+  if (std::none_of(runs.begin(), runs.end(), [](const auto& v) { return !v.runs.empty(); })) {
     fmt::print(std::cerr, "mint: error: no finished run to compare\n");
+    for (const auto& v : runs)
+      for (const auto& f : v.failed) fmt::print(std::cerr, "mint: error: {} seed {}: {}\n", v.name, f.seed, f.error);
     return kExitFailure;
   }
   return experiment::write_grid_comparison(runs, out, comparison_options(a, std::move(notes)), std::cout, std::cerr) ==
@@ -165,7 +204,8 @@ void read_plan(const fs::path& dir, std::vector<Variant>& variants, std::vector<
     job.variant = static_cast<std::size_t>(it - variants.begin());
     job.label = name;
     job.seed = r.at("seed");
-    job.dir = r.at("dir").get<std::string>();
+    const fs::path run_dir = r.at("dir").get<std::string>();
+    job.dir = run_dir.is_absolute() ? run_dir : (dir / run_dir).lexically_normal();  // absolute: an older plan
     job.identity = r.at("identity");
     job.argv = r.at("argv").get<std::vector<std::string>>();
     jobs.push_back(std::move(job));
@@ -271,7 +311,8 @@ int run_compare(const CompareArgs& a) {
                "over --seeds N >= 2\n");
     return kExitConfigError;
   }
-  // Every variant's configuration is loaded once here: a wrong --set fails now, not in 64 logs.
+  // Every variant is loaded once here: a wrong --set or a missing key fails now, not in 64 logs.
+  if (const int rc = load_every_variant(variants, a); rc != kExitOk) return rc;
   std::vector<std::vector<std::uint64_t>> seeds;
   for (const auto& v : variants)
     seeds.push_back(a.seeds > 0 ? experiment::replicate_seeds(a.seed_base, a.seeds)
@@ -303,14 +344,14 @@ int run_compare(const CompareArgs& a) {
   const int jobs_at_once = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const PoolResult pool = run_pool(jobs, {jobs_at_once, !a.no_progress, true});
   std::size_t missing = 0;
-  const auto runs = gather(variants, jobs, missing);
+  const auto runs = gather(variants, jobs, missing, pool.failures);
   fmt::print("{} runs in {:.2f} s wall ({} at a time){}\n", pool.ran, pool.wall_s, jobs_at_once,
              pool.failed ? fmt::format(", {} failed", pool.failed) : std::string());
   const bool interrupted = pool.interrupted && missing > 0;  // a Ctrl-C after the last run ended is none
   if (interrupted)
     notes.push_back(fmt::format("Interrupted: {} of {} runs finished; the same command resumes.", jobs.size() - missing,
                                 jobs.size()));
-  const int rc = runs.empty() ? kExitFailure : write_result(runs, a.out, a, notes);
+  const int rc = write_result(runs, a.out, a, notes);
   if (interrupted) {
     fmt::print(std::cerr, "mint: interrupted: {} of {} runs finished (kept); run the same command again to finish\n",
                jobs.size() - missing, jobs.size());
@@ -347,6 +388,8 @@ void add_compare_command(CLI::App& app, Action& action) {
   cmd->add_option("--collect", a->collect, "compare the finished runs of a --plan's output directory")
       ->type_name("DIR")
       ->check(CLI::ExistingDirectory);
+  cmd->add_option("--plugin-path", a->plugin_dirs, "extra plugin directory, for every run (repeatable)")
+      ->type_name("DIR");
   cmd->add_flag("--no-progress", a->no_progress, "no progress line");
   cmd->callback([&action, a] {
     action = [a] {

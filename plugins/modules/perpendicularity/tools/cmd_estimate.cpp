@@ -43,7 +43,7 @@ int run_estimate(const EstimateArgs& a) {
   std::vector<core::Override> overrides;
   return reporting_errors([&]() -> int {
     for (const auto& s : a.cfg.sets) overrides.push_back(core::parse_override(s));
-    PerpTools tools(a.cfg.config, overrides, a.module);
+    PerpTools tools(a.cfg.config, overrides, a.module, a.cfg.plugin_dirs);
     const auto d = parse_distances(a.distances);
     const auto& sensors = tools.layout.sensors;
     if (d.size() != sensors.size())

@@ -24,6 +24,7 @@ struct ReplayArgs {
   std::string module;
   std::string distances = "filtered";  // filtered | raw
   std::string out;
+  std::vector<std::string> plugin_dirs;  // --plugin-path
 };
 
 std::string config_of_run(const std::filesystem::path& csv) {
@@ -46,7 +47,7 @@ int run_replay(const ReplayArgs& a) {
     if (config.empty() && !eff)
       throw std::runtime_error("no --config given and no config named in " +
                                (std::filesystem::path(a.csv).parent_path() / "summary.json").string());
-    PerpTools tools = eff ? PerpTools(*eff, a.module) : PerpTools(config, {}, a.module);
+    PerpTools tools = eff ? PerpTools(*eff, a.module, a.plugin_dirs) : PerpTools(config, {}, a.module, a.plugin_dirs);
     auto est = tools.make_estimator(a.estimator);
     const std::string est_name =
         a.estimator.empty() ? tools.module->params.child("estimator").string("plugin") : a.estimator;
@@ -112,6 +113,7 @@ void add_replay_command(CLI::App& app, Action& action) {
   cmd->add_option("--module", a->module, "module instance (default: the first perpendicularity module)");
   cmd->add_option("--distances", a->distances, "filtered (default) or raw distances");
   cmd->add_option("--out", a->out, "output CSV (default: next to run.csv, replay_<estimator>.csv)");
+  cmd->add_option("--plugin-path", a->plugin_dirs, "extra plugin directory (repeatable)")->type_name("DIR");
   cmd->callback([&action, a] { action = [a] { return run_replay(*a); }; });
 }
 

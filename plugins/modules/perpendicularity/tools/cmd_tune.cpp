@@ -58,6 +58,7 @@ struct TuneArgs {
   std::string fold = "worst";
   int jobs = 0;
   bool no_progress = false;
+  std::vector<std::string> plugin_dirs;  // --plugin-path: the check and every run
 };
 
 struct Param {
@@ -241,6 +242,7 @@ class Tuner {
     for (const bool high : {false, true}) {
       std::vector<std::string> argv{mint, "check", config_, "--dry-run-cycles", "0"};
       for (const auto& s : a_.sets) argv.insert(argv.end(), {"--set", s});
+      for (const auto& d : a_.plugin_dirs) argv.insert(argv.end(), {"--plugin-path", d});
       for (const auto& p : params_) argv.insert(argv.end(), {"--set", p.key + "=" + value_text(p, high ? 1.0 : 0.0)});
       const fs::path log = out_ / (high ? "check_high.log" : "check_low.log");
       const int rc = run_check(argv, log);
@@ -313,7 +315,7 @@ class Tuner {
         j.dir = out_ / "evals" / fmt::format("{:04}", evaluations_[k].number) / ("seed-" + std::to_string(seed));
         std::vector<std::string> sets = sets_of(evaluations_[k].values);
         sets.push_back("cycle.seed=" + std::to_string(seed));
-        j.argv = experiment_argv(program_, config_, j.dir, sets, a_.duration, true, false);
+        j.argv = experiment_argv(program_, config_, j.dir, sets, a_.duration, true, false, a_.plugin_dirs);
         j.identity = run_identity(config_, sets, a_.duration);
         jobs.push_back(std::move(j));
       }
@@ -607,6 +609,8 @@ void add_tune_command(CLI::App& app, Action& action) {
   cmd->add_option("--out", a->out, "output directory (a rerun with the same one resumes)");
   cmd->add_option("--duration", a->duration, "stop each run early")->check(duration_validator());
   cmd->add_option("--jobs", a->jobs, "runs at once (default: the number of cores)");
+  cmd->add_option("--plugin-path", a->plugin_dirs, "extra plugin directory, for every run (repeatable)")
+      ->type_name("DIR");
   cmd->add_flag("--no-progress", a->no_progress, "no progress line");
   cmd->callback([&action, a] { action = [a] { return reporting_errors([&] { return run_tune(*a); }); }; });
 }

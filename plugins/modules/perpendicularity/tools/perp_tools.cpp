@@ -8,8 +8,11 @@
 namespace mint::perp_tools {
 
 namespace {
-core::PluginLoader make_loader(const core::RunConfig& cfg) {
-  return core::PluginLoader(core::PluginLoader::default_search_path(cfg.plugin_path));
+// The search path `mint run` uses: the configuration's plugin_path, then --plugin-path.
+core::PluginLoader make_loader(const core::RunConfig& cfg, const std::vector<std::string>& plugin_dirs) {
+  std::vector<std::filesystem::path> extra = cfg.plugin_path;
+  extra.insert(extra.end(), plugin_dirs.begin(), plugin_dirs.end());
+  return core::PluginLoader(core::PluginLoader::default_search_path(extra));
 }
 sdk::CycleInfo cycle_of(const core::RunConfig& cfg) {
   sdk::CycleInfo c;
@@ -21,14 +24,17 @@ sdk::CycleInfo cycle_of(const core::RunConfig& cfg) {
 }  // namespace
 
 PerpTools::PerpTools(const std::string& config_file, const std::vector<core::Override>& overrides,
-                     const std::string& module_name)
-    : PerpTools(core::load_config(config_file, overrides), module_name) {}
+                     const std::string& module_name, const std::vector<std::string>& plugin_dirs)
+    : PerpTools(core::load_config(config_file, overrides), module_name, plugin_dirs) {}
 
-PerpTools::PerpTools(const EffectiveConfig& effective, const std::string& module_name)
-    : PerpTools(core::parse_config(effective.text, effective.file), module_name) {}
+PerpTools::PerpTools(const EffectiveConfig& effective, const std::string& module_name,
+                     const std::vector<std::string>& plugin_dirs)
+    : PerpTools(core::parse_config(effective.text, effective.file), module_name, plugin_dirs) {}
 
-PerpTools::PerpTools(core::RunConfig cfg, const std::string& module_name)
-    : config(std::move(cfg)), loader(make_loader(config)), host(loader, cycle_of(config), core::default_logger()) {
+PerpTools::PerpTools(core::RunConfig cfg, const std::string& module_name, const std::vector<std::string>& plugin_dirs)
+    : config(std::move(cfg)),
+      loader(make_loader(config, plugin_dirs)),
+      host(loader, cycle_of(config), core::default_logger()) {
   for (const auto& m : config.modules) {
     if ((module_name.empty() && m.plugin == "perpendicularity") || m.instance == module_name) {
       module = &m;

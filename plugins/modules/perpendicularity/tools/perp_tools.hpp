@@ -32,12 +32,14 @@ struct PerpTools {
 
   // Loads the config, finds the perpendicularity module (`module_name`, or the first module
   // whose plugin is "perpendicularity"), reads its layout and creates each sensor with a fixed
-  // source to read its spec. Throws sdk::ConfigError / core::LoadError.
+  // source to read its spec. Plugins are searched in the configuration's plugin_path, then
+  // `plugin_dirs` (--plugin-path), then the default path. Throws sdk::ConfigError / core::LoadError.
   PerpTools(const std::string& config_file, const std::vector<core::Override>& overrides,
-            const std::string& module_name);
+            const std::string& module_name, const std::vector<std::string>& plugin_dirs = {});
   // The same from a run's effective configuration (see effective_config_of).
-  PerpTools(const EffectiveConfig& effective, const std::string& module_name);
-  PerpTools(core::RunConfig config, const std::string& module_name);
+  PerpTools(const EffectiveConfig& effective, const std::string& module_name,
+            const std::vector<std::string>& plugin_dirs = {});
+  PerpTools(core::RunConfig config, const std::string& module_name, const std::vector<std::string>& plugin_dirs = {});
 
   // The module's estimator (or `plugin_override`), with the layout's geometry set. Throws
   // std::runtime_error when the estimator refuses the layout, naming why.

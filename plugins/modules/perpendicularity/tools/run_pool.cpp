@@ -21,6 +21,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 namespace mint::perp_tools {
 
@@ -61,7 +62,8 @@ pid_t start_job(const Job& j) {
 
 std::vector<std::string> experiment_argv(const std::string& program, const std::string& config, const fs::path& dir,
                                          const std::vector<std::string>& sets, const std::string& duration,
-                                         bool metrics_only, bool keep_csv) {
+                                         bool metrics_only, bool keep_csv,
+                                         const std::vector<std::string>& plugin_dirs) {
   std::vector<std::string> argv{program, config, "--out", dir.string(), "--quiet", "--no-progress"};
   if (metrics_only) argv.push_back("--metrics-only");
   if (metrics_only && keep_csv) argv.push_back("--keep-csv");
@@ -73,7 +75,22 @@ std::vector<std::string> experiment_argv(const std::string& program, const std::
     argv.push_back("--duration");
     argv.push_back(duration);
   }
+  for (const auto& d : plugin_dirs) {
+    argv.push_back("--plugin-path");
+    argv.push_back(fs::absolute(d).lexically_normal().string());
+  }
   return argv;
+}
+
+std::string run_error(const fs::path& dir) {
+  std::ifstream in(dir / "log.txt");
+  std::string line, out;
+  constexpr std::string_view head = "mint: error: ";
+  while (std::getline(in, line)) {
+    if (line.rfind(head, 0) != 0) continue;
+    out += (out.empty() ? "" : "; ") + line.substr(head.size());
+  }
+  return out;
 }
 
 std::string shell_quote(const std::string& s) {
@@ -166,6 +183,7 @@ PoolResult run_pool(const std::vector<Job>& all, const PoolOptions& options) {
     ++res.ran;
     if (code != 0) {
       ++res.failed;
+      res.failures.emplace_back(&j, code);
       if (bar_on) std::cerr << "\n";
       fmt::print(std::cerr, "mint: run {} seed {} failed (exit code {}), see {}\n", j.label, j.seed, code,
                  (j.dir / "log.txt").string());

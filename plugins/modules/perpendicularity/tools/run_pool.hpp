@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mint::perp_tools {
@@ -19,10 +20,16 @@ struct Job {
 };
 
 // The argv of `mint-experiment CONFIG --out DIR --quiet --no-progress [--metrics-only]
-// [--keep-csv] [--set S]... [--duration D]`.
+// [--keep-csv] [--set S]... [--duration D] [--plugin-path DIR]...` (plugin directories absolute,
+// so that the line runs from any directory).
 std::vector<std::string> experiment_argv(const std::string& program, const std::string& config,
                                          const std::filesystem::path& dir, const std::vector<std::string>& sets,
-                                         const std::string& duration, bool metrics_only, bool keep_csv);
+                                         const std::string& duration, bool metrics_only, bool keep_csv,
+                                         const std::vector<std::string>& plugin_dirs = {});
+
+// The error a run that did not finish left in its log.txt (its "mint: error:" lines, joined),
+// or empty.
+std::string run_error(const std::filesystem::path& dir);
 
 // A finished run: metrics.json, and command.txt equal to the job's identity.
 bool finished(const Job& j);
@@ -38,6 +45,7 @@ struct PoolResult {
   std::size_t ran = 0, failed = 0;
   bool interrupted = false;
   double wall_s = 0;
+  std::vector<std::pair<const Job*, int>> failures;  // each failed job with its exit code
 };
 
 struct PoolOptions {

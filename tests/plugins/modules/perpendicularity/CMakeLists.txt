@@ -28,3 +28,22 @@ add_test(NAME perpendicularity.tune_commands
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/tune_commands
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tune_commands.cmake)
 set_tests_properties(perpendicularity.tune_commands PROPERTIES TIMEOUT 300)
+
+# --plugin-path on every command of the package: a sensor found only in a test-only directory
+# (never installed) and the fault tests' estimator.
+set(extra_plugin_dir "${CMAKE_CURRENT_BINARY_DIR}/extra_plugins")
+add_library(mint_test_sensor_extra_laser MODULE extra_plugins/extra_laser.cpp)
+target_link_libraries(mint_test_sensor_extra_laser PRIVATE mint::sdk mint::sensor_model mint_warnings)
+set_target_properties(mint_test_sensor_extra_laser PROPERTIES PREFIX "" OUTPUT_NAME "mint_sensor_extra_laser"
+                                                             LIBRARY_OUTPUT_DIRECTORY "${extra_plugin_dir}"
+                                                             CXX_VISIBILITY_PRESET hidden)
+add_test(NAME perpendicularity.plugin_path_commands
+         COMMAND ${CMAKE_COMMAND} -DMINT=$<TARGET_FILE:mint> -DMINT_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/plugin_path_commands -DEXTRA=${extra_plugin_dir}
+                 -DFAULTY=${MINT_FAULT_PLUGIN_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/plugin_path_commands.cmake)
+set_tests_properties(perpendicularity.plugin_path_commands PROPERTIES TIMEOUT 300)
+
+# One range check: each sensor plugin's status and the module's fault detector at the range ends.
+mint_add_test(mint_range_agreement_tests SOURCES range_agreement_test.cpp
+              LIBRARIES mint_perpendicularity_core mint_test_support)
+add_dependencies(mint_range_agreement_tests mint_sensor_leuze_odsl8 mint_sensor_banner_q50 mint_sensor_wenglor_cp08)

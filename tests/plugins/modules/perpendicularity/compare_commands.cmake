@@ -2,8 +2,9 @@
 # it. A 2 × 2 grid's plan (names, count); an interrupted sweep (as if Ctrl-C came after two runs)
 # resumed by the same command; seeds reproducible (a run again with the same seed gives the same
 # metrics, another seed others); each run's effective configuration; finished directories
-# compared; replay re-estimating with the run's own estimator. With -DPARALLEL=<program>, the
-# plan's lines run by GNU parallel and collected.
+# compared; replay re-estimating with the run's own estimator; a variant that does not load stops
+# everything (exit 2); a run that fails stays in comparison.md; a plan's copy collected from itself.
+# With -DPARALLEL=<program>, the plan's lines run by GNU parallel and collected.
 #   -DMINT=<mint> -DMINT_SOURCE_DIR=<src> -DWORK_DIR=<scratch> [-DPARALLEL=<parallel>]
 cmake_minimum_required(VERSION 3.25)
 set(W "${WORK_DIR}")
@@ -137,5 +138,49 @@ if(PARALLEL)
   message(STATUS "perpendicularity.compare_commands: GNU parallel ran the 8 lines of the plan")
 else()
   message(STATUS "perpendicularity.compare_commands: GNU parallel not installed, the plan was not run")
+endif()
+# 8. A variant that does not load (its compensator lacks the required `plugin`): exit 2 with the
+#    located error, and nothing runs, not even the variants that would load.
+set(good_comp "{plugin: unity_saturation, params: {max_step_deg: 0.5, deadband_deg: [0.5, 1.5]}}")
+execute_process(COMMAND "${MINT}" compare "${cfg}" --sweep "modules[0].params.compensator=${good_comp},{params: {max_step_deg: 0.5}}"
+                --duration 2s --no-progress --out "${W}/unloadable" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+file(GLOB_RECURSE ran "${W}/unloadable/*log.txt")
+string(FIND "${err}" "prototype_sim.yaml:" located)
+string(FIND "${err}" "1 of 2 variants do not load (compensator=_params_max_step_deg_0.5_): nothing was run" said)
+if(NOT rc EQUAL 2 OR ran OR located EQUAL -1 OR said EQUAL -1)
+  message(FATAL_ERROR "a variant that does not load: exit code ${rc} (expected 2), runs ${ran}\n${out}${err}")
+endif()
+
+# 9. A run that fails once running (its metrics.json cannot be written: a directory is in the
+#    way) stays in comparison.md, marked failed, with its error; the command exits with 1.
+file(MAKE_DIRECTORY "${W}/failing/estimator=tangent/seed-2017/metrics.json.tmp")
+execute_process(COMMAND "${MINT}" compare "${cfg}" --sweep "${est}=vectorial,tangent" --duration 2s --no-progress
+                --rank within_tolerance_pct --out "${W}/failing" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+file(READ "${W}/failing/comparison.md" md)
+foreach(text "## Failed runs" "| estimator=tangent | 2017 | experiment: cannot write " "| 2 | estimator=tangent | failed |")
+  string(FIND "${md}" "${text}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "a failed run: exit code ${rc}; comparison.md lacks '${text}':\n${md}")
+  endif()
+endforeach()
+if(NOT rc EQUAL 1)
+  message(FATAL_ERROR "a failed run: exit code ${rc}, expected 1\n${out}${err}")
+endif()
+
+# 10. A plan's directory copied elsewhere (as from a cluster's scratch disk) is collected from the
+#     copy: plan.json's run directories are relative to it. The original is removed first.
+mint_ok(out "${MINT}" compare "${cfg}" --sweep "${est}=vectorial,tangent" --duration 2s --plan "${W}/move.txt"
+        --out "${W}/scratch/est")
+file(STRINGS "${W}/move.txt" lines)
+foreach(line IN LISTS lines)
+  mint_ok(out sh -c "${line}")
+endforeach()
+file(COPY "${W}/scratch/est" DESTINATION "${W}/home")
+file(REMOVE_RECURSE "${W}/scratch")
+mint_ok(out "${MINT}" compare --collect "${W}/home/est")
+file(READ "${W}/home/est/comparison.md" md)
+string(FIND "${md}" "2 of 2 runs finished" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "--collect of a moved copy:\n${out}\n${md}")
 endif()
 message(STATUS "perpendicularity.compare_commands: all steps passed")

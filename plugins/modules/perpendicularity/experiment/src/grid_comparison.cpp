@@ -29,6 +29,13 @@ std::string full(double v) {
   std::snprintf(buf, sizeof buf, "%.9g", v);
   return buf;
 }
+// 17 significant digits: a double read back bit for bit (runs.csv, the data behind every figure).
+std::string exact(double v) {
+  if (!std::isfinite(v)) return "";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
 std::string pvalue(double p) {
   if (!std::isfinite(p)) return "n/a";
   if (p < 1e-4) return "< 0.0001";
@@ -98,7 +105,12 @@ MetricInfo metric_info(const std::string& key) {
            starts_with(key, "static_error_deg") || starts_with(key, "tracking_error_deg") ||
            starts_with(key, "noise_std_deg"))
     i.better = Better::lower;
+  i.non_negative = !(starts_with(key, "tracking_error_deg.") && ends_with(key, ".mean"));
   return i;
+}
+
+Summary summarize_metric(const std::string& key, const std::vector<double>& values, double confidence) {
+  return summarize(values, confidence, metric_info(key).non_negative ? Interval::bootstrap : Interval::student_t);
 }
 
 bool is_bookkeeping_key(const std::string& key) {
@@ -130,28 +142,37 @@ std::vector<double> values_of(const VariantRuns& v, const std::string& key, cons
   return out;
 }
 
-std::vector<std::vector<std::size_t>> identical_variants(const std::vector<VariantRuns>& variants) {
-  std::vector<std::vector<std::size_t>> groups;
+std::vector<IdenticalGroup> identical_groups(const std::vector<VariantRuns>& variants) {
+  std::vector<IdenticalGroup> groups;
   std::vector<bool> grouped(variants.size(), false);
+  // 0: differ, 1: equal to the tolerance, 2: bit-identical.
   auto same = [&](const VariantRuns& a, const VariantRuns& b) {
     const auto seeds = common_seeds(a, b);
-    if (seeds.empty()) return false;
+    if (seeds.empty()) return 0;
+    int level = 2;
     for (const auto& key : all_keys({a, b})) {
       if (is_bookkeeping_key(key)) continue;
       const auto x = values_of(a, key, seeds), y = values_of(b, key, seeds);
       for (std::size_t i = 0; i < x.size(); ++i) {
-        const bool both_nan = std::isnan(x[i]) && std::isnan(y[i]);
-        if (!both_nan && x[i] != y[i]) return false;
+        if (std::isnan(x[i]) && std::isnan(y[i])) continue;
+        if (!numerically_equal(x[i], y[i])) return 0;
+        if (x[i] != y[i]) level = 1;
       }
     }
-    return true;
+    return level;
   };
   for (std::size_t i = 0; i < variants.size(); ++i) {
     if (grouped[i]) continue;
-    std::vector<std::size_t> g{i};
-    for (std::size_t j = i + 1; j < variants.size(); ++j)
-      if (!grouped[j] && same(variants[i], variants[j])) g.push_back(j), grouped[j] = true;
-    if (g.size() > 1) groups.push_back(g);
+    IdenticalGroup g{{i}, true};
+    for (std::size_t j = i + 1; j < variants.size(); ++j) {
+      if (grouped[j]) continue;
+      if (const int level = same(variants[i], variants[j]); level > 0) {
+        g.variants.push_back(j);
+        g.exact = g.exact && level == 2;
+        grouped[j] = true;
+      }
+    }
+    if (g.variants.size() > 1) groups.push_back(g);
   }
   return groups;
 }
@@ -166,7 +187,7 @@ std::vector<RankRow> rank_variants(const std::vector<VariantRuns>& variants, con
   for (std::size_t i = 0; i < variants.size(); ++i) {
     RankRow r;
     r.variant = i;
-    r.summary = summarize(values_of(variants[i], key, variants[i].seeds));
+    r.summary = summarize_metric(key, values_of(variants[i], key, variants[i].seeds));
     rows.push_back(r);
   }
   std::stable_sort(rows.begin(), rows.end(), [&](const RankRow& a, const RankRow& b) {
@@ -185,54 +206,81 @@ std::vector<RankRow> rank_variants(const std::vector<VariantRuns>& variants, con
       for (auto& x : b) x = std::abs(x);
     }
     rows[k].vs_best = paired_t_test(a, b);
-    rows[k].significant = std::isfinite(rows[k].vs_best.p) && rows[k].vs_best.p < alpha;
+  }
+  std::vector<double> p;
+  for (std::size_t k = 1; k < rows.size(); ++k) p.push_back(rows[k].vs_best.p);
+  const auto adjusted = holm_adjusted(p);
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    rows[k].p_holm = adjusted[k - 1];
+    rows[k].significant = !rows[k].vs_best.equal && std::isfinite(rows[k].p_holm) && rows[k].p_holm < alpha;
   }
   return rows;
 }
 
-std::string grid_comparison_markdown(const std::vector<VariantRuns>& variants, const GridComparisonOptions& o) {
-  std::string out = "# " + o.title + "\n\n";
-  for (const auto& n : o.notes) out += n + "\n";
-  if (!o.notes.empty()) out += "\n";
-  out +=
-      "Each cell: mean ± half-width of the 95 % confidence interval of the mean over the seeds "
-      "(Student t, n − 1 degrees of freedom), then the standard deviation (s) and the number of seeds "
-      "(n) when they differ across variants. docs/metrics.md defines every metric.\n\n";
+namespace {
 
-  const auto groups = identical_variants(variants);
-  if (!groups.empty()) {
-    out +=
-        "## Identical variants\n\nThese variants gave the same value of every metric on every common seed: "
-        "the swept setting changed nothing in these runs.\n\n";
-    for (const auto& g : groups) {
-      out += "-";
-      for (const auto i : g) out += " `" + variants[i].name + "`";
-      out += "\n";
-    }
-    out += "\n";
+std::string identical_section(const std::vector<VariantRuns>& variants) {
+  const auto groups = identical_groups(variants);
+  if (groups.empty()) return "";
+  std::string out =
+      "## Identical variants\n\nThese variants gave the same value of every metric on every common seed, "
+      "to a relative 1e-9 (floating-point rounding): the swept setting changed nothing in these runs.\n\n";
+  for (const auto& g : groups) {
+    out += "-";
+    for (const auto i : g.variants) out += " `" + variants[i].name + "`";
+    out += g.exact ? "\n" : " (equal to a relative 1e-9, not bit for bit)\n";
   }
+  return out + "\n";
+}
 
-  if (!o.rank.empty()) {
-    const auto rows = rank_variants(variants, o.rank, o.alpha);
-    const MetricInfo info = metric_info(o.rank);
-    out += "## Ranking by " + o.rank + (info.unit.empty() ? "" : " (" + info.unit + ")") + ", " +
-           to_string(info.better) + " is better\n\n";
-    out += "Against the best: paired t-test over the common seeds (two-sided; significant when p < " + num(o.alpha) +
-           ").\n\n| rank | variant | mean | 95 % CI | s | n | Δ vs best | p | significant |\n"
-           "|---:|---|---:|---|---:|---:|---:|---:|---|\n";
-    for (std::size_t k = 0; k < rows.size(); ++k) {
-      const auto& r = rows[k];
-      out +=
-          "| " + std::to_string(k + 1) + " | " + variants[r.variant].name + " | " + num(r.summary.mean) + " | " +
-          (std::isfinite(r.summary.ci_low) ? "[" + num(r.summary.ci_low) + ", " + num(r.summary.ci_high) + "]" : "") +
-          " | " + num(r.summary.sd) + " | " + std::to_string(r.summary.n) + " | " +
-          (k == 0 ? "best" : num(r.vs_best.mean_difference)) + " | " + (k == 0 ? "" : pvalue(r.vs_best.p)) + " | " +
-          (k == 0 ? "" : (r.significant ? "yes" : "no")) + " |\n";
-    }
-    out += "\n";
+std::string interval_text(const Summary& s) {
+  return std::isfinite(s.ci_low) ? "[" + num(s.ci_low) + ", " + num(s.ci_high) + "]" : "";
+}
+
+std::string significance_text(const RankRow& r) {
+  if (r.vs_best.equal) return "no (equal)";
+  return r.significant ? "yes" : "no";
+}
+
+std::string ranking_section(const std::vector<VariantRuns>& variants, const GridComparisonOptions& o) {
+  const auto rows = rank_variants(variants, o.rank, o.alpha);
+  const MetricInfo info = metric_info(o.rank);
+  std::size_t m = 0;
+  for (std::size_t k = 1; k < rows.size(); ++k) m += std::isfinite(rows[k].vs_best.p) ? 1 : 0;
+  std::string out = "## Ranking by " + o.rank + (info.unit.empty() ? "" : " (" + info.unit + ")") + ", " +
+                    to_string(info.better) + " is better\n\n";
+  out += "Against the best: paired t-test over the common seeds (two-sided), p corrected for the " + std::to_string(m) +
+         " comparisons with the best by Holm's step-down method; significant when the "
+         "corrected p < " +
+         num(o.alpha) +
+         ". Runs equal on every seed to a relative 1e-9 are equal, never significant.\n\n"
+         "| rank | variant | mean | 95 % CI | s | n | Δ vs best | p | p (Holm) | significant |\n"
+         "|---:|---|---:|---|---:|---:|---:|---:|---:|---|\n";
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const auto& r = rows[k];
+    const bool best = k == 0;
+    const bool failed = variants[r.variant].runs.empty();
+    out += "| " + std::to_string(k + 1) + " | " + variants[r.variant].name + " | " +
+           (failed ? std::string("failed") : num(r.summary.mean)) + " | " + interval_text(r.summary) + " | " +
+           num(r.summary.sd) + " | " + std::to_string(r.summary.n) + " | " +
+           (best ? "best" : num(r.vs_best.mean_difference)) + " | " + (best ? "" : pvalue(r.vs_best.p)) + " | " +
+           (best ? "" : pvalue(r.p_holm)) + " | " + (best ? "" : significance_text(r)) + " |\n";
   }
+  return out + "\n";
+}
 
-  out += "## Metrics\n\n| metric | unit | better |";
+std::string metric_cell(const VariantRuns& v, const std::string& key) {
+  if (v.runs.empty()) return "failed";
+  const Summary s = summarize_metric(key, values_of(v, key, v.seeds));
+  if (s.n == 0) return "n/a";
+  std::string cell = num(s.mean);
+  if (std::isfinite(s.ci_high)) cell += " " + interval_text(s) + " (s " + num(s.sd) + ")";
+  if (s.n != v.seeds.size()) cell += " n=" + std::to_string(s.n);
+  return cell;
+}
+
+std::string metrics_section(const std::vector<VariantRuns>& variants) {
+  std::string out = "## Metrics\n\n| metric | unit | better |";
   for (const auto& v : variants) out += " " + v.name + " |";
   out += "\n|---|---|---|";
   for (std::size_t i = 0; i < variants.size(); ++i) out += "---:|";
@@ -240,18 +288,36 @@ std::string grid_comparison_markdown(const std::vector<VariantRuns>& variants, c
   for (const auto& key : compared_metric_keys()) {
     const MetricInfo info = metric_info(key);
     out += "| " + key + " | " + info.unit + " | " + to_string(info.better) + " |";
-    for (const auto& v : variants) {
-      const Summary s = summarize(values_of(v, key, v.seeds));
-      std::string cell = "n/a";
-      if (s.n > 0) {
-        cell = num(s.mean);
-        if (std::isfinite(s.ci_high)) cell += " ± " + num(s.ci_high - s.mean) + " (s " + num(s.sd) + ")";
-        if (s.n != v.seeds.size()) cell += " n=" + std::to_string(s.n);
-      }
-      out += " " + cell + " |";
-    }
+    for (const auto& v : variants) out += " " + metric_cell(v, key) + " |";
     out += "\n";
   }
+  return out;
+}
+
+std::string failed_section(const std::vector<VariantRuns>& variants) {
+  std::string out;
+  for (const auto& v : variants)
+    for (const auto& f : v.failed) out += "| " + v.name + " | " + std::to_string(f.seed) + " | " + f.error + " |\n";
+  if (out.empty()) return "";
+  return "## Failed runs\n\nThese runs did not finish; their variants' figures are over the other seeds "
+         "(\"failed\" when none finished).\n\n| variant | seed | error |\n|---|---:|---|\n" +
+         out + "\n";
+}
+
+}  // namespace
+
+std::string grid_comparison_markdown(const std::vector<VariantRuns>& variants, const GridComparisonOptions& o) {
+  std::string out = "# " + o.title + "\n\n";
+  for (const auto& n : o.notes) out += n + "\n";
+  if (!o.notes.empty()) out += "\n";
+  out +=
+      "Each cell: mean [95 % confidence interval of the mean over the seeds] (standard deviation s), and the "
+      "number of seeds (n) when it differs across variants. The interval is a bootstrap percentile interval "
+      "(10 000 resamples) for a metric that cannot be negative, so it stays inside the values' range; "
+      "Student t (n − 1 degrees of freedom) for a signed mean. docs/metrics.md defines every metric.\n\n";
+  out += failed_section(variants) + identical_section(variants);
+  if (!o.rank.empty()) out += ranking_section(variants, o);
+  out += metrics_section(variants);
   out += "\nSeeds per variant:";
   for (const auto& v : variants) {
     out += " " + v.name + " (";
@@ -269,7 +335,7 @@ std::string grid_comparison_csv(const std::vector<VariantRuns>& variants) {
       if (std::find(axes.begin(), axes.end(), c.first) == axes.end()) axes.push_back(c.first);
   std::string out = "variant";
   for (const auto& a : axes) out += "," + csv_field(a);
-  out += ",metric,unit,better,n,mean,std,ci95_low,ci95_high\n";
+  out += ",metric,unit,better,n,mean,std,ci95_low,ci95_high,interval\n";
   for (const auto& v : variants) {
     std::string head = csv_field(v.name);
     for (const auto& a : axes) {
@@ -280,9 +346,10 @@ std::string grid_comparison_csv(const std::vector<VariantRuns>& variants) {
     }
     for (const auto& key : compared_metric_keys()) {
       const MetricInfo info = metric_info(key);
-      const Summary s = summarize(values_of(v, key, v.seeds));
+      const Summary s = summarize_metric(key, values_of(v, key, v.seeds));
       out += head + "," + key + "," + info.unit + "," + to_string(info.better) + "," + std::to_string(s.n) + "," +
-             full(s.mean) + "," + full(s.sd) + "," + full(s.ci_low) + "," + full(s.ci_high) + "\n";
+             full(s.mean) + "," + full(s.sd) + "," + full(s.ci_low) + "," + full(s.ci_high) + "," +
+             to_string(s.interval) + "\n";
     }
   }
   return out;
@@ -298,7 +365,7 @@ std::string grid_runs_csv(const std::vector<VariantRuns>& variants) {
       out += csv_field(v.name) + "," + std::to_string(v.seeds[i]);
       for (const auto& k : keys) {
         const double* x = lookup(v.runs[i], k);
-        out += "," + (x ? full(*x) : std::string());
+        out += "," + (x ? exact(*x) : std::string());
       }
       out += "\n";
     }
@@ -323,9 +390,9 @@ int write_grid_comparison(const std::vector<VariantRuns>& variants, const fs::pa
   std::ofstream(out / "comparison.csv") << grid_comparison_csv(variants);
   std::ofstream(out / "runs.csv") << grid_runs_csv(variants);
   log << "wrote " << (out / "comparison.md").string() << ", comparison.csv and runs.csv\n";
-  for (const auto& g : identical_variants(variants)) {
-    log << "identical variants (same metrics on every common seed):";
-    for (const auto i : g) log << " " << variants[i].name;
+  for (const auto& g : identical_groups(variants)) {
+    log << "identical variants (same metrics on every common seed" << (g.exact ? "" : ", to a relative 1e-9") << "):";
+    for (const auto i : g.variants) log << " " << variants[i].name;
     log << "\n";
   }
   for (const auto& key : o.plot_metrics) {
@@ -334,7 +401,7 @@ int write_grid_comparison(const std::vector<VariantRuns>& variants, const fs::pa
       IntervalRow r;
       r.name = v.name;
       r.values = values_of(v, key, v.seeds);
-      const Summary s = summarize(r.values);
+      const Summary s = summarize_metric(key, r.values);
       r.mean = s.mean;
       r.low = s.ci_low;
       r.high = s.ci_high;

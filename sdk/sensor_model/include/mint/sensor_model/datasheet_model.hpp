@@ -10,6 +10,8 @@
 // No allocation, no exception after construction: step() runs in the cycle.
 #include <mint/sdk/types.hpp>
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <random>
 
@@ -51,6 +53,23 @@ constexpr const char* to_string(OutputKind k) noexcept {
   return "unknown";
 }
 
+// A code a digital output sends instead of a distance, and what it means.
+struct DigitalCode {
+  std::int64_t code = -1;  // -1: unused
+  sdk::Validity status = sdk::Validity::no_signal;
+};
+inline constexpr std::size_t kMaxDigitalCodes = 6;
+
+// How a digital output maps distance to code: code = zero_code + (distance - zero_mm) / count_mm,
+// the device's error codes (none: code 0 = below the range, max_code = above it / no target).
+struct DigitalScale {
+  double count_mm = 0.001;
+  std::int64_t max_code = 0x7FFFFFFF;
+  std::int64_t zero_code = 0;  // the code at zero_mm
+  double zero_mm = 0.0;        // 0: the code is the absolute distance (+ zero_code)
+  std::array<DigitalCode, kMaxDigitalCodes> codes{};
+};
+
 // How the output carries a distance and the out-of-range signal, and how the receiving input
 // digitises it. Signal units: V, mA or counts. The signal rises from near to far.
 struct OutputStage {
@@ -65,6 +84,9 @@ struct OutputStage {
   double below_threshold = 0.0;   // the receiver reads signal <= this as below_range
   double above_threshold = 10.0;  // ... and signal >= this as above_range
   double lsb = 0.0;               // receiver's quantisation step in signal units; 0 = ideal
+  // A digital output's own codes for "no distance" (a device that sends 262 075 for "too near"
+  // above its measuring codes): matched exactly, before the thresholds. Unused entries: code < 0.
+  std::array<DigitalCode, kMaxDigitalCodes> codes{};
 };
 
 // 0-10 V over the range. The output cannot leave its rails, so saturation at a rail is the only
@@ -76,6 +98,10 @@ OutputStage current_4_20_ne43(int adc_bits);
 // A digital value: the absolute distance in counts of `count_mm`; code 0 = below range, code
 // `max_code` = above range / no target.
 OutputStage digital_counts(double count_mm, double near_mm, double far_mm, std::int64_t max_code);
+// A digital value on the device's own scale (its zero code) with its own error codes: a code in
+// `codes` means its status; without a below_range (above_range) code, 0 (max_code) stands for it.
+// Codes outside the measuring codes [code at near - 0.5, code at far + 0.5] are out of range.
+OutputStage digital_output(const DigitalScale& scale, double near_mm, double far_mm);
 
 struct ModelReading {
   double distance_mm = sdk::kNaN;   // NaN unless status is valid

@@ -12,6 +12,7 @@
 //   MINT_DATASHEET_SENSOR(AcmeLaser, kDevice, "acme_laser", "0.1.0", "ACME AL-300 laser, 30..300 mm")
 #include <mint/sdk/plugin.hpp>
 #include <mint/sdk/sensor.hpp>
+#include <mint/sdk/serial_framing.hpp>
 #include <mint/sdk/sources.hpp>
 #include <mint/sensor_model/datasheet_model.hpp>
 #include <mint/sensor_model/fault_injection.hpp>
@@ -19,6 +20,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 
 namespace mint::sensor_model {
@@ -36,6 +38,14 @@ struct DeviceDescription {
   double rail_tolerance_v = 0.01;   // voltage output: readings this close to a rail are out of range
   double digital_count_mm = 0.001;  // digital output: one count
   std::int64_t digital_max_code = 0x7FFFFFFF;
+  std::int64_t digital_zero_code = 0;  // digital output: the code at digital_zero_mm (its scale's zero)
+  double digital_zero_mm = 0.0;        // ... the distance it stands for (0: the code is the absolute distance)
+  // The codes it sends instead of a distance, with their meaning (none: 0 = below the range,
+  // digital_max_code = above it / no target).
+  std::array<DigitalCode, kMaxDigitalCodes> digital_codes{};
+  // The device's own serial framings, offered to `source: { kind: serial, protocol: NAME }`
+  // (<mint/sdk/serial_framing.hpp>; a framing in counts is decoded by the digital output).
+  std::span<const sdk::SerialFramingEntry> serial_framings{};
   int default_adc_bits = 16;  // the receiving analog input
   double max_sample_time_us = 50.0;
 };

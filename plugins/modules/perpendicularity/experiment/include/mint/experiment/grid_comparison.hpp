@@ -1,7 +1,8 @@
 #pragma once
 // Variants run over seeds, compared: per variant and metric the mean, standard deviation and 95 %
 // confidence interval over the seeds, a ranking by one metric with a paired t-test against the
-// best, variants with identical runs flagged, and an interval figure per chosen metric.
+// best (Holm-corrected), variants with identical runs (to a relative 1e-9) flagged, runs that
+// failed listed with their error, and an interval figure per chosen metric.
 // docs/metrics.md "Over seeds" and docs/experiment.md "Comparing runs".
 #include <cstdint>
 #include <filesystem>
@@ -21,6 +22,7 @@ enum class Better { lower, higher, closer_to_zero, none };
 struct MetricInfo {
   std::string unit;  // "ms", "%", "°", "" (a count)
   Better better = Better::none;
+  bool non_negative = true;  // false only for signed means (tracking_error_deg.<axis>.mean)
 };
 MetricInfo metric_info(const std::string& key);
 const char* to_string(Better b) noexcept;
@@ -28,32 +30,50 @@ const char* to_string(Better b) noexcept;
 // cycle_us.*, overruns, cycles, samples, duration_s, holds, tolerance_deg.*): not compared.
 bool is_bookkeeping_key(const std::string& key);
 
+// The summary of a metric's values over seeds: a bootstrap percentile interval for a metric that
+// cannot be negative (it stays inside the values' range), Student t for a signed one.
+Summary summarize_metric(const std::string& key, const std::vector<double>& values, double confidence = 0.95);
+
 // The metric keys of the comparison tables, in order (the headline metrics, then the step counts).
 const std::vector<std::string>& compared_metric_keys();
+
+// A run that did not finish: its seed and why (the run's last error line, or its exit code).
+struct FailedRun {
+  std::uint64_t seed = 0;
+  std::string error;
+};
 
 struct VariantRuns {
   std::string name;
   std::vector<std::pair<std::string, std::string>> coordinates;  // sweep axis label, value
   std::vector<std::uint64_t> seeds;                              // one a run, same order as runs
   std::vector<FlatMetrics> runs;
+  std::vector<FailedRun> failed;  // kept in the comparison, marked failed
 };
 
 // The values of `key` per seed of a variant, in `seeds` order (NaN where absent).
 std::vector<double> values_of(const VariantRuns& v, const std::string& key, const std::vector<std::uint64_t>& seeds);
 
 // Groups of variants (indices, at least two each) whose runs give the same value of every
-// compared metric on every common seed (at least one).
-std::vector<std::vector<std::size_t>> identical_variants(const std::vector<VariantRuns>& variants);
+// compared metric on every common seed (at least one), to numerically_equal's relative 1e-9.
+// `exact`: whether every value was bit-identical too.
+struct IdenticalGroup {
+  std::vector<std::size_t> variants;
+  bool exact = true;
+};
+std::vector<IdenticalGroup> identical_groups(const std::vector<VariantRuns>& variants);
 
 struct RankRow {
   std::size_t variant = 0;
   Summary summary;
-  PairedTest vs_best;  // against the first row; n = 0 for the best itself
+  PairedTest vs_best;    // against the first row; n = 0 for the best itself
+  double p_holm = kNaN;  // vs_best.p Holm-adjusted over the m rows compared with the best
   bool significant = false;
 };
 // Variants ordered by the mean of `key` (in its better direction; closer_to_zero by |value|);
-// each compared with the best by a paired t-test over their common seeds, significant when
-// p < alpha. Variants without a value of the metric come last.
+// each compared with the best by a paired t-test over their common seeds; significant when the
+// Holm-adjusted p < alpha and the variants are not numerically equal. Variants without a value
+// of the metric come last.
 std::vector<RankRow> rank_variants(const std::vector<VariantRuns>& variants, const std::string& key,
                                    double alpha = 0.05);
 
