@@ -37,37 +37,68 @@ void print_schema(const sdk::PluginInfo& info) {
 }
 }  // namespace
 
+namespace {
+bool is_shadowed(const core::PluginRecord& r) { return r.problem.find(": shadowed by ") != std::string::npos; }
+
+// The list: a plugin found twice says which file is used and which is not.
+int print_list(const core::PluginLoader& loader, const std::vector<core::PluginRecord>& records) {
+  fmt::print("{:<12} {:<20} {:<9} {:<4} {}\n", "KIND", "NAME", "VERSION", "ABI", "FILE");
+  for (const auto& r : records) {
+    const char* label = r.problem.empty() ? sdk::to_string(r.kind) : (is_shadowed(r) ? "(not used)" : "(broken)");
+    fmt::print("{:<12} {:<20} {:<9} {:<4} {}\n", label, r.name.empty() ? "?" : r.name, r.version, r.abi_version,
+               r.file.string());
+    if (is_shadowed(r)) {
+      fmt::print("    not used: {} (the first on the search path is used)\n",
+                 r.problem.substr(r.problem.find("shadowed by ")));
+      continue;
+    }
+    if (!r.problem.empty()) fmt::print("    problem: {}\n", r.problem);
+    else if (!r.summary.empty()) fmt::print("    {}\n", r.summary);
+    for (const auto& other : records)
+      if (is_shadowed(other) && other.file.filename() == r.file.filename() && r.problem.empty())
+        fmt::print("    used; also found, not used: {}\n", other.file.string());
+  }
+  fmt::print("\nsearched:\n");
+  for (const auto& d : loader.search_path()) fmt::print("  {}\n", d.string());
+  return kExitOk;
+}
+
+// --schema [NAME]: every plugin's parameters, or those of the plugins named NAME.
+int print_schemas(core::PluginLoader& loader, const std::vector<core::PluginRecord>& records, const std::string& name) {
+  bool any = false;
+  for (const auto& r : records) {
+    if (!r.problem.empty() || (!name.empty() && r.name != name)) continue;
+    print_schema(loader.open_file(r.file));
+    any = true;
+  }
+  if (!any && !name.empty()) {
+    fmt::print(stderr, "mint: error: plugins --schema {}: no plugin of that name on the search path (mint plugins "
+               "lists them)\n", name);
+    return kExitConfigError;
+  }
+  return kExitOk;
+}
+}  // namespace
+
 void add_plugins_command(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("plugins", "list the plugins found on the search path");
   auto dirs = std::make_shared<std::vector<std::string>>();
-  auto schema = std::make_shared<bool>(false);
+  auto schema = std::make_shared<std::string>();
   cmd->add_option("--plugin-path", *dirs, "extra plugin directory (repeatable)")->type_name("DIR");
-  cmd->add_flag("--schema", *schema, "print every plugin's parameters (markdown), as docs/configuration.md has them");
-  cmd->callback([&action, dirs, schema] {
-    action = [dirs, schema] {
+  auto* schema_opt = cmd->add_option("--schema", *schema,
+                                     "print the parameters (markdown, as docs/configuration.md has them) of every "
+                                     "plugin, or of the plugin NAME")
+                         ->type_name("[NAME]")
+                         ->expected(0, 1);
+  cmd->callback([&action, dirs, schema, schema_opt] {
+    const bool schemas = schema_opt->count() > 0;
+    action = [dirs, schema, schemas] {
       std::vector<std::filesystem::path> extra(dirs->begin(), dirs->end());
       core::PluginLoader loader(core::PluginLoader::default_search_path(extra));
       auto records = loader.list();
-      std::sort(records.begin(), records.end(),
-                [](const auto& a, const auto& b) { return std::tie(a.kind, a.name) < std::tie(b.kind, b.name); });
-      if (*schema) {
-        for (const auto& r : records) {
-          if (!r.problem.empty()) continue;
-          const sdk::PluginInfo& info = loader.open_file(r.file);
-          print_schema(info);
-        }
-        return kExitOk;
-      }
-      fmt::print("{:<12} {:<20} {:<9} {:<4} {}\n", "KIND", "NAME", "VERSION", "ABI", "FILE");
-      for (const auto& r : records) {
-        fmt::print("{:<12} {:<20} {:<9} {:<4} {}\n", r.problem.empty() ? sdk::to_string(r.kind) : "(broken)",
-                   r.name.empty() ? "?" : r.name, r.version, r.abi_version, r.file.string());
-        if (!r.problem.empty()) fmt::print("    problem: {}\n", r.problem);
-        else if (!r.summary.empty()) fmt::print("    {}\n", r.summary);
-      }
-      fmt::print("\nsearched:\n");
-      for (const auto& d : loader.search_path()) fmt::print("  {}\n", d.string());
-      return kExitOk;
+      std::stable_sort(records.begin(), records.end(),
+                       [](const auto& a, const auto& b) { return std::tie(a.kind, a.name) < std::tie(b.kind, b.name); });
+      return schemas ? print_schemas(loader, records, *schema) : print_list(loader, records);
     };
   });
 }

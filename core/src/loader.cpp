@@ -257,6 +257,19 @@ const fs::path& PluginLoader::file_of(const sdk::PluginInfo& info) const {
   return e->file;
 }
 
+std::vector<fs::path> PluginLoader::unused_copies(const sdk::PluginInfo& info) const {
+  const fs::path& used = file_of(info);
+  std::vector<fs::path> out;
+  for (const auto& dir : search_path_) {
+    const fs::path candidate = dir / used.filename();
+    std::error_code ec;
+    if (!fs::exists(candidate, ec)) continue;
+    if (fs::equivalent(candidate, used, ec)) continue;
+    out.push_back(candidate);
+  }
+  return out;
+}
+
 std::vector<PluginRecord> PluginLoader::list() const {
   std::vector<PluginRecord> out;
   std::map<std::string, fs::path> first_by_file_name;

@@ -1,5 +1,7 @@
 #include <mint/core/plugin_host.hpp>
 
+#include <algorithm>
+
 #include <mint/core/runtime.hpp>
 
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -57,7 +59,19 @@ sdk::Owned<sdk::Plugin> PluginHost::create(sdk::PluginKind kind, std::string_vie
   }
   created_.push_back(std::string(instance_name) + ": " + sdk::to_string(kind) + " '" + info->name + "' v" +
                      info->version);
+  note_unused_copies(kind, *info);
   return obj;
+}
+
+void PluginHost::note_unused_copies(sdk::PluginKind kind, const sdk::PluginInfo& info) {
+  const auto copies = loader_.unused_copies(info);
+  if (copies.empty()) return;
+  std::string line = std::string(sdk::to_string(kind)) + " '" + info.name + "': using " + loader_.file_of(info).string() +
+                     "; also found, not used:";
+  for (const auto& c : copies) line += " " + c.string();
+  if (std::find(found_twice_.begin(), found_twice_.end(), line) != found_twice_.end()) return;
+  log_->warn("{}", line);
+  found_twice_.push_back(std::move(line));
 }
 
 }  // namespace mint::core

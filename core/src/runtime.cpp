@@ -129,6 +129,7 @@ std::vector<std::string> Runtime::describe() const {
                             c.limits.max_step_change_translation_mm, sdk::rad2deg(c.limits.max_total_rotation_rad),
                             c.limits.max_total_translation_mm));
   for (const auto& line : impl_->host.created()) out.push_back("plugin:  " + line);
+  for (const auto& line : impl_->host.found_twice()) out.push_back("plugin:  found twice: " + line);
   for (std::size_t i = 0; i < impl_->modules.size(); ++i)
     out.push_back(fmt::format("claims:  {}: {}{}", impl_->module_names[i], to_string(impl_->claims[i]),
                               c.modules[i].claims ? " (claims: in the file)" : ""));

@@ -143,6 +143,13 @@ add_test(NAME core.check_and_status
          COMMAND ${CMAKE_COMMAND} -DMINT=$<TARGET_FILE:mint> -DROOT=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/check-and-status -P ${CMAKE_CURRENT_SOURCE_DIR}/check_and_status.cmake)
 
+# A plugin found twice (the build's and a copy on --plugin-path): plugins, check and run say which
+# file is used; `mint plugins --schema NAME`.
+add_test(NAME core.a_plugin_found_twice
+         COMMAND ${CMAKE_COMMAND} -DMINT=$<TARGET_FILE:mint> -DROOT=${PROJECT_SOURCE_DIR}
+                 -DPLUGIN=$<TARGET_FILE:mint_sensor_leuze_odsl8>
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/found-twice -P ${CMAKE_CURRENT_SOURCE_DIR}/found_twice.cmake)
+
 # SIGTERM (what `systemctl stop` sends) ends `mint run` as Ctrl-C does: exit 0, "interrupted",
 # every row in run.csv, summary.json, Stop to the controller over RSI; no colour codes in logs
 # that go to a file or the journal.

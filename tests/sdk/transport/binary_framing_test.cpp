@@ -152,7 +152,7 @@ TEST(BinaryFraming, TheSerialSourceDeliversTheCodeAsACountsSignal) {
   dev.send_continuously(std::string(1, '\x80') + frame(2000));  // a stray high byte first
   EXPECT_TRUE(eventually([&] { return s->read(0, r) == sdk::Result::ok && r.signal == 2000.0; }));
   dev.stop();
-  EXPECT_TRUE(eventually([&] { return s->read(0, r) == sdk::Result::ok && r.stale; }));
+  EXPECT_TRUE(eventually([&] { return s->read(0, r) == sdk::Result::timeout && r.stale; }));
   s->stop();
   const auto rep = report_of(*s);
   EXPECT_GE(rep.numbers.at("source_lines"), 2);

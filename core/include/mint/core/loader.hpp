@@ -76,6 +76,9 @@ class PluginLoader {
 
   // The file an info record was read from (one this loader returned).
   const std::filesystem::path& file_of(const sdk::PluginInfo& info) const;
+  // The other files of the same name on the search path, after the one find() took (a plugin
+  // on MINT_PLUGIN_PATH and installed too): found, not used.
+  std::vector<std::filesystem::path> unused_copies(const sdk::PluginInfo& info) const;
 
   // Validates ctx.params against the plugin's schema (every problem of the block: sdk::ConfigError
   // or ConfigErrorList), then calls the factory with the params carrying the schema (absent keys

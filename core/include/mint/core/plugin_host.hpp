@@ -33,8 +33,13 @@ class PluginHost final : public sdk::PluginFactory {
   const sdk::CycleInfo& cycle() const { return cycle_; }
   // "instance: kind 'plugin' vX" for every plugin created, in order.
   const std::vector<std::string>& created() const { return created_; }
+  // A plugin found twice on the search path: "sensor 'leuze_odsl8': using FILE; also found, not
+  // used: FILE2", once a file (also logged as a warning when it is created).
+  const std::vector<std::string>& found_twice() const { return found_twice_; }
 
  private:
+  void note_unused_copies(sdk::PluginKind kind, const sdk::PluginInfo& info);
+
   PluginLoader& loader_;
   sdk::CycleInfo cycle_;
   std::shared_ptr<spdlog::logger> log_;
@@ -44,6 +49,7 @@ class PluginHost final : public sdk::PluginFactory {
   std::deque<sdk::Params> kept_params_;  // CreateContext holds references: keep them stable
   std::deque<std::string> kept_names_;
   std::vector<std::string> created_;
+  std::vector<std::string> found_twice_;
 };
 
 // The "mint" logger (stderr, colour: stdout stays clean for --json), created once.

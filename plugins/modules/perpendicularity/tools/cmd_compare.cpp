@@ -14,6 +14,7 @@
 #include <fmt/core.h>
 #include <fmt/ostream.h>
 #include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -33,6 +34,7 @@ struct CompareArgs {
   std::vector<std::string> inputs;  // configurations, or finished run directories
   std::vector<std::string> sets;
   std::vector<std::string> sweeps;  // key=v1,v2,... (YAML values)
+  std::vector<std::string> labels;  // VALUE=NAME: a sweep value's name
   std::size_t seeds = 0;            // 0: each variant once, with its configuration's seed
   std::uint64_t seed_base = 1;
   std::string out = "runs/compare";
@@ -62,10 +64,15 @@ int load_every_variant(const std::vector<Variant>& variants, const CompareArgs& 
   SessionTweaks offline;
   offline.clock = sdk::ClockKind::offline;
   std::vector<std::string> refused;
+  // The plugins' info lines at creation, once a variant, would bury the errors: warnings only.
+  auto& log = *core::default_logger();
+  const auto level = log.level();
+  log.set_level(spdlog::level::warn);
   for (const auto& v : variants) {
     const ConfigOptions o{v.config, v.sets, a.plugin_dirs};
     if (with_runtime(o, offline, [](core::Runtime&) { return kExitOk; }) != kExitOk) refused.push_back(v.name);
   }
+  log.set_level(level);
   if (refused.empty()) return kExitOk;
   std::string names;
   for (const auto& n : refused) names += (names.empty() ? "" : ", ") + n;
@@ -299,6 +306,12 @@ int run_compare(const CompareArgs& a) {
     return kExitConfigError;
   }
   experiment::set_sweep_labels(axes);
+  try {
+    experiment::apply_value_labels(axes, a.labels);
+  } catch (const std::invalid_argument& e) {
+    fmt::print(std::cerr, "mint: error: {}\n", e.what());
+    return kExitConfigError;
+  }
   for (const auto& ax : axes)
     if (a.seeds > 0 && ax.key == "cycle.seed") {
       fmt::print(std::cerr, "mint: error: --sweep cycle.seed=... and --seeds N both set the seed; use one\n");
@@ -371,6 +384,9 @@ void add_compare_command(CLI::App& app, Action& action) {
   cmd->add_option("--sweep", a->sweeps,
                   "vary a key: key.path=v1,v2,... (YAML values: k=[1,2],[3,4]); several make a grid (repeatable)")
       ->type_name("KEY=VALUES");
+  cmd->add_option("--label", a->labels,
+                  "name a sweep value in the variant names, tables and figures: VALUE=NAME (repeatable)")
+      ->type_name("VALUE=NAME");
   cmd->add_option("--set", a->sets, "override for every variant: key.path=value (repeatable)")->type_name("KEY=VALUE");
   cmd->add_option("--seeds", a->seeds, "run every variant over N seeds: cycle.seed = BASE + r, r = 0..N-1");
   cmd->add_option("--seed-base", a->seed_base, "first seed of --seeds (default 1)");

@@ -52,6 +52,7 @@ struct ExperimentArgs {
   ConfigOptions cfg;
   std::string analyse_only;  // a recorded run directory: analyse it, run nothing
   std::string out = "runs/experiment";
+  bool out_given = false;  // --out on the command line (--analyse-only writes there, else beside run.csv)
   std::string duration;
   bool quiet = false;
   bool no_progress = false;
@@ -94,11 +95,12 @@ int analyse_recorded_run(const ExperimentArgs& a) {
       fmt::print(std::cerr, "mint: error: {}: the experiment needs a module with plugin: perpendicularity\n", cfg.file);
       return kExitConfigError;
     }
-    const int rc = experiment::write_experiment_outputs(
-        a.analyse_only, experiment::perpendicularity_columns(perp->instance, world_of(cfg)), tolerances_of(*perp));
+    // --out given: the outputs go there (the recorded run stays as it was); else beside run.csv.
+    const std::string out = a.out_given ? a.out : a.analyse_only;
+    const int rc = experiment::write_experiment_outputs_to(
+        a.analyse_only, out, experiment::perpendicularity_columns(perp->instance, world_of(cfg)), tolerances_of(*perp));
     if (rc != 0) return kExitFailure;
-    fmt::print("wrote {}/metrics.json, {}/report.md and plots in {}/plots\n", a.analyse_only, a.analyse_only,
-               a.analyse_only);
+    fmt::print("wrote {}/metrics.json, {}/report.md and plots in {}/plots\n", out, out, out);
     return kExitOk;
   });
 }
@@ -227,7 +229,7 @@ void add_experiment_command(CLI::App& app, Action& action) {
   cmd->add_option("--analyse-only", a->analyse_only, "analyse a run recorded by `mint run` in DIR; run nothing")
       ->type_name("DIR")
       ->check(CLI::ExistingDirectory);
-  cmd->add_option("--out", a->out, "output directory");
+  auto* out_opt = cmd->add_option("--out", a->out, "output directory (with --analyse-only: default DIR itself)");
   cmd->add_option("--duration", a->duration, "stop early (default: the end of the pattern)")
       ->check(duration_validator());
   cmd->add_flag("--quiet", a->quiet, "no log lines");
@@ -235,7 +237,8 @@ void add_experiment_command(CLI::App& app, Action& action) {
   cmd->add_flag("--metrics-only", a->metrics_only,
                 "only metrics.json (from the rows in memory) and summary.json: no run.csv, plots or report");
   cmd->add_flag("--keep-csv", a->keep_csv, "with --metrics-only: write run.csv too");
-  cmd->callback([&action, a] {
+  cmd->callback([&action, a, out_opt] {
+    a->out_given = out_opt->count() > 0;
     a->command_line = run_identity(a->cfg.config, a->cfg.sets, a->duration);
     action = [a] { return run_experiment(*a); };
   });

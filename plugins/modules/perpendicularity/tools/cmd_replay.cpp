@@ -2,6 +2,7 @@
 #include "perp_commands.hpp"
 #include "perp_tools.hpp"
 
+#include <mint/experiment/run_metrics.hpp>
 #include <mint/sdk/csv.hpp>
 #include <mint/sdk/geometry.hpp>
 
@@ -9,6 +10,7 @@
 #include <fmt/ostream.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -25,6 +27,23 @@ struct ReplayArgs {
   std::string distances = "filtered";  // filtered | raw
   std::string out;
   std::vector<std::string> plugin_dirs;  // --plugin-path
+};
+
+// An estimate's error against the world's truth (the simulated world writes the true tilt in the
+// module frame): rms and max |estimate - truth| over the rows where both are finite.
+struct EstimateError {
+  double rms = 0, max_abs = 0;
+  std::size_t n = 0;
+  void add(double estimate, double truth) {
+    if (!std::isfinite(estimate) || !std::isfinite(truth)) return;
+    const double e = estimate - truth;
+    rms += e * e;
+    max_abs = std::max(max_abs, std::abs(e));
+    ++n;
+  }
+  std::string text() const {
+    return n == 0 ? std::string("n/a") : fmt::format("rms {:.6f} deg, max {:.6f} deg", std::sqrt(rms / static_cast<double>(n)), max_abs);
+  }
 };
 
 std::string config_of_run(const std::filesystem::path& csv) {
@@ -72,6 +91,11 @@ int run_replay(const ReplayArgs& a) {
     std::vector<double> d(cols.size());
     std::size_t estimated = 0, failed = 0;
     double max_drx = 0, max_dry = 0;
+    const std::string world = tools.config.world ? tools.config.world->instance : "world";
+    const auto truth_columns = experiment::perpendicularity_columns(perp, world);
+    const auto* true_rx = table.find(truth_columns.rx.error);
+    const auto* true_ry = table.find(truth_columns.ry.error);
+    EstimateError replayed_rx, replayed_ry, recorded_rx, recorded_ry;
     for (std::size_t r = 0; r < table.rows(); ++r) {
       bool ok = true;
       for (std::size_t i = 0; i < cols.size(); ++i) {
@@ -90,12 +114,27 @@ int run_replay(const ReplayArgs& a) {
       o << time[r] << ',' << rx << ',' << ry << ',' << e.quality << '\n';
       if (rec_rx && std::isfinite((*rec_rx)[r])) max_drx = std::max(max_drx, std::abs(rx - (*rec_rx)[r]));
       if (rec_ry && std::isfinite((*rec_ry)[r])) max_dry = std::max(max_dry, std::abs(ry - (*rec_ry)[r]));
+      if (true_rx && true_ry) {
+        replayed_rx.add(rx, (*true_rx)[r]);
+        replayed_ry.add(ry, (*true_ry)[r]);
+        if (rec_rx) recorded_rx.add((*rec_rx)[r], (*true_rx)[r]);
+        if (rec_ry) recorded_ry.add((*rec_ry)[r], (*true_ry)[r]);
+      }
     }
     fmt::print("{}: {} rows re-estimated with {} on the {} distances, {} without an estimate\n", a.csv, estimated,
                est_name, a.distances, failed);
     if (rec_rx && rec_ry)
       fmt::print("largest difference from the recorded primary estimate: rx {:.6f} deg, ry {:.6f} deg\n", max_drx,
                  max_dry);
+    if (true_rx && true_ry) {
+      fmt::print("error against the world's truth ({}, {}):\n  {}: rx {}; ry {}\n", truth_columns.rx.error,
+                 truth_columns.ry.error, est_name, replayed_rx.text(), replayed_ry.text());
+      if (rec_rx && rec_ry)
+        fmt::print("  recorded primary estimate: rx {}; ry {}\n", recorded_rx.text(), recorded_ry.text());
+    } else {
+      fmt::print("no truth columns ({}, {}) in the run: no error figures (a run on a real plane)\n",
+                 truth_columns.rx.error, truth_columns.ry.error);
+    }
     fmt::print("wrote {}\n", out.string());
     return kExitOk;
   });

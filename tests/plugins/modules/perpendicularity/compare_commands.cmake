@@ -145,8 +145,12 @@ set(good_comp "{plugin: unity_saturation, params: {max_step_deg: 0.5, deadband_d
 execute_process(COMMAND "${MINT}" compare "${cfg}" --sweep "modules[0].params.compensator=${good_comp},{params: {max_step_deg: 0.5}}"
                 --duration 2s --no-progress --out "${W}/unloadable" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 file(GLOB_RECURSE ran "${W}/unloadable/*log.txt")
-string(FIND "${err}" "prototype_sim.yaml:" located)
-string(FIND "${err}" "1 of 2 variants do not load (compensator=_params_max_step_deg_0.5_): nothing was run" said)
+string(FIND "${err}" "mint: error: --set 'modules[0].params.compensator={params: {max_step_deg: 0.5}}': perp: modules[0].params.compensator.plugin: missing required key" located)
+string(FIND "${err}" "1 of 2 variants do not load (compensator=params_max_step_deg_0.5): nothing was run" said)
+string(FIND "${out}${err}" "[info]" info)  # loading 2 variants is not 2 plugins' worth of log lines
+if(NOT info EQUAL -1)
+  message(FATAL_ERROR "loading the variants logged info lines:\n${out}${err}")
+endif()
 if(NOT rc EQUAL 2 OR ran OR located EQUAL -1 OR said EQUAL -1)
   message(FATAL_ERROR "a variant that does not load: exit code ${rc} (expected 2), runs ${ran}\n${out}${err}")
 endif()

@@ -25,6 +25,16 @@ endif()
 if(NOT EXISTS "${WORK_DIR}/recorded/report.md")
   message(FATAL_ERROR "--analyse-only wrote no report.md")
 endif()
+# --out OUT: the outputs go to OUT, the recorded run is left as it was.
+execute_process(COMMAND "${MINT}" experiment --analyse-only "${WORK_DIR}/recorded" --out "${WORK_DIR}/analysed"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS "${WORK_DIR}/analysed/metrics.json" OR NOT EXISTS "${WORK_DIR}/analysed/report.md")
+  message(FATAL_ERROR "--analyse-only DIR --out OUT: exit code ${rc}, OUT holds no metrics.json/report.md\n${out}${err}")
+endif()
+file(READ "${WORK_DIR}/analysed/metrics.json" c)
+if(NOT a STREQUAL c)
+  message(FATAL_ERROR "--analyse-only --out wrote another metrics.json")
+endif()
 # A directory without summary.json needs the configuration named: said, exit code 2.
 file(MAKE_DIRECTORY "${WORK_DIR}/bare")
 execute_process(COMMAND "${MINT}" experiment --analyse-only "${WORK_DIR}/bare"

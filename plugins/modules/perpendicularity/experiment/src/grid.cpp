@@ -88,6 +88,30 @@ SweepAxis parse_sweep(const std::string& text) {
   return axis;
 }
 
+void apply_value_labels(std::vector<SweepAxis>& axes, const std::vector<std::string>& labels) {
+  for (const auto& text : labels) {
+    const auto eq = text.rfind('=');
+    if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--label " + text + ": expected VALUE=NAME");
+    const std::string value = text.substr(0, eq), name = file_safe(text.substr(eq + 1));
+    if (name.empty()) throw std::invalid_argument("--label " + text + ": empty NAME after '='");
+    // The value as YAML reads it, so "[0.5,1.5]" matches the sweep's "[0.5, 1.5]".
+    std::string canonical = value;
+    try {
+      const YAML::Node n = YAML::Load("[" + value + "]");
+      if (n.IsSequence() && n.size() == 1) canonical = flow_text(n[0]);
+    } catch (const YAML::Exception&) {
+    }
+    bool found = false;
+    for (auto& a : axes)
+      for (std::size_t i = 0; i < a.values.size(); ++i)
+        if (a.values[i] == canonical || a.values[i] == value || a.names[i] == value) {
+          a.names[i] = name;
+          found = true;
+        }
+    if (!found) throw std::invalid_argument("--label " + text + ": no --sweep value '" + value + "'");
+  }
+}
+
 void set_sweep_labels(std::vector<SweepAxis>& axes) {
   for (auto& a : axes) a.label = label_of(a.key, 1);
   for (std::size_t depth = 2; depth < 16; ++depth) {

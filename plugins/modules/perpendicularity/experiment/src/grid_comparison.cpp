@@ -407,8 +407,11 @@ int write_grid_comparison(const std::vector<VariantRuns>& variants, const fs::pa
       r.high = s.ci_high;
       rows.push_back(std::move(r));
     }
-    const PlotResult pr =
-        plot_intervals(rows, label_of(key), key + " over seeds", "metric_" + file_safe(key), out / "plots", o.plot);
+    IntervalStyle style;
+    style.non_negative = metric_info(key).non_negative;
+    style.interval = style.non_negative ? "95 % CI (bootstrap)" : "95 % CI (Student t)";
+    const PlotResult pr = plot_intervals(rows, label_of(key), key + " over seeds", "metric_" + file_safe(key),
+                                         out / "plots", o.plot, style);
     for (const auto& m : pr.messages) err << "compare: " << m << "\n";
     for (const auto& f : pr.figures)
       for (const auto& file : f.files) log << "wrote " << file.string() << "\n";

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 extern char** environ;
@@ -278,15 +279,49 @@ PlotResult plot_overlay(const std::vector<std::string>& run_names, const std::ve
   return result;
 }
 
+namespace {
+// A variant's name under its column: whole up to 34 characters, else its head and tail around
+// "..." (--label gives short names).
+std::string tick_label(const std::string& name) {
+  constexpr std::size_t kMax = 34;
+  if (name.size() <= kMax) return name;
+  return name.substr(0, 16) + "..." + name.substr(name.size() - 15);
+}
+}  // namespace
+
+std::pair<double, double> interval_y_range(const std::vector<IntervalRow>& rows, bool non_negative) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  auto take = [&](double v) {
+    if (!std::isfinite(v)) return;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  };
+  for (const auto& r : rows) {
+    take(r.mean);
+    take(r.low);
+    take(r.high);
+    for (const double v : r.values) take(v);
+  }
+  if (!(lo <= hi)) return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  const double pad = hi > lo ? 0.08 * (hi - lo) : (hi != 0.0 ? 0.01 * std::abs(hi) : 1.0);
+  lo -= pad;
+  hi += pad;
+  if (non_negative) lo = std::max(lo, 0.0);
+  return {lo, hi};
+}
+
 PlotResult plot_intervals(const std::vector<IntervalRow>& rows, const std::string& label, const std::string& title,
-                          const std::string& figure_name, const fs::path& plot_dir, const PlotOptions& options) {
+                          const std::string& figure_name, const fs::path& plot_dir, const PlotOptions& options,
+                          const IntervalStyle& style) {
   PlotResult result;
   const std::string program = gnuplot_program(options);
   result.gnuplot_found = program_available(program);
   fs::create_directories(plot_dir);
   const fs::path data = plot_dir / (figure_name + ".dat"), points = plot_dir / (figure_name + "_seeds.dat");
+  std::size_t longest_name = 1;
   {
     std::ofstream d(data), p(points);
+    p.precision(17);
     for (std::size_t i = 0; i < rows.size(); ++i) {
       d << i + 1 << ' ';
       write_value(d, rows[i].mean);
@@ -294,25 +329,40 @@ PlotResult plot_intervals(const std::vector<IntervalRow>& rows, const std::strin
       write_value(d, std::isfinite(rows[i].low) ? rows[i].low : rows[i].mean);
       d << ' ';
       write_value(d, std::isfinite(rows[i].high) ? rows[i].high : rows[i].mean);
-      std::string n = rows[i].name;
+      std::string n = tick_label(rows[i].name);
       std::replace(n.begin(), n.end(), '"', '\'');
+      longest_name = std::max(longest_name, n.size());
       d << " \"" << n << "\"\n";
-      for (const double v : rows[i].values) {
+      // Each seed a little to the side of the next (spread over 0.4 of the slot), so equal values
+      // do not hide each other.
+      const std::size_t m = rows[i].values.size();
+      for (std::size_t j = 0; j < m; ++j) {
+        const double v = rows[i].values[j];
         if (!std::isfinite(v)) continue;
-        p << i + 1 << ' ' << v << '\n';
+        const double dx = m > 1 ? 0.4 * (static_cast<double>(j) / static_cast<double>(m - 1) - 0.5) : 0.0;
+        p << static_cast<double>(i + 1) + dx << ' ' << v << '\n';
       }
     }
   }
-  Figure figure{figure_name, label + ": mean and 95 % confidence interval over seeds, each variant", {}};
+  Figure figure{figure_name, label + ": mean and " + style.interval + " over seeds, each variant", {}};
   if (!result.gnuplot_found) {
     result.messages.push_back(std::string(kGnuplotInstallHint) + " [looked for '" + program + "']");
     result.figures.push_back(figure);
     return result;
   }
   const fs::path scripts = install_scripts(plot_dir);
-  const std::string vars = "data=" + gnuplot_quote(data.string()) + "; points=" + gnuplot_quote(points.string()) +
-                           "; n=" + std::to_string(rows.size()) + "; ylab=" + gnuplot_quote(label) +
-                           "; run_title=" + gnuplot_quote(title);
+  const auto [ylo, yhi] = interval_y_range(rows, style.non_negative);
+  // Room under the axis for the longest name, written upwards (a character is about half a line).
+  const double bmargin = std::clamp(2.0 + 0.5 * static_cast<double>(longest_name), 4.0, 20.0);
+  std::string vars = "data=" + gnuplot_quote(data.string()) + "; points=" + gnuplot_quote(points.string()) +
+                     "; n=" + std::to_string(rows.size()) + "; ylab=" + gnuplot_quote(label) +
+                     "; run_title=" + gnuplot_quote(title) + "; ci_label=" + gnuplot_quote("mean, " + style.interval) +
+                     "; bmargin=" + std::to_string(bmargin);
+  if (std::isfinite(ylo) && std::isfinite(yhi)) {
+    char range[96];
+    std::snprintf(range, sizeof range, "; ylo=%.17g; yhi=%.17g", ylo, yhi);
+    vars += range;
+  }
   render(program, scripts, "intervals.gp", vars, plot_dir, options, figure, result);
   result.figures.push_back(figure);
   return result;

@@ -4,6 +4,7 @@
 #include <mint/experiment/grid_comparison.hpp>
 
 #include <cmath>
+#include <tuple>
 
 using namespace mint::experiment;
 
@@ -132,4 +133,26 @@ TEST(GridComparison, RunsCsvHoldsSeventeenDigits) {
   VariantRuns a = variant("a", {1.0 / 3.0}, {80});
   const std::string csv = grid_runs_csv({a});
   EXPECT_NE(csv.find("0.33333333333333331"), std::string::npos) << csv;
+}
+
+TEST(GridComparison, IntervalFigureYAxisFromTheData) {
+  // Values 0..5 with an interval reaching 5: padded by 8 % of the span a side; a metric that
+  // cannot be negative is cut at 0, a signed one is not.
+  IntervalRow r;
+  r.mean = 2.5;
+  r.low = 0.5;
+  r.high = 5.0;
+  r.values = {0.0, 5.0};
+  auto [lo, hi] = interval_y_range({r}, true);
+  EXPECT_DOUBLE_EQ(lo, 0.0);
+  EXPECT_DOUBLE_EQ(hi, 5.4);
+  std::tie(lo, hi) = interval_y_range({r}, false);
+  EXPECT_DOUBLE_EQ(lo, -0.4);
+  // Far from zero the axis does not reach down to it: 100..110 -> 99.2..110.8.
+  IntervalRow far;
+  far.mean = 105;
+  far.values = {100, 110};
+  std::tie(lo, hi) = interval_y_range({far}, true);
+  EXPECT_DOUBLE_EQ(lo, 99.2);
+  EXPECT_DOUBLE_EQ(hi, 110.8);
 }

@@ -78,3 +78,22 @@ TEST(Grid, ReplicateSeedsAreBasePlusIndex) {
   EXPECT_EQ(replicate_seeds(100, 2), (std::vector<std::uint64_t>{100, 101}));
   EXPECT_TRUE(replicate_seeds(1, 0).empty());
 }
+
+TEST(Grid, ValueLabelsNameTheVariants) {
+  std::vector<SweepAxis> axes{parse_sweep("modules[0].params.compensator.params.deadband_deg=[0.5,1.5],[0.2,0.6]")};
+  set_sweep_labels(axes);
+  // The value as written ([0.5,1.5], YAML-read to "[0.5, 1.5]") or as named (0.2_0.6).
+  apply_value_labels(axes, {"[0.5,1.5]=paper", "0.2_0.6=tight bands"});
+  const auto v = expand_grid({"configs/prototype_sim.yaml"}, axes, {});
+  ASSERT_EQ(v.size(), 2u);
+  EXPECT_EQ(v[0].name, "deadband_deg=paper");
+  EXPECT_EQ(v[1].name, "deadband_deg=tight_bands");
+  EXPECT_EQ(v[0].sets.back(), "modules[0].params.compensator.params.deadband_deg=[0.5, 1.5]");  // the value itself
+  try {
+    apply_value_labels(axes, {"[9,9]=x"});
+    FAIL() << "an unknown value was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "--label [9,9]=x: no --sweep value '[9,9]'");
+  }
+  EXPECT_THROW(apply_value_labels(axes, {"paper"}), std::invalid_argument);
+}

@@ -25,6 +25,9 @@ int write_experiment_outputs(const std::filesystem::path& run_dir, const Experim
 int write_experiment_outputs(const std::filesystem::path& run_dir, const ExperimentColumns& columns,
                              const Tolerances& tolerances, const PlotOptions& plot, std::ostream& log,
                              std::ostream& err);
+// The same, reading run.csv and summary.json in `run_dir` and writing into `out_dir` (created).
+int write_experiment_outputs_to(const std::filesystem::path& run_dir, const std::filesystem::path& out_dir,
+                                const ExperimentColumns& columns, const Tolerances& tolerances);
 
 // `mint budget`: prints the error budget (Eq. 2, Eq. 3, Monte Carlo). Returns 1 on bad input.
 inline constexpr std::uint64_t kBudgetSeed = 1;

@@ -25,6 +25,12 @@ SweepAxis parse_sweep(const std::string& text);
 // modules[0].params.compensator.params.gain -> "gain".
 void set_sweep_labels(std::vector<SweepAxis>& axes);
 
+// --label VALUE=NAME (repeatable): a sweep value, as written in --sweep (YAML text such as
+// "[0.5, 1.5]" or as named, "0.5_1.5"), is called NAME in the variant names, the tables and the
+// figures. Throws std::invalid_argument "--label TEXT: why" for a label without '=', an empty
+// name, or a value no axis has.
+void apply_value_labels(std::vector<SweepAxis>& axes, const std::vector<std::string>& labels);
+
 struct Variant {
   std::string name;               // unique, file-name safe
   std::string config;             // configuration file

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <mint/experiment/run_metrics.hpp>
@@ -49,9 +50,18 @@ struct IntervalRow {
   double mean = kNaN, low = kNaN, high = kNaN;
   std::vector<double> values;
 };
+// How the figure reads: the interval's name in the key, and whether the metric cannot be
+// negative (the y axis then starts at 0 or above: it spans the data, padded, never below 0).
+struct IntervalStyle {
+  std::string interval = "95 % CI (Student t)";
+  bool non_negative = false;
+};
+// The y range drawn: the values' and intervals' span padded by 8 % a side (a flat span by 1 % of
+// its value, or 1), clamped at 0 for a non-negative metric. NaN when there is no finite value.
+std::pair<double, double> interval_y_range(const std::vector<IntervalRow>& rows, bool non_negative);
 PlotResult plot_intervals(const std::vector<IntervalRow>& rows, const std::string& label, const std::string& title,
                           const std::string& figure_name, const std::filesystem::path& plot_dir,
-                          const PlotOptions& options = {});
+                          const PlotOptions& options = {}, const IntervalStyle& style = {});
 
 // A search's convergence (mint tune): each evaluation's objective value, whether it met the
 // constraints, and the best so far (a feasible one first, then the lower value).

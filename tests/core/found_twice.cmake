@@ -1,0 +1,50 @@
+# cmake -P script behind the test core.a_plugin_found_twice: a plugin found twice on the search
+# path (here the build's leuze_odsl8 and a copy on --plugin-path) is said by `mint plugins`,
+# `mint check` and `mint run`: which file is used (the first on the path) and which is not.
+# Also `mint plugins --schema NAME`.   -DMINT=<mint> -DROOT=<src> -DPLUGIN=<built .so> -DWORK_DIR=<dir>
+function(expect_in text what where)
+  string(FIND "${text}" "${what}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "${where}: expected '${what}' in:\n${text}")
+  endif()
+endfunction()
+function(mint expected_rc)
+  execute_process(COMMAND "${MINT}" ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
+                  WORKING_DIRECTORY "${ROOT}")
+  if(NOT rc EQUAL expected_rc)
+    message(FATAL_ERROR "mint ${ARGN}: exit code ${rc}, expected ${expected_rc}\n${out}${err}")
+  endif()
+  set(out "${out}${err}" PARENT_SCOPE)
+endfunction()
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}/copy")
+file(COPY "${PLUGIN}" DESTINATION "${WORK_DIR}/copy")
+get_filename_component(name "${PLUGIN}" NAME)
+set(copy "${WORK_DIR}/copy/${name}")
+set(used_and_not "sensor 'leuze_odsl8': using ${PLUGIN}; also found, not used: ${copy}")
+
+mint(0 plugins --plugin-path "${WORK_DIR}/copy")
+expect_in("${out}" "used; also found, not used: ${copy}" "mint plugins")
+expect_in("${out}" "(not used)   leuze_odsl8" "mint plugins")
+expect_in("${out}" "not used: shadowed by ${PLUGIN} (the first on the search path is used)" "mint plugins")
+mint(0 check configs/prototype_sim.yaml --plugin-path "${WORK_DIR}/copy" --dry-run-cycles 0)
+expect_in("${out}" "plugin:  found twice: ${used_and_not}" "mint check")
+mint(0 run configs/prototype_sim.yaml --plugin-path "${WORK_DIR}/copy" --cycles 10 --out "${WORK_DIR}/run")
+expect_in("${out}" "${used_and_not}" "mint run")
+# Without the copy: nothing said.
+mint(0 check configs/prototype_sim.yaml --dry-run-cycles 0)
+string(FIND "${out}" "found twice" at)
+if(NOT at EQUAL -1)
+  message(FATAL_ERROR "mint check names a plugin found twice without a copy:\n${out}")
+endif()
+
+# --schema NAME: that plugin's table only; an unknown name is an error.
+mint(0 plugins --schema leuze_odsl8)
+expect_in("${out}" "### sensor `leuze_odsl8`" "plugins --schema leuze_odsl8")
+string(FIND "${out}" "banner_q50" at)
+if(NOT at EQUAL -1)
+  message(FATAL_ERROR "plugins --schema leuze_odsl8 shows other plugins:\n${out}")
+endif()
+mint(2 plugins --schema no_such_plugin)
+expect_in("${out}" "no plugin of that name" "plugins --schema no_such_plugin")
+message(STATUS "core.a_plugin_found_twice: all steps passed")
