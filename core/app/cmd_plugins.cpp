@@ -72,8 +72,10 @@ int print_schemas(core::PluginLoader& loader, const std::vector<core::PluginReco
     any = true;
   }
   if (!any && !name.empty()) {
-    fmt::print(stderr, "mint: error: plugins --schema {}: no plugin of that name on the search path (mint plugins "
-               "lists them)\n", name);
+    fmt::print(stderr,
+               "mint: error: plugins --schema {}: no plugin of that name on the search path (mint plugins "
+               "lists them)\n",
+               name);
     return kExitConfigError;
   }
   return kExitOk;
@@ -96,8 +98,9 @@ void add_plugins_command(CLI::App& app, Action& action) {
       std::vector<std::filesystem::path> extra(dirs->begin(), dirs->end());
       core::PluginLoader loader(core::PluginLoader::default_search_path(extra));
       auto records = loader.list();
-      std::stable_sort(records.begin(), records.end(),
-                       [](const auto& a, const auto& b) { return std::tie(a.kind, a.name) < std::tie(b.kind, b.name); });
+      std::stable_sort(records.begin(), records.end(), [](const auto& a, const auto& b) {
+        return std::tie(a.kind, a.name) < std::tie(b.kind, b.name);
+      });
       return schemas ? print_schemas(loader, records, *schema) : print_list(loader, records);
     };
   });

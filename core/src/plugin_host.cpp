@@ -66,8 +66,8 @@ sdk::Owned<sdk::Plugin> PluginHost::create(sdk::PluginKind kind, std::string_vie
 void PluginHost::note_unused_copies(sdk::PluginKind kind, const sdk::PluginInfo& info) {
   const auto copies = loader_.unused_copies(info);
   if (copies.empty()) return;
-  std::string line = std::string(sdk::to_string(kind)) + " '" + info.name + "': using " + loader_.file_of(info).string() +
-                     "; also found, not used:";
+  std::string line = std::string(sdk::to_string(kind)) + " '" + info.name + "': using " +
+                     loader_.file_of(info).string() + "; also found, not used:";
   for (const auto& c : copies) line += " " + c.string();
   if (std::find(found_twice_.begin(), found_twice_.end(), line) != found_twice_.end()) return;
   log_->warn("{}", line);

@@ -1,21 +1,7 @@
 # cmake -P script behind the test core.check_and_status: `mint check` warns after its dry run when
 # a module would be in fault on most ticks, reports every configuration error in one pass, and
 # `mint status` reads a run's status.json.   -DMINT=<mint> -DROOT=<src> -DWORK_DIR=<dir>
-function(expect_in text what where)
-  string(FIND "${text}" "${what}" at)
-  if(at EQUAL -1)
-    message(FATAL_ERROR "${where}: expected '${what}' in:\n${text}")
-  endif()
-endfunction()
-function(mint expected_rc)
-  execute_process(COMMAND "${MINT}" ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
-                  WORKING_DIRECTORY "${ROOT}")
-  if(NOT rc EQUAL expected_rc)
-    message(FATAL_ERROR "mint ${ARGN}: exit code ${rc}, expected ${expected_rc}\n${out}${err}")
-  endif()
-  set(out "${out}" PARENT_SCOPE)
-  set(err "${err}" PARENT_SCOPE)
-endfunction()
+include("${CMAKE_CURRENT_LIST_DIR}/cli_helpers.cmake")
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 

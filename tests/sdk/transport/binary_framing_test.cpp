@@ -5,6 +5,7 @@
 // decodes the code with the device's zero code and its error codes. Over a pseudo-terminal pair,
 // the test playing the device. docs/sensors.md "A plugin's own serial framing" shows the same.
 #include "io_test_support.hpp"
+#include "pty_device.hpp"
 
 #include <mint/sdk/serial_framing.hpp>
 #include <mint/sensor_model/datasheet_sensor.hpp>
@@ -22,6 +23,7 @@
 
 using namespace mint;
 using mint::testing::eventually;
+using mint::testing::FakeDevice;
 using mint::testing::report_of;
 
 namespace {
@@ -80,41 +82,6 @@ std::string frame(std::uint32_t code) {
           static_cast<char>(0x80u | ((code >> 12u) & 0x3Fu))};
 }
 
-class PtyDevice {
- public:
-  PtyDevice() {
-    master_ = ::posix_openpt(O_RDWR | O_NOCTTY);
-    if (master_ < 0 || ::grantpt(master_) != 0 || ::unlockpt(master_) != 0)
-      throw std::runtime_error("no pseudo-terminal");
-    port_ = ::ptsname(master_);
-  }
-  ~PtyDevice() {
-    stop();
-    ::close(master_);
-  }
-  const std::string& port() const { return port_; }
-  void send_continuously(const std::string& bytes) {
-    stop();
-    running_ = true;
-    thread_ = std::thread([this, bytes] {
-      for (int i = 0; running_ && i < 20'000; ++i) {  // bounded: at most ~40 s
-        if (::write(master_, bytes.data(), bytes.size()) < 0) return;
-        std::this_thread::sleep_for(std::chrono::milliseconds(2));
-      }
-    });
-  }
-  void stop() {
-    running_ = false;
-    if (thread_.joinable()) thread_.join();
-  }
-
- private:
-  int master_ = -1;
-  std::string port_;
-  std::atomic<bool> running_{false};
-  std::thread thread_;
-};
-
 std::string source_yaml(const std::string& port) {
   return "{ kind: serial, device: " + port + ", baud: 921600, protocol: three_byte, max_age_ms: 40 }";
 }
@@ -139,7 +106,7 @@ TEST(BinaryFraming, ThreeBytesMakeAnEighteenBitCodeAndResynchronise) {
 }
 
 TEST(BinaryFraming, TheSerialSourceDeliversTheCodeAsACountsSignal) {
-  PtyDevice dev;
+  FakeDevice dev;
   mint::testing::SourceContext c;
   auto s = sdk::make_source(sdk::Params::parse(source_yaml(dev.port()), "<test>"), c.ctx, kFramings);
   EXPECT_STREQ(s->signal_unit(), "counts");
@@ -151,7 +118,7 @@ TEST(BinaryFraming, TheSerialSourceDeliversTheCodeAsACountsSignal) {
   EXPECT_EQ(r.signal, 126000.0);
   dev.send_continuously(std::string(1, '\x80') + frame(2000));  // a stray high byte first
   EXPECT_TRUE(eventually([&] { return s->read(0, r) == sdk::Result::ok && r.signal == 2000.0; }));
-  dev.stop();
+  dev.stop_sending();
   EXPECT_TRUE(eventually([&] { return s->read(0, r) == sdk::Result::timeout && r.stale; }));
   s->stop();
   const auto rep = report_of(*s);
@@ -182,7 +149,7 @@ TEST(BinaryFraming, TheDigitalOutputTakesTheZeroCodeAndTheErrorCodes) {
 }
 
 TEST(BinaryFraming, ASensorWithItsOwnFramingReadsTheDeviceThroughTheSdkSource) {
-  PtyDevice dev;
+  FakeDevice dev;
   mint::testing::PluginHost host;
   const sdk::Params raw = sdk::Params::parse("{ source: " + source_yaml(dev.port()) + " }", "<test>");
   const sdk::Params params =
@@ -206,7 +173,7 @@ TEST(BinaryFraming, ASensorWithItsOwnFramingReadsTheDeviceThroughTheSdkSource) {
   EXPECT_EQ(until(sdk::Validity::below_range).status, sdk::Validity::below_range);
   dev.send_continuously(frame(262077));
   EXPECT_EQ(until(sdk::Validity::above_range).status, sdk::Validity::above_range);
-  dev.stop();
+  dev.stop_sending();
   EXPECT_EQ(until(sdk::Validity::stale).status, sdk::Validity::stale);
   sensor.deactivate();
 }

@@ -272,9 +272,14 @@ TEST(ModbusSensor, LeuzeFourToTwentyMilliampsWithNamurLevels) {
   rig.until(sdk::Validity::below_range);
   server.set_input(0, counts_mA(21.0));
   rig.until(sdk::Validity::above_range);
+  // 20 mA is the far end: 27306 counts are 20.00012 mA, 500.004 mm, past the end by less than a
+  // step of the input, and out of range as the module's fault detector has it (one range check).
   server.set_input(0, counts_mA(20.0));
+  s = rig.until(sdk::Validity::above_range);
+  EXPECT_EQ(s.status, sdk::Validity::above_range);
+  server.set_input(0, counts_mA(19.99));  // 499.7 mm: inside
   s = rig.until(sdk::Validity::valid);
-  EXPECT_NEAR(s.distance_mm, 500.0, lsb_mm);
+  EXPECT_NEAR(s.distance_mm, 20.0 + (19.99 - 4.0) / 16.0 * 480.0, lsb_mm);
   server.pause(true);
   s = rig.until(sdk::Validity::stale);
   EXPECT_TRUE(std::isnan(s.distance_mm));

@@ -1,6 +1,7 @@
 // source: serial over a pseudo-terminal pair: the test holds the master side and plays the
 // device, the source opens the slave side like a serial port.
 #include "io_test_support.hpp"
+#include "pty_device.hpp"
 
 #include <mint/sdk/sensor.hpp>
 
@@ -18,53 +19,11 @@
 
 using namespace mint;
 using mint::testing::eventually;
+using mint::testing::FakeDevice;
 using mint::testing::report_of;
 using sdk::Result;
 
 namespace {
-
-// The device side: writes `line` every 2 ms until stopped (a continuously sending sensor), so
-// the test does not depend on when the source opened the port.
-class FakeDevice {
- public:
-  FakeDevice() {
-    master_ = ::posix_openpt(O_RDWR | O_NOCTTY);
-    if (master_ < 0 || ::grantpt(master_) != 0 || ::unlockpt(master_) != 0)
-      throw std::runtime_error("no pseudo-terminal");
-    slave_name_ = ::ptsname(master_);
-  }
-  ~FakeDevice() {
-    stop_sending();
-    if (master_ >= 0) ::close(master_);
-  }
-  const std::string& port() const { return slave_name_; }
-
-  void send_continuously(const std::string& line) {
-    stop_sending();
-    running_ = true;
-    thread_ = std::thread([this, line] {
-      for (int i = 0; running_ && i < 20'000; ++i) {  // bounded: at most ~40 s
-        if (::write(master_, line.data(), line.size()) < 0) return;
-        std::this_thread::sleep_for(std::chrono::milliseconds(2));
-      }
-    });
-  }
-  void stop_sending() {
-    running_ = false;
-    if (thread_.joinable()) thread_.join();
-  }
-  void hang_up() {
-    stop_sending();
-    ::close(master_);
-    master_ = -1;
-  }
-
- private:
-  int master_ = -1;
-  std::string slave_name_;
-  std::atomic<bool> running_{false};
-  std::thread thread_;
-};
 
 std::string serial_yaml(const std::string& device, const std::string& protocol, const std::string& extra = "") {
   return "{ kind: serial, device: " + device + ", baud: 115200, protocol: " + protocol + ", max_age_ms: 40" + extra +

@@ -33,7 +33,7 @@ class PluginHost final : public sdk::PluginFactory {
   const sdk::CycleInfo& cycle() const { return cycle_; }
   // "instance: kind 'plugin' vX" for every plugin created, in order.
   const std::vector<std::string>& created() const { return created_; }
-  // A plugin found twice on the search path: "sensor 'leuze_odsl8': using FILE; also found, not
+  // A plugin found twice on the search path: "sensor 'NAME': using FILE; also found, not
   // used: FILE2", once a file (also logged as a warning when it is created).
   const std::vector<std::string>& found_twice() const { return found_twice_; }
 

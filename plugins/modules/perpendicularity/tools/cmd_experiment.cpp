@@ -11,6 +11,7 @@
 #include <fmt/core.h>
 #include <fmt/ostream.h>
 #include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <cmath>
@@ -173,6 +174,7 @@ int run_experiment(const ExperimentArgs& a) {
   SessionTweaks tw;
   tw.clock = sdk::ClockKind::offline;
   install_stop_signals();
+  if (a.quiet) core::default_logger()->set_level(spdlog::level::warn);  // the plugins' creation too, as mint run
   return with_runtime(a.cfg, tw, [&](core::Runtime& rt) {
     const auto* perp = find_perpendicularity(rt.config());
     if (!perp) {

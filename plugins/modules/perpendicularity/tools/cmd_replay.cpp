@@ -42,7 +42,8 @@ struct EstimateError {
     ++n;
   }
   std::string text() const {
-    return n == 0 ? std::string("n/a") : fmt::format("rms {:.6f} deg, max {:.6f} deg", std::sqrt(rms / static_cast<double>(n)), max_abs);
+    return n == 0 ? std::string("n/a")
+                  : fmt::format("rms {:.6f} deg, max {:.6f} deg", std::sqrt(rms / static_cast<double>(n)), max_abs);
   }
 };
 

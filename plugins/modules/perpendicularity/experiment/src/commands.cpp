@@ -44,7 +44,6 @@ int write_outputs(const fs::path& run_dir, const fs::path& out_dir, const Experi
 }
 }  // namespace
 
-
 int write_experiment_outputs(const fs::path& run_dir, const ExperimentColumns& columns, const Tolerances& tolerances) {
   return write_experiment_outputs(run_dir, columns, tolerances, PlotOptions{}, std::cout, std::cerr);
 }
