@@ -20,18 +20,12 @@ mint(0 run configs/prototype_sim.yaml --plugin-path "${WORK_DIR}/copy" --cycles 
 expect_in("${out}${err}" "${used_and_not}" "mint run")
 # Without the copy: nothing said.
 mint(0 check configs/prototype_sim.yaml --dry-run-cycles 0)
-string(FIND "${out}${err}" "found twice" at)
-if(NOT at EQUAL -1)
-  message(FATAL_ERROR "mint check names a plugin found twice without a copy:\n${out}${err}")
-endif()
+expect_not_in("${out}${err}" "found twice" "mint check without a copy")
 
 # --schema NAME: that plugin's table only; an unknown name is an error.
 mint(0 plugins --schema leuze_odsl8)
 expect_in("${out}${err}" "### sensor `leuze_odsl8`" "plugins --schema leuze_odsl8")
-string(FIND "${out}${err}" "banner_q50" at)
-if(NOT at EQUAL -1)
-  message(FATAL_ERROR "plugins --schema leuze_odsl8 shows other plugins:\n${out}")
-endif()
+expect_not_in("${out}${err}" "banner_q50" "plugins --schema leuze_odsl8")
 mint(2 plugins --schema no_such_plugin)
 expect_in("${out}${err}" "no plugin of that name" "plugins --schema no_such_plugin")
 message(STATUS "core.a_plugin_found_twice: all steps passed")

@@ -337,8 +337,8 @@ inline CheckReport sensor_checks(const SensorWithSource& make, const SensorContr
     const int valid = detail::sample_well_formed(c, *s, now, opt.samples, opt.period_ns, &st, &d);
     c.expect(valid == opt.samples,
              str(valid, " of ", opt.samples, " samples valid at ", mid, " mm (mid-range): all must be"));
-    if (st == Validity::valid)
-      c.expect(std::abs(d - mid) <= tol, str("read ", d, " mm for a true ", mid, " mm (tolerance ", tol, " mm)"));
+    const std::string read = str("read ", d, " mm for a true ", mid, " mm (tolerance ", tol, " mm)");
+    if (st == Validity::valid && c.expect(std::abs(d - mid) <= tol, read)) c.note(read);
   }
   {
     Check c(report, "survives deactivate / activate");
@@ -348,7 +348,8 @@ inline CheckReport sensor_checks(const SensorWithSource& make, const SensorContr
     c.expect(r2 == Result::ok, str("activate() again returned ", to_string(r2)));
     const int n = opt.samples / 4 + 1;
     const int again = detail::sample_well_formed(c, *s, now, n, opt.period_ns);
-    c.expect(again == n, str(again, " of ", n, " samples valid after deactivate/activate"));
+    const std::string figure = str(again, " of ", n, " samples valid after deactivate/activate");
+    if (c.expect(again == n, figure)) c.note(figure);
   }
   {
     Check c(report, "sample() does not allocate");
@@ -362,7 +363,8 @@ inline CheckReport sensor_checks(const SensorWithSource& make, const SensorContr
         (void)s->sample(now, out);
       }
       const std::uint64_t n = opt.allocations.stop();
-      c.expect(n == 0, str("sample() allocated ", n, " times in ", opt.samples, " calls"));
+      const std::string figure = str("sample() allocated ", n, " times in ", opt.samples, " calls");
+      if (c.expect(n == 0, figure)) c.note(figure);
     }
   }
   {
@@ -378,8 +380,11 @@ inline CheckReport sensor_checks(const SensorWithSource& make, const SensorContr
     }
     const std::string figure =
         str("worst ", worst_us, " us in ", opt.samples, " calls, spec ", spec.max_sample_time_us, " us");
-    if (opt.strict_timing) c.expect(worst_us <= spec.max_sample_time_us, figure);
-    else c.note(figure + (worst_us > spec.max_sample_time_us ? " (over; timing not asserted here)" : ""));
+    if (opt.strict_timing) {
+      if (c.expect(worst_us <= spec.max_sample_time_us, figure)) c.note(figure);
+    } else {
+      c.note(figure + (worst_us > spec.max_sample_time_us ? " (over; timing not asserted here)" : ""));
+    }
   }
   s.reset();
   auto out_of_range = [&](const char* name, double distance, Validity expected) {
@@ -390,7 +395,9 @@ inline CheckReport sensor_checks(const SensorWithSource& make, const SensorContr
     Validity st = Validity::valid;
     const int valid = detail::sample_well_formed(c, *t, at, opt.samples / 4 + 1, opt.period_ns, &st);
     c.expect(valid == 0, str(valid, " valid samples for a target at ", distance, " mm: never valid out of range"));
-    c.expect(st == expected, str("status ", to_string(st), " at ", distance, " mm, expected ", to_string(expected)));
+    if (c.expect(st == expected, str("status ", to_string(st), " at ", distance, " mm, expected ", to_string(expected))))
+      c.note(str("status ", to_string(st), " at ", distance, " mm (range ", spec.range_near_mm, " .. ",
+                 spec.range_far_mm, " mm)"));
   };
   out_of_range("a target nearer than the range reads below_range", spec.range_near_mm * 0.5, Validity::below_range);
   out_of_range("a target farther than the range reads above_range", spec.range_far_mm + 0.5 * span + 1.0,
