@@ -17,6 +17,8 @@
 #include <string>
 #include <string_view>
 
+#include <spdlog/spdlog.h>
+
 #include <fcntl.h>
 #include <poll.h>
 #include <termios.h>
@@ -32,6 +34,7 @@ struct SerialConfig {
   bool two_stop_bits = false;
   std::unique_ptr<SerialFraming> framing;
   TimeNs max_age_ns = 0;
+  spdlog::logger* log = nullptr;  // the I/O thread's messages (never the cycle's)
 };
 
 // The SDK's line protocols as a framing: a reading a complete line.
@@ -116,15 +119,21 @@ class SerialSource final : public DistanceSource {
  private:
   void run() {
     Backoff backoff(50'000'000, 2'000'000'000);
+    bool failing = false;
     while (!io_.stop_requested()) {
       const int fd = ::open(c_.device.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
       if (fd < 0 || !configure_line(fd, c_)) {
         last_errno_ = errno;
         if (fd >= 0) ::close(fd);
+        if (c_.log && !failing)  // once a streak: a missing device retried every 2 s is one line
+          c_.log->warn("serial source: cannot open {}: {} (retrying)", c_.device, std::strerror(last_errno_.load()));
+        failing = true;
         ++open_failures_;
         if (!io_.sleep_until(steady_now_ns() + backoff.next())) break;
         continue;
       }
+      if (c_.log && failing) c_.log->info("serial source: {} open", c_.device);
+      failing = false;
       ++opens_;
       backoff.reset();
       listen(fd);
@@ -190,7 +199,8 @@ class SerialSource final : public DistanceSource {
 
 }  // namespace
 
-std::unique_ptr<DistanceSource> make_serial_source(const Params& p, std::span<const SerialFramingEntry> framings) {
+std::unique_ptr<DistanceSource> make_serial_source(const Params& p, std::span<const SerialFramingEntry> framings,
+                                                   spdlog::logger* log) {
   p.reject_unknown_keys({"kind", "device", "baud", "stop_bits", "protocol", "max_age_ms"});
   SerialConfig c;
   c.device = p.string("device");
@@ -227,6 +237,7 @@ std::unique_ptr<DistanceSource> make_serial_source(const Params& p, std::span<co
            "missing key 'max_age_ms': how old a reading may be before it is stale "
            "(no default: it is a safety limit)");
   c.max_age_ns = required_ms(p, "max_age_ms", 0.1, 60'000);
+  c.log = log;
   return std::make_unique<SerialSource>(std::move(c));
 }
 

@@ -6,11 +6,14 @@
 #include <mint/sdk/sensor.hpp>
 
 #include <gtest/gtest.h>
+#include <spdlog/sinks/ostream_sink.h>
+#include <spdlog/spdlog.h>
 
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <sstream>
 #include <string>
 #include <thread>
 
@@ -104,7 +107,11 @@ TEST(SerialSource, StaleWhenTheDeviceFallsSilentOrHangsUp) {
 
 TEST(SerialSource, AMissingDeviceIsRetriedNotFatal) {
   mint::testing::SourceContext c;
-  auto s = make(c, serial_yaml("/dev/mint-no-such-tty", "ascii_mm"));
+  std::ostringstream logged;  // the log names the device, once for the whole failing streak
+  spdlog::logger log("test", std::make_shared<spdlog::sinks::ostream_sink_mt>(logged));
+  const sdk::CreateContext ctx{"perp.S1", c.params,     log, c.host.events, c.host.services, c.host.channels,
+                               c.host,    c.host.cycle, 1};
+  auto s = sdk::make_source(sdk::Params::parse(serial_yaml("/dev/mint-no-such-tty", "ascii_mm"), "<test>"), ctx);
   s->start();
   EXPECT_TRUE(eventually([&] { return report_of(*s).numbers.at("source_open_failures") >= 2; }));
   sdk::SourceReading r;
@@ -113,6 +120,11 @@ TEST(SerialSource, AMissingDeviceIsRetriedNotFatal) {
   // The device is named: a cell with three serial sensors says which one is missing.
   EXPECT_EQ(report_of(*s).texts.at("source_last_error"),
             "/dev/mint-no-such-tty: " + std::string(std::strerror(ENOENT)));
+  const std::string line =
+      "serial source: cannot open /dev/mint-no-such-tty: " + std::string(std::strerror(ENOENT)) + " (retrying)";
+  const std::string text = logged.str();
+  EXPECT_NE(text.find(line), std::string::npos) << text;
+  EXPECT_EQ(text.find(line), text.rfind(line)) << "once, not once a retry:\n" << text;
 }
 
 TEST(SerialSource, ConfigErrorsNameTheFileLineAndKey) {

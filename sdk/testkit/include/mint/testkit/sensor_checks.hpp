@@ -395,7 +395,8 @@ inline CheckReport sensor_checks(const SensorWithSource& make, const SensorContr
     Validity st = Validity::valid;
     const int valid = detail::sample_well_formed(c, *t, at, opt.samples / 4 + 1, opt.period_ns, &st);
     c.expect(valid == 0, str(valid, " valid samples for a target at ", distance, " mm: never valid out of range"));
-    if (c.expect(st == expected, str("status ", to_string(st), " at ", distance, " mm, expected ", to_string(expected))))
+    if (c.expect(st == expected,
+                 str("status ", to_string(st), " at ", distance, " mm, expected ", to_string(expected))))
       c.note(str("status ", to_string(st), " at ", distance, " mm (range ", spec.range_near_mm, " .. ",
                  spec.range_far_mm, " mm)"));
   };
