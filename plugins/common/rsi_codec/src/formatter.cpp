@@ -33,12 +33,38 @@ class PacketWriter {
       return;
     }
     if (std::abs(v) < kHalfUnit[decimals]) v = 0.0;
+    if (fixed_by_integer(v, decimals)) return;
     const auto [end, ec] = std::to_chars(p_, end_, v, std::chars_format::fixed, decimals);
     if (ec != std::errc{}) {
       ok_ = false;
       return;
     }
     p_ = end;
+  }
+  // The same digits as to_chars(fixed, decimals), from the integer round(|v| 10^decimals): exact
+  // unless the scaled value lies within 1/64 of a half (|v| <= 1e7, decimals <= 6: the product
+  // is below 2^44, its one rounding at most 2^-9, so it cannot cross the half), where to_chars
+  // decides (false). Writing two integers is about twice as fast as to_chars' fixed path.
+  bool fixed_by_integer(double v, int decimals) noexcept {
+    static constexpr double kScale[] = {1, 10, 100, 1e3, 1e4, 1e5, 1e6};
+    if (decimals > 6) return false;
+    const double x = std::abs(v) * kScale[decimals];
+    const double whole = std::floor(x);
+    if (std::abs(x - whole - 0.5) < 1.0 / 64) return false;
+    const auto n = static_cast<std::uint64_t>(x - whole > 0.5 ? whole + 1 : whole);
+    const auto unit = static_cast<std::uint64_t>(kScale[decimals]);
+    char digits[24];
+    char* q = digits + sizeof digits;
+    std::uint64_t frac = n % unit, integer = n / unit;
+    for (int i = 0; i < decimals; ++i, frac /= 10) *--q = static_cast<char>('0' + frac % 10);
+    if (decimals > 0) *--q = '.';
+    do {
+      *--q = static_cast<char>('0' + integer % 10);
+      integer /= 10;
+    } while (integer > 0);
+    if (v < 0 && n > 0) *--q = '-';
+    text(std::string_view(q, static_cast<std::size_t>(digits + sizeof digits - q)));
+    return true;
   }
   void unsigned_integer(std::uint64_t v) noexcept {
     if (!ok_) return;

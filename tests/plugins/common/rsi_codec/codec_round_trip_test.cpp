@@ -10,6 +10,7 @@
 #include <array>
 #include <charconv>
 #include <clocale>
+#include <cmath>
 #include <cstring>
 #include <locale>
 #include <random>
@@ -72,6 +73,38 @@ TEST(RsiCodec, WritesTheSenPacketTheControllerExpects) {
   EXPECT_EQ(std::string(out.data(), mint::rsi::format_sen(f, out, {3, 3})),
             "<Sen Type=\"ImFree\"><RKorr X=\"0.000\" Y=\"0.000\" Z=\"0.000\" A=\"0.000\" "
             "B=\"0.000\" C=\"0.000\"/><Stop>1</Stop><IPOC>4208563</IPOC></Sen>");
+}
+
+TEST(RsiCodec, FormattedDecimalsAreThoseOfToChars) {
+  // The formatter writes most values from an integer (fast) and near-halves with to_chars: every
+  // value must come out as to_chars(fixed, decimals) writes it. 300 000 values over every
+  // magnitude up to 1e7 and every precision 0..6, exact halves (1.25 at 1 decimal) included.
+  std::mt19937_64 rng(26);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_int_distribution<int> magnitude(-7, 7);
+  SenFrame f;
+  ASSERT_TRUE(f.type.assign("ImFree"));
+  f.has_rkorr = true;
+  std::array<char, 512> out{};
+  int compared = 0;
+  for (int i = 0; i < 50'000; ++i) {
+    const int decimals = i % 7;
+    for (auto& v : f.rkorr) v = unit(rng) * std::pow(10.0, magnitude(rng));
+    if (i % 10 == 0) f.rkorr[0] = (std::floor(unit(rng) * 1e4) + 0.5) / std::pow(10.0, decimals);  // a half
+    const std::size_t n = mint::rsi::format_sen(f, out, {decimals, decimals});
+    ASSERT_GT(n, 0u);
+    const std::string text(out.data(), n);
+    for (std::size_t k = 0; k < 6; ++k) {
+      double v = f.rkorr[k];
+      if (std::abs(v) < 0.5 * std::pow(10.0, -decimals)) v = 0.0;  // the formatter's "no -0.000"
+      char expected[64];
+      const auto r = std::to_chars(expected, expected + sizeof expected, v, std::chars_format::fixed, decimals);
+      const std::string attribute = std::string(" ") + "XYZABC"[k] + "=\"" + std::string(expected, r.ptr) + "\"";
+      ASSERT_NE(text.find(attribute), std::string::npos) << f.rkorr[k] << " at " << decimals << ": " << text;
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 300'000);
 }
 
 TEST(RsiCodec, RefusesToFormatGarbage) {
