@@ -29,6 +29,7 @@
 #include <fstream>
 #include <optional>
 #include <sstream>
+#include <utility>
 
 // Allocation counting for the "does not allocate" checks: the mint program links
 // mint_alloc_counter, whose replacement operator new/delete count on the calling thread while a
@@ -107,6 +108,24 @@ void print_report(const CheckReport& report) {
   }
 }
 
+// A compensator's params and the per-cycle limit it is checked against: --params' max_step_deg,
+// else --max-step-deg, else 0.1 deg added to the params when its schema has the key (NaN: none).
+std::pair<std::string, double> compensator_params(const PluginCheckArgs& a, const sdk::PluginInfo& info) {
+  std::string text = a.params;
+  double max_step_deg = a.max_step_deg;
+  YAML::Node node = YAML::Load(text);
+  if (node.IsMap() && node["max_step_deg"]) {
+    max_step_deg = node["max_step_deg"].as<double>();
+  } else if (schema_has(info, "max_step_deg") && std::isnan(max_step_deg)) {
+    max_step_deg = 0.1;
+    node["max_step_deg"] = max_step_deg;
+    YAML::Emitter out;
+    out << YAML::Flow << node;
+    text = out.c_str();
+  }
+  return {text, max_step_deg};
+}
+
 // Runs the kind's checks; a plugin that cannot be created with the given params fails the
 // "created" check with the plugin's own message.
 CheckReport kind_checks(const PluginCheckArgs& a, const sdk::PluginInfo& info, core::PluginHost& host,
@@ -157,17 +176,7 @@ CheckReport kind_checks(const PluginCheckArgs& a, const sdk::PluginInfo& info, c
       break;
     }
     case sdk::PluginKind::compensator: {
-      std::string text = a.params;
-      double max_step_deg = a.max_step_deg;
-      YAML::Node node = YAML::Load(text);
-      if (node.IsMap() && node["max_step_deg"]) max_step_deg = node["max_step_deg"].as<double>();
-      else if (schema_has(info, "max_step_deg") && std::isnan(max_step_deg)) {
-        max_step_deg = 0.1;
-        node["max_step_deg"] = max_step_deg;
-        YAML::Emitter out;
-        out << YAML::Flow << node;
-        text = out.c_str();
-      }
+      const auto [text, max_step_deg] = compensator_params(a, info);
       auto c = create_check.template operator()<sdk::Compensator>(text);
       if (!c) break;
       if (std::isnan(max_step_deg)) {
