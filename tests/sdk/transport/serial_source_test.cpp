@@ -1,15 +1,19 @@
 // source: serial over a pseudo-terminal pair: the test holds the master side and plays the
 // device, the source opens the slave side like a serial port.
 #include "io_test_support.hpp"
+#include "pty_device.hpp"
 
 #include <mint/sdk/sensor.hpp>
 
 #include <gtest/gtest.h>
+#include <spdlog/sinks/ostream_sink.h>
+#include <spdlog/spdlog.h>
 
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <sstream>
 #include <string>
 #include <thread>
 
@@ -18,53 +22,11 @@
 
 using namespace mint;
 using mint::testing::eventually;
+using mint::testing::FakeDevice;
 using mint::testing::report_of;
 using sdk::Result;
 
 namespace {
-
-// The device side: writes `line` every 2 ms until stopped (a continuously sending sensor), so
-// the test does not depend on when the source opened the port.
-class FakeDevice {
- public:
-  FakeDevice() {
-    master_ = ::posix_openpt(O_RDWR | O_NOCTTY);
-    if (master_ < 0 || ::grantpt(master_) != 0 || ::unlockpt(master_) != 0)
-      throw std::runtime_error("no pseudo-terminal");
-    slave_name_ = ::ptsname(master_);
-  }
-  ~FakeDevice() {
-    stop_sending();
-    if (master_ >= 0) ::close(master_);
-  }
-  const std::string& port() const { return slave_name_; }
-
-  void send_continuously(const std::string& line) {
-    stop_sending();
-    running_ = true;
-    thread_ = std::thread([this, line] {
-      for (int i = 0; running_ && i < 20'000; ++i) {  // bounded: at most ~40 s
-        if (::write(master_, line.data(), line.size()) < 0) return;
-        std::this_thread::sleep_for(std::chrono::milliseconds(2));
-      }
-    });
-  }
-  void stop_sending() {
-    running_ = false;
-    if (thread_.joinable()) thread_.join();
-  }
-  void hang_up() {
-    stop_sending();
-    ::close(master_);
-    master_ = -1;
-  }
-
- private:
-  int master_ = -1;
-  std::string slave_name_;
-  std::atomic<bool> running_{false};
-  std::thread thread_;
-};
 
 std::string serial_yaml(const std::string& device, const std::string& protocol, const std::string& extra = "") {
   return "{ kind: serial, device: " + device + ", baud: 115200, protocol: " + protocol + ", max_age_ms: 40" + extra +
@@ -145,13 +107,24 @@ TEST(SerialSource, StaleWhenTheDeviceFallsSilentOrHangsUp) {
 
 TEST(SerialSource, AMissingDeviceIsRetriedNotFatal) {
   mint::testing::SourceContext c;
-  auto s = make(c, serial_yaml("/dev/mint-no-such-tty", "ascii_mm"));
+  std::ostringstream logged;  // the log names the device, once for the whole failing streak
+  spdlog::logger log("test", std::make_shared<spdlog::sinks::ostream_sink_mt>(logged));
+  const sdk::CreateContext ctx{"perp.S1", c.params,     log, c.host.events, c.host.services, c.host.channels,
+                               c.host,    c.host.cycle, 1};
+  auto s = sdk::make_source(sdk::Params::parse(serial_yaml("/dev/mint-no-such-tty", "ascii_mm"), "<test>"), ctx);
   s->start();
   EXPECT_TRUE(eventually([&] { return report_of(*s).numbers.at("source_open_failures") >= 2; }));
   sdk::SourceReading r;
   EXPECT_EQ(s->read(0, r), Result::no_data);
   s->stop();
-  EXPECT_EQ(report_of(*s).texts.at("source_last_error"), std::string(std::strerror(ENOENT)));
+  // The device is named: a cell with three serial sensors says which one is missing.
+  EXPECT_EQ(report_of(*s).texts.at("source_last_error"),
+            "/dev/mint-no-such-tty: " + std::string(std::strerror(ENOENT)));
+  const std::string line =
+      "serial source: cannot open /dev/mint-no-such-tty: " + std::string(std::strerror(ENOENT)) + " (retrying)";
+  const std::string text = logged.str();
+  EXPECT_NE(text.find(line), std::string::npos) << text;
+  EXPECT_EQ(text.find(line), text.rfind(line)) << "once, not once a retry:\n" << text;
 }
 
 TEST(SerialSource, ConfigErrorsNameTheFileLineAndKey) {

@@ -56,7 +56,7 @@ int run_budget(const BudgetArgs& a) {
   return reporting_errors([&]() -> int {
     std::vector<core::Override> overrides;
     for (const auto& s : a.cfg.sets) overrides.push_back(core::parse_override(s));
-    PerpTools tools(a.cfg.config, overrides, a.module);
+    PerpTools tools(a.cfg.config, overrides, a.module, a.cfg.plugin_dirs);
     if (a.radius_mm && !(*a.radius_mm > 0.0)) {
       fmt::print(std::cerr, "mint: error: --radius: expected a radius > 0 mm, got {}\n", *a.radius_mm);
       return kExitConfigError;
