@@ -81,17 +81,7 @@ void plot(const PartRecords& part, std::ostream& log) {
          << "plot 'holes.dat' using (bin($3, 0.005)):(1.0) smooth frequency with boxes title 'holes'\n";
     }
   }
-  const std::string program = experiment::gnuplot_program({});
-  if (!experiment::program_available(program)) {
-    fmt::print(log, "{}\n", experiment::kGnuplotInstallHint);
-    return;
-  }
-  const auto cwd = std::filesystem::current_path();
-  std::filesystem::current_path(dir);
-  const int rc = experiment::run_gnuplot(program, "", script.filename(), "holes.log");
-  std::filesystem::current_path(cwd);
-  if (rc == 0) std::filesystem::remove(dir / "holes.log");
-  else fmt::print(log, "gnuplot failed ({}): see {}\n", rc, (dir / "holes.log").string());
+  experiment::run_script_in_folder(dir, "holes.gp", log);
 }
 
 void write_md(const PartRecords& part, const std::string& table) {

@@ -147,22 +147,9 @@ void write_sweep(const std::filesystem::path& dir, const std::vector<double>& sp
       gp << "\n";
     }
   }
-  const std::string program = experiment::gnuplot_program({});
-  if (!experiment::program_available(program)) {
-    fmt::print(out, "{}\n", experiment::kGnuplotInstallHint);
-    return;
-  }
-  const auto cwd = std::filesystem::current_path();
-  std::filesystem::current_path(dir);
-  const int rc = experiment::run_gnuplot(program, "", script.filename(), "spot_radius.log");
-  std::filesystem::current_path(cwd);
-  if (rc == 0) {
-    std::filesystem::remove(dir / "spot_radius.log");
+  if (experiment::run_script_in_folder(dir, "spot_radius.gp", out))
     fmt::print(out, "wrote {0}/spot_radius.png, {0}/spot_radius.svg, {0}/spot_radius.csv, {0}/spot_radius_best.csv\n",
                dir.string());
-  } else {
-    fmt::print(out, "gnuplot failed ({}): see {}/spot_radius.log\n", rc, dir.string());
-  }
 }
 
 }  // namespace

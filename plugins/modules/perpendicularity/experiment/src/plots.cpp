@@ -121,6 +121,25 @@ int run_gnuplot(const std::string& program, const std::string& assignments, cons
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+bool run_script_in_folder(const fs::path& dir, const std::string& script_name, std::ostream& messages) {
+  const std::string program = gnuplot_program({});
+  if (!program_available(program)) {
+    messages << kGnuplotInstallHint << "\n";
+    return false;
+  }
+  // Absolute: gnuplot opens the script after its -e commands, the cd among them.
+  const fs::path folder = fs::absolute(dir);
+  const fs::path log = folder / (fs::path(script_name).stem().string() + ".log");
+  const int rc = run_gnuplot(program, "cd " + gnuplot_quote(folder.string()), folder / script_name, log);
+  if (rc == 0) {
+    std::error_code ec;
+    fs::remove(log, ec);
+    return true;
+  }
+  messages << "gnuplot failed (" << rc << "): see " << log.string() << "\n";
+  return false;
+}
+
 void write_plot_data(const fs::path& file, const std::vector<double>& t,
                      const std::vector<const std::vector<double>*>& series, std::size_t max_points) {
   std::ofstream out(file);

@@ -3,6 +3,7 @@
 // plots so they can be re-run by hand). Without gnuplot nothing fails: the result says so.
 #include <cstddef>
 #include <filesystem>
+#include <ostream>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -81,6 +82,11 @@ bool program_available(const std::string& program);
 // or -1 when it could not be started.
 int run_gnuplot(const std::string& program, const std::string& assignments, const std::filesystem::path& script,
                 const std::filesystem::path& log);
+
+// Runs the gnuplot script `script_name` of `dir` with that folder as gnuplot's working folder
+// (its relative file names are the folder's; the process's own is left alone). True when it ran;
+// otherwise the install hint or the failure, with the log kept as <script>.log, goes to `messages`.
+bool run_script_in_folder(const std::filesystem::path& dir, const std::string& script_name, std::ostream& messages);
 
 // A gnuplot single-quoted string literal.
 std::string gnuplot_quote(std::string_view text);
