@@ -51,6 +51,8 @@ inline CheckReport robot_checks(sdk::RobotInterface& robot, const RobotContractO
     c.expect(std::isfinite(l.max_step_translation_mm) && l.max_step_translation_mm > 0.0,
              str("max_step_translation_mm ", l.max_step_translation_mm));
     c.expect(l.transport_delay_cycles >= 0, str("transport_delay_cycles ", l.transport_delay_cycles));
+    c.note(str("declared: at most ", l.max_step_rotation_rad * 180.0 / 3.14159265358979323846, " deg and ",
+               l.max_step_translation_mm, " mm a cycle, transport delay ", l.transport_delay_cycles, " cycles"));
   }
   {
     Check c(report, "activate() succeeds");
