@@ -138,21 +138,23 @@ class SimSurface final : public sim::TargetWorld {
 
   sim::FrameTruth truth(const sdk::Pose& fist, const sim::ReportFrame& frame,
                         const sdk::Pose& target) const noexcept override {
-    const sdk::Pose f = fist * frame.flange_T_frame;
-    const sdk::Vec3 o = target.inverse() * (f * frame.drill_point_mm);
-    const sdk::Vec3 d = target.linear().transpose() * f.linear().col(2);
-    const sim::SurfaceHit hit = surface_->cast(o, d);
+    // The tool axis: the frame's z through its drilling point, a beam in the flange frame.
+    const sdk::Beam axis{frame.flange_T_frame * frame.drill_point_mm, frame.flange_T_frame.linear().col(2)};
+    const sim::SurfaceHit hit = cast(fist, target, axis);
     const sdk::Vec3 n = hit.hit() ? sdk::Vec3(target.linear() * hit.normal) : sdk::Vec3::Constant(sdk::kNaN);
     return sim::frame_truth_on_surface(fist, frame, n);
   }
 
  private:
-  // The beam taken from the flange frame to the surface frame, and cast there.
-  sim::SurfaceHit cast(const sdk::Beam& beam_in_flange) const noexcept {
-    const sdk::Pose& T = target();
-    const sdk::Vec3 o = T.inverse() * (fist() * beam_in_flange.origin_mm);
-    const sdk::Vec3 d = T.linear().transpose() * (fist().linear() * beam_in_flange.direction.normalized());
+  // The beam taken from the flange frame (the flange at `fist`) to the surface frame (at
+  // `target`), and cast there.
+  sim::SurfaceHit cast(const sdk::Pose& fist, const sdk::Pose& target, const sdk::Beam& beam_in_flange) const noexcept {
+    const sdk::Vec3 o = target.inverse() * (fist * beam_in_flange.origin_mm);
+    const sdk::Vec3 d = target.linear().transpose() * (fist.linear() * beam_in_flange.direction.normalized());
     return surface_->cast(o, d);
+  }
+  sim::SurfaceHit cast(const sdk::Beam& beam_in_flange) const noexcept {
+    return cast(fist(), target(), beam_in_flange);
   }
 
   std::unique_ptr<sim::Surface> surface_;
